@@ -1,0 +1,27 @@
+# The two user-facing targets are `make demo` and `make test`; the rest are helpers.
+BUILD_DIR ?= build
+JOBS ?= 2
+CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=RelWithDebInfo
+
+.PHONY: demo test deps configure build bench clean
+
+demo: build
+	./scripts/demo
+
+test: build
+	cd $(BUILD_DIR) && ctest -j$(JOBS) --output-on-failure --timeout 300
+
+deps:
+	./scripts/install-deps
+
+configure: deps
+	cmake -S . -B $(BUILD_DIR) $(CMAKE_FLAGS)
+
+build: configure
+	cmake --build $(BUILD_DIR) -j$(JOBS)
+
+bench: build
+	./scripts/run-bench
+
+clean:
+	rm -rf $(BUILD_DIR)

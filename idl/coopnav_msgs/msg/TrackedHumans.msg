@@ -1,0 +1,3 @@
+# All people a tracker (motion capture, laser leg tracker, camera) sees at one instant.
+std_msgs/Header header
+TrackedHuman[] humans

@@ -1,0 +1,5 @@
+foreach(dir common idl transport planner perception_bridge global daemon tools)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
