@@ -1,0 +1,1 @@
+coopnav_add_test(NAME idl_conformance_test SOURCES conformance_test.cc)

@@ -1,0 +1,3 @@
+foreach(dir dds_exchange)
+  add_subdirectory(${dir})
+endforeach()
