@@ -1,6 +1,7 @@
 #include "transport/typed.h"
 
 #include <atomic>
+#include <cstring>
 #include <condition_variable>
 #include <fastdds/dds/core/condition/GuardCondition.hpp>
 #include <fastdds/dds/core/condition/StatusCondition.hpp>
@@ -106,6 +107,37 @@ template <typename Msg>
 std::string RegisteredTypeName() {
   typename IdlOf<Msg>::PubSub pubsub;
   return pubsub.getName();
+}
+
+template <typename Msg>
+bool SerializeCdr(const Msg& msg, std::vector<uint8_t>* out) {
+  typename IdlOf<Msg>::Type idl;
+  ToIdl(msg, &idl);
+  typename IdlOf<Msg>::PubSub pubsub;
+  const uint32_t size = pubsub.getSerializedSizeProvider(&idl)();
+  eprosima::fastrtps::rtps::SerializedPayload_t payload(size);
+  if (!pubsub.serialize(&idl, &payload)) return false;
+  out->assign(payload.data, payload.data + payload.length);
+  return true;
+}
+
+template <typename Msg>
+bool DeserializeCdr(const uint8_t* data, size_t size, Msg* out) {
+  // Below the 4-byte encapsulation header there is nothing to decode; above 2^31 the payload
+  // length field overflows.
+  if (size < 4 || size > (1u << 31)) return false;
+  eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<uint32_t>(size));
+  std::memcpy(payload.data, data, size);
+  payload.length = static_cast<uint32_t>(size);
+  typename IdlOf<Msg>::Type idl;
+  typename IdlOf<Msg>::PubSub pubsub;
+  try {
+    if (!pubsub.deserialize(&payload, &idl)) return false;
+  } catch (...) {
+    return false;
+  }
+  FromIdl(idl, out);
+  return true;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -321,6 +353,8 @@ bool Reader<Msg>::WaitForWriters(int count, Duration timeout) const {
 
 #define COOPNAV_INSTANTIATE(Msg)                   \
   template std::string RegisteredTypeName<Msg>(); \
+  template bool SerializeCdr<Msg>(const Msg&, std::vector<uint8_t>*); \
+  template bool DeserializeCdr<Msg>(const uint8_t*, size_t, Msg*); \
   template class Writer<Msg>;                      \
   template class Reader<Msg>
 COOPNAV_INSTANTIATE(TrackedHumansMsg);

@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "common/mailbox.h"
 #include "common/time.h"
@@ -29,6 +30,14 @@ struct Received {
 // The registered DDS type name of Msg, e.g. "sensor_msgs::msg::dds_::LaserScan_".
 template <typename Msg>
 std::string RegisteredTypeName();
+
+// CDR encoding exactly as on the wire (4-byte encapsulation header + payload), which is also
+// what ROS 2 bags store for message encoding "cdr". For recording, replay and fuzzing.
+template <typename Msg>
+bool SerializeCdr(const Msg& msg, std::vector<uint8_t>* out);
+// Returns false (never throws, never crashes) on truncated or malformed input.
+template <typename Msg>
+bool DeserializeCdr(const uint8_t* data, size_t size, Msg* out);
 
 template <typename Msg>
 class Writer {

@@ -17,3 +17,5 @@ add_test(NAME transport_two_process_shm_test
                  --profiles-file ${PROJECT_SOURCE_DIR}/config/dds/coopnav_profiles.xml --profile coopnav_shm)
 set_tests_properties(transport_two_process_test transport_two_process_shm_test PROPERTIES
   TIMEOUT 60 LABELS dds ENVIRONMENT SKIP_DEFAULT_XML_FILE=1)
+coopnav_add_test(NAME transport_cdr_test SOURCES cdr_test.cc LIBS coopnav_transport)
+target_include_directories(transport_cdr_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
