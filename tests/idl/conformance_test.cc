@@ -155,7 +155,10 @@ void CheckAgainstIdl(const std::vector<MsgFile>& msgs) {
 }
 
 TEST(IdlConformance, Ros2StandardTypesMatchTheirMsgDefinitions) {
-  const auto msgs = FindMsgs(fs::path(COOPNAV_SHARED_DIR) / "ros2_interfaces");
+  const fs::path root = fs::path(COOPNAV_SHARED_DIR) / "ros2_interfaces";
+  ASSERT_TRUE(fs::is_directory(root))
+      << root << " not found: the shared materials must sit beside the repository (../shared)";
+  const auto msgs = FindMsgs(root);
   // The list: all of these must be present and checked.
   std::set<std::string> names;
   for (const auto& m : msgs) names.insert(m.package + "/" + m.name);

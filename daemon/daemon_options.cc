@@ -1,0 +1,76 @@
+#include "daemon/daemon_options.h"
+
+#include <filesystem>
+
+namespace coopnav::daemon {
+namespace {
+
+std::string Resolve(const std::string& path, const std::string& base) {
+  if (path.empty() || std::filesystem::path(path).is_absolute()) return path;
+  return (std::filesystem::path(base) / path).lexically_normal().string();
+}
+
+}  // namespace
+
+DaemonOptions ReadDaemonOptions(OptionsReader& root, const std::string& config_dir) {
+  DaemonOptions o;
+
+  OptionsReader dds = root.Child("dds");
+  o.dds.domain_id = static_cast<int>(dds.GetInt("domain_id", 0, 232));
+  o.dds.profiles_file = Resolve(dds.GetString("profiles_file", true), config_dir);
+  o.dds.profile_name = dds.GetString("profile", true);
+  o.dds.name = "coopnavd";
+
+  OptionsReader t = root.Child("topics");
+  o.topics.scan = t.GetString("scan");
+  o.topics.odom = t.GetString("odom");
+  o.topics.human_tracks = t.GetString("human_tracks");
+  o.topics.goal_pose = t.GetString("goal_pose");
+  o.topics.cancel = t.GetString("cancel");
+  o.topics.map = t.GetString("map");
+  o.topics.cmd_vel = t.GetString("cmd_vel");
+  o.topics.cmd_vel_stamped = t.GetBool("cmd_vel_stamped");
+  o.topics.global_plan = t.GetString("global_plan");
+  o.topics.local_plan = t.GetString("local_plan");
+  o.topics.status = t.GetString("status");
+
+  OptionsReader loop = root.Child("loop");
+  o.loop.rate_hz = loop.GetDouble("rate_hz", 1.0, 50.0);
+  o.loop.planning_budget_fraction = loop.GetDouble("planning_budget_fraction", 0.1, 0.95);
+  o.loop.status_summary_hz = loop.GetDouble("status_summary_hz", 0.1, 10.0);
+  o.loop.realtime_priority = static_cast<int>(loop.GetInt("realtime_priority", 0, 99));
+  o.loop.cpu_affinity = static_cast<int>(loop.GetInt("cpu_affinity", -1, 1023));
+
+  OptionsReader s = root.Child("safety");
+  o.freshness.odom_timeout_s = s.GetDouble("odom_timeout_s", 0.01, 5.0);
+  o.freshness.scan_timeout_s = s.GetDouble("scan_timeout_s", 0.01, 5.0);
+  o.freshness.tracks_timeout_s = s.GetDouble("tracks_timeout_s", 0.01, 5.0);
+  o.freshness.tracks_required = s.GetBool("tracks_required");
+
+  OptionsReader n = root.Child("navigation");
+  o.navigation.goal_tolerance_m = n.GetDouble("goal_tolerance_m", 0.01, 5.0);
+  o.navigation.goal_yaw_tolerance_rad = n.GetDouble("goal_yaw_tolerance_rad", 0.01, 3.15);
+  o.navigation.check_goal_yaw = n.GetBool("check_goal_yaw");
+  o.navigation.blocked_after_s = n.GetDouble("blocked_after_s", 1.0, 600.0);
+  o.navigation.progress_min_m = n.GetDouble("progress_min_m", 0.01, 5.0);
+
+  OptionsReader robot = root.Child("robot");
+  o.robot_profile_name = robot.GetString("profile");
+  o.robot_profiles_dir = Resolve(robot.GetString("profiles_dir"), config_dir);
+  const std::string profile_file = o.robot_profiles_dir + "/" + o.robot_profile_name + ".yaml";
+  if (!std::filesystem::exists(profile_file)) {
+    robot.AddError("profile", "no robot profile '" + o.robot_profile_name + "' (" + profile_file +
+                                  " does not exist)");
+  } else {
+    // The profile is its own file, validated on its own; its errors are reported with its path.
+    OptionsReader pr = OptionsReader::FromFile(profile_file);
+    o.robot = ReadRobotProfile(pr);
+    pr.Finish();
+    if (o.robot.name != o.robot_profile_name) {
+      robot.AddError("profile", "file " + profile_file + " names itself '" + o.robot.name + "'");
+    }
+  }
+  return o;
+}
+
+}  // namespace coopnav::daemon

@@ -1,0 +1,53 @@
+// The daemon's own options (the sections of coopnavd.yaml that belong to no library): DDS,
+// topics, the loop, safety timeouts, navigation state and the robot profile selection.
+#pragma once
+
+#include <string>
+
+#include "common/options.h"
+#include "common/robot_profile.h"
+#include "daemon/input_freshness.h"
+#include "daemon/nav_state_machine.h"
+#include "transport/participant.h"
+
+namespace coopnav::daemon {
+
+struct TopicNames {
+  std::string scan = "rt/scan";
+  std::string odom = "rt/odom";
+  std::string human_tracks = "rt/humans/tracks";
+  std::string goal_pose = "rt/goal_pose";
+  std::string cancel = "rt/coopnav/cancel";
+  std::string map = "rt/map";
+  std::string cmd_vel = "rt/cmd_vel";
+  bool cmd_vel_stamped = false;  // geometry_msgs/TwistStamped instead of Twist
+  std::string global_plan = "rt/plan";
+  std::string local_plan = "rt/coopnav/local_plan";
+  std::string status = "rt/coopnav/status";
+};
+
+struct LoopOptions {
+  double rate_hz = 10.0;                 // planning loop rate, 1..50 Hz
+  double planning_budget_fraction = 0.7; // share of the period the optimiser may use
+  double status_summary_hz = 1.0;
+  int realtime_priority = 0;             // SCHED_FIFO priority 1..99; 0 = normal scheduling
+  int cpu_affinity = -1;                 // pin the loop to this CPU; -1 = no pinning
+};
+
+struct DaemonOptions {
+  transport::ParticipantOptions dds;
+  TopicNames topics;
+  LoopOptions loop;
+  FreshnessOptions freshness;
+  NavStateOptions navigation;
+  std::string robot_profile_name = "pr2";
+  std::string robot_profiles_dir = "robots";
+  RobotProfile robot;
+};
+
+// Reads the daemon's sections from the root reader. Relative paths (DDS profiles file, robot
+// profiles directory) are resolved against `config_dir`, the directory of coopnavd.yaml. The
+// robot profile file is read and validated too; its errors name the profile file.
+DaemonOptions ReadDaemonOptions(OptionsReader& root, const std::string& config_dir);
+
+}  // namespace coopnav::daemon
