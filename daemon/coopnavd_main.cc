@@ -1,0 +1,284 @@
+// coopnavd: the cooperative navigation daemon.
+//
+// Threads, one job each:
+//   main      configuration, DDS entities, READY, then waits for signals (sigtimedwait);
+//   DDS       one WaitSet thread per reader (transport/), handing samples to mailboxes;
+//   loop      the fixed-rate planning loop: drains the mailboxes, runs Navigator::Tick,
+//             publishes the command, plans and status, pings the systemd watchdog;
+//   global    the global planner worker (daemon/global_worker.h), never waited on.
+#include <pthread.h>
+#include <sched.h>
+#include <spdlog/sinks/stdout_sinks.h>
+#include <spdlog/spdlog.h>
+#include <yaml-cpp/yaml.h>
+
+#include <CLI/CLI.hpp>
+#include <atomic>
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <iostream>
+#include <thread>
+
+#include "common/options.h"
+#include "daemon/fixed_rate_loop.h"
+#include "daemon/navigator.h"
+#include "daemon/signals.h"
+#include "daemon/systemd_notify.h"
+#include "transport/participant.h"
+#include "transport/typed.h"
+
+namespace coopnav::daemon {
+namespace {
+
+constexpr int kExitConfig = 2;
+constexpr int kExitDds = 3;
+
+// Reads and validates the whole configuration; throws ConfigError listing every problem.
+NavigatorOptions LoadConfig(const std::string& path, YAML::Node* effective) {
+  OptionsReader root = OptionsReader::FromFile(path);
+  const std::string dir = std::filesystem::absolute(path).parent_path().string();
+  NavigatorOptions o;
+  o.daemon = ReadDaemonOptions(root, dir);
+  OptionsReader perception = root.Child("perception");
+  o.perception = perception::ReadPerceptionOptions(perception);
+  OptionsReader global = root.Child("global_planner");
+  o.global_planner = global::ReadGlobalPlannerOptions(global);
+  OptionsReader planner_section = root.Child("planner");
+  o.planner = planner::ReadPlannerOptions(planner_section);
+  root.Finish();
+  if (effective != nullptr) *effective = YAML::Clone(root.node());
+  return o;
+}
+
+void SetUpRealtime(const LoopOptions& loop) {
+  if (loop.cpu_affinity >= 0) {
+    cpu_set_t set;
+    CPU_ZERO(&set);
+    CPU_SET(loop.cpu_affinity, &set);
+    const int rc = pthread_setaffinity_np(pthread_self(), sizeof(set), &set);
+    if (rc != 0) {
+      spdlog::warn("loop: cannot pin to CPU {}: {}; running unpinned", loop.cpu_affinity, std::strerror(rc));
+    } else {
+      spdlog::info("loop: pinned to CPU {}", loop.cpu_affinity);
+    }
+  }
+  if (loop.realtime_priority > 0) {
+    sched_param param{};
+    param.sched_priority = loop.realtime_priority;
+    const int rc = pthread_setschedparam(pthread_self(), SCHED_FIFO, &param);
+    if (rc != 0) {
+      spdlog::warn("loop: SCHED_FIFO priority {} not permitted ({}); running with normal "
+                   "scheduling (grant CAP_SYS_NICE or LimitRTPRIO= in the unit)",
+                   loop.realtime_priority, std::strerror(rc));
+    } else {
+      spdlog::info("loop: SCHED_FIFO priority {}", loop.realtime_priority);
+    }
+  }
+}
+
+struct Endpoints {
+  Endpoints(const transport::Participant& p, const TopicNames& t, const Clock* clock)
+      : odom(p, t.odom, Opts(transport::TopicKind::kSensor, transport::Delivery::kLatest, clock)),
+        scan(p, t.scan, Opts(transport::TopicKind::kSensor, transport::Delivery::kQueue, clock, 16)),
+        tracks(p, t.human_tracks,
+               Opts(transport::TopicKind::kSensor, transport::Delivery::kQueue, clock, 64)),
+        map(p, t.map, Opts(transport::TopicKind::kLatched, transport::Delivery::kLatest, clock)),
+        goal(p, t.goal_pose, Opts(transport::TopicKind::kEvent, transport::Delivery::kQueue, clock, 8)),
+        cancel(p, t.cancel, Opts(transport::TopicKind::kEvent, transport::Delivery::kQueue, clock, 8)),
+        local_plan(p, t.local_plan, transport::TopicKind::kEvent),
+        global_plan(p, t.global_plan, transport::TopicKind::kEvent),
+        status(p, t.status, transport::TopicKind::kLatched) {
+    if (t.cmd_vel_stamped) {
+      cmd_stamped = std::make_unique<transport::Writer<TwistStampedMsg>>(p, t.cmd_vel,
+                                                                        transport::TopicKind::kCommand);
+    } else {
+      cmd = std::make_unique<transport::Writer<TwistMsg>>(p, t.cmd_vel, transport::TopicKind::kCommand);
+    }
+  }
+
+  static transport::ReaderOptions Opts(transport::TopicKind kind, transport::Delivery d,
+                                       const Clock* clock, size_t capacity = 8) {
+    transport::ReaderOptions o;
+    o.kind = kind;
+    o.delivery = d;
+    o.queue_capacity = capacity;
+    o.clock = clock;
+    return o;
+  }
+
+  std::string Error() const {
+    for (const std::string* e : {&odom.error(), &scan.error(), &tracks.error(), &map.error(),
+                                 &goal.error(), &cancel.error(), &local_plan.error(),
+                                 &global_plan.error(), &status.error()}) {
+      if (!e->empty()) return *e;
+    }
+    if (cmd && !cmd->ok()) return cmd->error();
+    if (cmd_stamped && !cmd_stamped->ok()) return cmd_stamped->error();
+    return "";
+  }
+
+  void PublishCommand(const Twist2D& v, Time stamp) {
+    if (cmd) {
+      cmd->Write(TwistMsg{v});
+    } else {
+      cmd_stamped->Write(TwistStampedMsg{Header{stamp, "base_link"}, v});
+    }
+  }
+
+  transport::Reader<OdometryMsg> odom;
+  transport::Reader<LaserScanMsg> scan;
+  transport::Reader<TrackedHumansMsg> tracks;
+  transport::Reader<OccupancyGridMsg> map;
+  transport::Reader<PoseStampedMsg> goal;
+  transport::Reader<PoseStampedMsg> cancel;
+  std::unique_ptr<transport::Writer<TwistMsg>> cmd;
+  std::unique_ptr<transport::Writer<TwistStampedMsg>> cmd_stamped;
+  transport::Writer<CooperativePlanMsg> local_plan;
+  transport::Writer<PathMsg> global_plan;
+  transport::Writer<PlannerStatusMsg> status;
+};
+
+// The planning loop thread's body.
+void RunLoop(const NavigatorOptions& options, Endpoints& io, Navigator& nav, const Clock& stamps,
+             SystemdNotifier& notifier, std::atomic<bool>& stop) {
+  SetUpRealtime(options.daemon.loop);
+  SteadyClock steady;
+  RealSleeper sleeper;
+  FixedRateLoop loop(&steady, &sleeper, Duration::FromSeconds(1.0 / options.daemon.loop.rate_hz));
+  uint64_t odom_seen = 0, map_seen = 0;
+  transport::Received<OdometryMsg> odom;
+  transport::Received<OccupancyGridMsg> map;
+  Time last_watchdog;
+  uint64_t reported_overruns = 0;
+  Time last_overrun_log;
+  NavState last_state = NavState::kIdle;
+  while (!stop.load(std::memory_order_acquire)) {
+    loop.WaitForNextTick();
+    // One consistent snapshot of the inputs; no lock is held while planning.
+    if (io.map.latest().CopyIfNewer(&map_seen, &map)) nav.OnMap(map.msg);
+    if (io.odom.latest().CopyIfNewer(&odom_seen, &odom)) nav.OnOdometry(odom.msg, odom.arrival);
+    while (auto s = io.scan.queue().TryPop()) nav.OnScan(s->msg, s->arrival);
+    while (auto t = io.tracks.queue().TryPop()) nav.OnTrackedHumans(t->msg, t->arrival);
+    while (io.cancel.queue().TryPop()) nav.OnCancel();
+    while (auto g = io.goal.queue().TryPop()) nav.OnGoal(g->msg);
+
+    const Time now = stamps.Now();
+    const TickOutput& out = nav.Tick(now);
+    io.PublishCommand(out.command, now);
+    if (out.publish_local_plan) io.local_plan.Write(out.local_plan);
+    if (out.publish_global_plan) io.global_plan.Write(out.global_plan);
+    if (out.publish_status) {
+      PlannerStatusMsg status = out.status;
+      status.overrun_count = loop.overruns();
+      io.status.Write(status);
+      if (status.state != last_state) {
+        spdlog::info("state {} -> {}: {}", static_cast<int>(last_state), static_cast<int>(status.state),
+                     status.reason);
+        last_state = status.state;
+      }
+    }
+    // Overruns are logged at most every 10 s, with the count since the last message.
+    if (loop.overruns() > reported_overruns && (now - last_overrun_log).Seconds() > 10.0) {
+      spdlog::warn("loop: {} overrun(s) of the {:.0f} ms period", loop.overruns() - reported_overruns,
+                   loop.period().Milliseconds());
+      reported_overruns = loop.overruns();
+      last_overrun_log = now;
+    }
+    const Duration ping = notifier.watchdog_ping_interval();
+    if (ping.ns > 0 && (now - last_watchdog) >= ping) {
+      notifier.Watchdog();
+      last_watchdog = now;
+    }
+  }
+  io.PublishCommand(CommandLimiter::Stop(), stamps.Now());
+}
+
+int Main(int argc, char** argv) {
+  CLI::App app{"coopnavd: cooperative navigation among people (Fast DDS, ROS 2 topics)."};
+  std::string config = "/etc/coopnav/coopnavd.yaml";
+  std::string check_config;
+  bool print_config = false;
+  int domain_override = -1;
+  bool inject_failure = false;
+  app.add_option("-c,--config", config, "configuration file");
+  app.add_option("--check-config", check_config, "validate FILE and exit (0 = valid)");
+  app.add_flag("--print-config", print_config, "print the effective configuration and exit");
+  app.add_option("--domain", domain_override, "override dds.domain_id")->check(CLI::Range(0, 232));
+  app.add_flag("--inject-planner-failure", inject_failure,
+               "testing: treat every optimiser result as a failure (the robot must stay still)");
+  CLI11_PARSE(app, argc, argv);
+
+  spdlog::set_default_logger(spdlog::stderr_logger_st("coopnavd"));
+  spdlog::set_pattern("%l: %v");
+
+  YAML::Node effective;
+  NavigatorOptions options;
+  const std::string file = check_config.empty() ? config : check_config;
+  try {
+    options = LoadConfig(file, &effective);
+  } catch (const ConfigError& e) {
+    std::cerr << "coopnavd: invalid configuration: " << e.what() << "\n";
+    return kExitConfig;
+  }
+  if (!check_config.empty()) {
+    std::cout << file << ": configuration is valid (robot " << options.daemon.robot.name << ")\n";
+    return 0;
+  }
+  if (print_config) {
+    std::cout << "# effective configuration from " << file << "\n" << effective << "\n";
+    return 0;
+  }
+  if (domain_override >= 0) options.daemon.dds.domain_id = domain_override;
+
+  // Before any thread exists, so only the main thread ever receives these signals.
+  BlockDaemonSignals();
+  SystemdNotifier notifier;
+  std::string error;
+  auto participant = transport::Participant::Create(options.daemon.dds, &error);
+  if (!participant) {
+    std::cerr << "coopnavd: DDS: " << error << "\n";
+    return kExitDds;
+  }
+  SystemClock stamps;
+  auto io = std::make_unique<Endpoints>(*participant, options.daemon.topics, &stamps);
+  if (const std::string e = io->Error(); !e.empty()) {
+    std::cerr << "coopnavd: DDS: " << e << "\n";
+    return kExitDds;
+  }
+  auto nav = std::make_unique<Navigator>(options, &stamps, /*worker_threaded=*/true);
+  nav->InjectPlannerFailure(inject_failure);
+
+  std::atomic<bool> stop{false};
+  std::thread loop([&] { RunLoop(options, *io, *nav, stamps, notifier, stop); });
+  spdlog::info("ready: robot {}, loop {:.0f} Hz, DDS domain {}", options.daemon.robot.name,
+               options.daemon.loop.rate_hz, participant->domain_id());
+  notifier.Ready("planning at " + std::to_string(static_cast<int>(options.daemon.loop.rate_hz)) + " Hz");
+
+  while (true) {
+    const SignalEvent ev = WaitForSignal(Duration::FromSeconds(1.0));
+    if (ev == SignalEvent::kShutdown) break;
+    if (ev == SignalEvent::kReload) {
+      // Re-validate so an operator learns of a broken file now, not at the next restart.
+      try {
+        LoadConfig(config, nullptr);
+        spdlog::info("SIGHUP: {} is valid; static parameters apply at the next restart", config);
+      } catch (const ConfigError& e) {
+        spdlog::error("SIGHUP: {} is invalid, keeping the running configuration: {}", config, e.what());
+      }
+    }
+  }
+  notifier.Stopping();
+  spdlog::info("shutting down");
+  stop.store(true, std::memory_order_release);
+  loop.join();
+  nav.reset();
+  io.reset();
+  participant.reset();  // deletes every DDS entity: no /dev/shm leftovers
+  return 0;
+}
+
+}  // namespace
+}  // namespace coopnav::daemon
+
+int main(int argc, char** argv) { return coopnav::daemon::Main(argc, argv); }

@@ -1,0 +1,198 @@
+#include "daemon/navigator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "global/path_utils.h"
+
+namespace coopnav::daemon {
+namespace {
+
+// Outcomes after which trying again cannot help until the goal or the map changes.
+bool IsDefinitiveFailure(global::GlobalPlanStatus s) {
+  using S = global::GlobalPlanStatus;
+  return s == S::kUnreachable || s == S::kGoalInCollision || s == S::kGoalOffMap ||
+         s == S::kStartOffMap || s == S::kInvalidInput;
+}
+
+constexpr double kWorkerUpdatePeriodS = 0.2;  // robot pose and static humans to the planner
+
+}  // namespace
+
+Navigator::Navigator(const NavigatorOptions& options, const Clock* clock, bool worker_threaded)
+    : options_(options),
+      clock_(clock),
+      worker_threaded_(worker_threaded),
+      perception_(options.perception),
+      worker_(options.global_planner, clock),
+      planner_(std::make_unique<planner::CooperativePlanner>(options.daemon.robot, options.planner,
+                                                             clock)),
+      limiter_(options.daemon.robot.drive, options.daemon.robot.limits),
+      freshness_(options.daemon.freshness),
+      state_(options.daemon.navigation) {
+  if (worker_threaded_) worker_.Start(Duration::FromSeconds(0.1));
+  predictions_.reserve(64);
+  planner_humans_.reserve(64);
+  predicted_paths_.resize(64);
+}
+
+Navigator::~Navigator() { worker_.Stop(); }
+
+void Navigator::OnOdometry(const OdometryMsg& msg, Time arrival) {
+  if (!IsFinite(msg.pose) || !IsFinite(msg.twist)) return;  // never let NaN reach the planner
+  if (perception_.OnOdometry(msg) != CycleStatus::kOk) return;
+  robot_pose_ = msg.pose;
+  robot_velocity_ = msg.twist;
+  have_odom_ = true;
+  freshness_.OdomArrived(arrival);
+}
+
+void Navigator::OnScan(const LaserScanMsg& msg, Time arrival) {
+  const auto result = perception_.OnScan(msg);
+  // A scan that could not be placed (no pose at its stamp) does not count as fresh.
+  if (result.status == CycleStatus::kOk) freshness_.ScanArrived(arrival);
+}
+
+void Navigator::OnTrackedHumans(const TrackedHumansMsg& msg, Time arrival) {
+  if (perception_.OnTrackedHumans(msg) == CycleStatus::kOk) freshness_.TracksArrived(arrival);
+}
+
+void Navigator::OnMap(const OccupancyGridMsg& msg) {
+  perception_.OnStaticMap(msg);
+  worker_.SetMap(msg);
+}
+
+void Navigator::OnGoal(const PoseStampedMsg& msg) {
+  if (!IsFinite(msg.pose)) return;
+  ++goal_sequence_;
+  state_.OnGoal(msg.pose, clock_->Now());
+  worker_.SetGoal(msg.pose, goal_sequence_);
+}
+
+void Navigator::OnCancel() {
+  ++goal_sequence_;
+  state_.OnCancel();
+  worker_.ClearGoal(goal_sequence_);
+}
+
+void Navigator::FillStatus(Time now, const std::string& reason) {
+  out_.status.header.stamp = now;
+  out_.status.header.frame_id = "map";
+  out_.status.state = state_.state();
+  out_.status.reason = reason;
+  out_.status.cycle_status = static_cast<uint8_t>(out_.cycle_status);
+  out_.status.cycle_count = cycles_;
+}
+
+const TickOutput& Navigator::Tick(Time now) {
+  ++cycles_;
+  out_.publish_local_plan = false;
+  out_.publish_global_plan = false;
+  out_.publish_status = false;
+  const double dt_s = last_tick_.IsZero() ? 0.0 : (now - last_tick_).Seconds();
+  last_tick_ = now;
+
+  perception_.Expire(now);
+  if (!worker_threaded_) worker_.Step();
+
+  // The newest global path; a definitive failure for the current goal fails navigation.
+  if (worker_.paths().CopyIfNewer(&path_seen_, &path_) && path_.goal_sequence == goal_sequence_) {
+    if (path_.has_result && IsDefinitiveFailure(path_.status) && path_.path.empty()) {
+      state_.OnNoGlobalPath(path_.message);
+    }
+    if (!path_.path.empty()) {
+      out_.publish_global_plan = true;
+      out_.global_plan = global::ToPathMsg(path_.path, Header{now, "map"});
+    }
+  }
+  if (have_odom_) state_.OnRobotPose(robot_pose_, now);
+
+  if (have_odom_ && (now - last_worker_update_).Seconds() >= kWorkerUpdatePeriodS) {
+    last_worker_update_ = now;
+    std::vector<global::PlanningHuman> humans;  // 5 Hz, off the hot path of the optimiser
+    for (const auto& t : perception_.tracks()) {
+      HumanTrack h;
+      h.id = t.id;
+      h.pose = t.pose;
+      h.velocity = {t.velocity_mps.x, t.velocity_mps.y, t.turn_rate_radps};
+      h.radius_m = t.radius_m;
+      humans.push_back({h, t.is_static});
+    }
+    worker_.UpdateRobot(robot_pose_, std::move(humans));
+  }
+
+  Twist2D desired;
+  bool usable = false;
+  std::string reason;
+  if (!state_.has_goal()) {
+    out_.cycle_status = CycleStatus::kNoGoal;
+  } else if (!freshness_.AllFresh(now)) {
+    out_.cycle_status = CycleStatus::kStaleInput;
+    reason = freshness_.StaleReason(now);
+  } else if (path_.goal_sequence != goal_sequence_ || path_.path.empty()) {
+    out_.cycle_status = CycleStatus::kNoPath;
+    reason = path_.message.empty() ? "waiting for a global path" : path_.message;
+  } else {
+    perception_.Predict(now, robot_pose_, predictions_);
+    planner_humans_.clear();
+    if (predicted_paths_.size() < predictions_.size()) predicted_paths_.resize(predictions_.size());
+    const auto& tracks = perception_.tracks();
+    for (size_t k = 0; k < predictions_.size(); ++k) {
+      const auto& pred = predictions_[k];
+      auto& samples = predicted_paths_[k];
+      samples.clear();
+      for (const auto& p : pred.trajectory.points) {
+        samples.push_back({p.time_from_start.Seconds(), p.pose.Position()});
+      }
+      planner::PlannerHuman h;
+      h.id = pred.trajectory.human_id;
+      for (const auto& t : tracks) {
+        if (t.uid == pred.uid) {
+          h.pose_in_map = t.pose;
+          h.velocity_in_map = {t.velocity_mps.x, t.velocity_mps.y, t.turn_rate_radps};
+          h.radius_m = t.radius_m;
+          h.is_static = t.is_static;
+          break;
+        }
+      }
+      h.predicted_path = samples;
+      planner_humans_.push_back(h);
+    }
+    planner::PlannerInput in;
+    in.stamp = now;
+    in.robot_pose_in_map = robot_pose_;
+    in.robot_velocity_in_base = robot_velocity_;
+    in.goal_in_map = state_.goal();
+    in.global_path_in_map = path_.path;
+    in.humans = planner_humans_;
+    in.obstacles_in_map = perception_.local_obstacles().points_in_map();
+    const planner::PlannerOutput result = planner_->Plan(in);
+    out_.cycle_status = inject_failure_ ? CycleStatus::kSolverFailure : result.status;
+    out_.status.cycle_time_ms = result.elapsed.Milliseconds();
+    out_.status.iterations = static_cast<uint32_t>(result.lm_iterations);
+    usable = IsUsable(out_.cycle_status);
+    if (usable) desired = result.command_in_base;
+    if (!usable) reason = std::string("planner: ") + std::string(ToString(out_.cycle_status));
+    planner_->FillPlanMessage(Header{now, "map"}, &out_.local_plan);
+    out_.publish_local_plan = true;
+  }
+
+  // The final limiter: a stop is immediate; everything else respects velocity and
+  // acceleration limits relative to the previous command.
+  const Twist2D command =
+      usable ? limiter_.Limit(desired, last_command_, dt_s).command : CommandLimiter::Stop();
+  last_command_ = command;
+  out_.command = command;
+
+  const bool changed = state_.TakeChanged();
+  const double summary_period = 1.0 / options_.daemon.loop.status_summary_hz;
+  if (changed || last_summary_.IsZero() || (now - last_summary_).Seconds() >= summary_period) {
+    last_summary_ = now;
+    out_.publish_status = true;
+    FillStatus(now, reason.empty() ? state_.reason() : reason);
+  }
+  return out_;
+}
+
+}  // namespace coopnav::daemon

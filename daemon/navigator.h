@@ -1,0 +1,107 @@
+// The daemon's per-cycle logic, without DDS and without threads: inputs go in as our message
+// value types, Tick() runs one planning cycle and returns the command, the local plan and the
+// status to publish. coopnavd drives it from its loop thread; the lockstep simulator and the
+// replay tests drive it on simulated time. Every safety rule lives here, independent of the
+// optimiser: a stale input, a planner failure or an infeasible plan gives a zero command in the
+// same cycle, and the command limiter bounds every command.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "common/messages.h"
+#include "common/robot_profile.h"
+#include "common/status.h"
+#include "common/time.h"
+#include "daemon/command_limiter.h"
+#include "daemon/daemon_options.h"
+#include "daemon/global_worker.h"
+#include "daemon/input_freshness.h"
+#include "daemon/nav_state_machine.h"
+#include "perception_bridge/perception_bridge.h"
+#include "planner/cooperative_planner.h"
+
+namespace coopnav::daemon {
+
+struct NavigatorOptions {
+  DaemonOptions daemon;
+  perception::PerceptionOptions perception;
+  global::GlobalPlannerOptions global_planner;
+  planner::PlannerOptions planner;
+};
+
+struct TickOutput {
+  Twist2D command;                 // what to publish on cmd_vel (robot base frame)
+  CycleStatus cycle_status = CycleStatus::kNoGoal;
+  bool publish_status = false;     // a state change or the periodic summary is due
+  PlannerStatusMsg status;
+  bool publish_local_plan = false;
+  CooperativePlanMsg local_plan;
+  bool publish_global_plan = false;
+  PathMsg global_plan;
+};
+
+class Navigator {
+ public:
+  // `clock` gives stamps (system time on a robot, simulated time in simulation). If
+  // `worker_threaded` the global planner runs on its own thread; otherwise Tick() steps it
+  // synchronously (deterministic lockstep).
+  Navigator(const NavigatorOptions& options, const Clock* clock, bool worker_threaded);
+  ~Navigator();
+
+  void OnOdometry(const OdometryMsg& msg, Time arrival);
+  void OnScan(const LaserScanMsg& msg, Time arrival);
+  void OnTrackedHumans(const TrackedHumansMsg& msg, Time arrival);
+  void OnMap(const OccupancyGridMsg& msg);
+  void OnGoal(const PoseStampedMsg& msg);
+  void OnCancel();
+
+  // One planning cycle at `now` (the stamp clock). The returned reference is valid until the
+  // next call.
+  const TickOutput& Tick(Time now);
+
+  NavState state() const { return state_.state(); }
+  const std::string& reason() const { return state_.reason(); }
+  const perception::PerceptionBridge& perception() const { return perception_; }
+  const planner::CooperativePlanner& planner() const { return *planner_; }
+  // Test hook: force the optimiser's result to fail (the daemon's fault-injection option).
+  void InjectPlannerFailure(bool on) { inject_failure_ = on; }
+
+ private:
+  void FillStatus(Time now, const std::string& reason);
+
+  NavigatorOptions options_;
+  const Clock* clock_;
+  bool worker_threaded_;
+  perception::PerceptionBridge perception_;
+  GlobalPlanWorker worker_;
+  std::unique_ptr<planner::CooperativePlanner> planner_;
+  CommandLimiter limiter_;
+  InputFreshness freshness_;
+  NavStateMachine state_;
+
+  bool have_odom_ = false;
+  Pose2D robot_pose_;
+  Twist2D robot_velocity_;
+  uint64_t goal_sequence_ = 0;
+  uint64_t path_seen_ = 0;
+  GlobalPathSnapshot path_;
+  bool global_plan_dirty_ = false;
+
+  Twist2D last_command_;
+  Time last_tick_;
+  Time last_summary_;
+  Time last_worker_update_;
+  uint64_t cycles_ = 0;
+  bool inject_failure_ = false;
+
+  // Buffers reused every cycle.
+  std::vector<perception::HumanPrediction> predictions_;
+  std::vector<std::vector<planner::PredictedSample>> predicted_paths_;
+  std::vector<planner::PlannerHuman> planner_humans_;
+  TickOutput out_;
+};
+
+}  // namespace coopnav::daemon
