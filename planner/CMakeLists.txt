@@ -1,0 +1,7 @@
+include(${CMAKE_CURRENT_SOURCE_DIR}/terms/terms.cmake)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/solver/solver.cmake)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/solver/solver.cmake)
+endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/core.cmake)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/core.cmake)
+endif()

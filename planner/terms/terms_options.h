@@ -1,0 +1,133 @@
+// Options of every optimiser cost term: enabled flag, weight (gamma in paper eq. 1; the graph
+// multiplies each residual by sqrt(weight)) and the term's thresholds. Defaults are those of
+// config/planner_terms.yaml (planner-formulas.md, "Default values seen in reference
+// configurations"; where the table gives a range the chosen value is stated in the yaml).
+// The graph builds each term from its own sub-struct (never passes the whole struct to a term).
+#pragma once
+
+#include <vector>
+
+#include "common/geometry.h"
+#include "common/options.h"
+#include "planner/social/footprint.h"
+
+namespace coopnav::planner {
+
+enum class RobotDriveModel { kDifferentialDrive, kHolonomic };
+enum class FootprintType { kCircle, kPolygon };
+
+struct RobotFootprintOptions {
+  FootprintType type = FootprintType::kCircle;
+  double radius_m = 0.34;       // circle radius (circular PR2 footprint)
+  std::vector<Vec2> polygon_m;  // polygon vertices in the robot frame (type polygon only)
+  friend bool operator==(const RobotFootprintOptions&, const RobotFootprintOptions&) = default;
+};
+
+// A term with no parameter besides its weight.
+struct WeightOptions {
+  bool enabled = true;
+  double weight = 1.0;
+  friend bool operator==(const WeightOptions&, const WeightOptions&) = default;
+};
+
+struct TermsOptions {
+  double penalty_epsilon = 0.05;  // eps of every hinge (0.01-0.1 in known configs)
+  RobotDriveModel robot_model = RobotDriveModel::kDifferentialDrive;
+  RobotFootprintOptions robot_footprint;
+  double human_radius_m = 0.3;  // disc of every human (0.2-0.35 seen; 0.3 most common)
+
+  // ---- robot band ----
+  struct RobotVelocity {
+    bool enabled = true;
+    double weight = 2.0;
+    double max_forward_mps = 0.7;
+    double max_backward_mps = 0.4;
+    double max_lateral_mps = 0.4;  // holonomic model only
+    double max_angular_radps = 1.2;
+    friend bool operator==(const RobotVelocity&, const RobotVelocity&) = default;
+  } robot_velocity;
+  struct Acceleration {
+    bool enabled = true;
+    double weight = 1.0;
+    double max_linear_mps2 = 0.3;
+    double max_angular_radps2 = 0.4;
+    friend bool operator==(const Acceleration&, const Acceleration&) = default;
+  } robot_acceleration;
+  WeightOptions kinematics{true, 1000.0};  // differential drive only
+  WeightOptions forward_drive{true, 1.0};  // differential drive only; hinge eps is 0
+  WeightOptions robot_time_optimal{true, 1.0};
+  WeightOptions robot_via_point{true, 1.0};
+  struct Obstacle {
+    bool enabled = true;
+    double weight = 50.0;
+    double min_distance_m = 0.2;
+    double shape_s = 1.0;  // S of paper eq. 3 (0: plain hinge)
+    friend bool operator==(const Obstacle&, const Obstacle&) = default;
+  } robot_obstacle;
+
+  // ---- human bands ----
+  struct HumanVelocity {
+    bool enabled = true;
+    double weight = 2.0;
+    double max_speed_mps = 1.3;
+    double max_angular_radps = 1.1;
+    friend bool operator==(const HumanVelocity&, const HumanVelocity&) = default;
+  } human_velocity;
+  struct NominalSpeed {
+    bool enabled = true;
+    double weight = 1.0;
+    double nominal_speed_mps = 1.1;
+    friend bool operator==(const NominalSpeed&, const NominalSpeed&) = default;
+  } human_nominal_speed;
+  Acceleration human_acceleration{true, 1.0, 0.6, 0.8};
+  WeightOptions human_time_optimal{true, 3.0};
+  WeightOptions human_via_point{true, 1.0};
+  Obstacle human_obstacle{true, 10.0, 0.2, 0.0};
+
+  // ---- social ----
+  struct Safety {
+    bool enabled = true;
+    double weight = 20.0;
+    double min_distance_m = 0.6;
+    friend bool operator==(const Safety&, const Safety&) = default;
+  } human_robot_safety;
+  Safety human_human_safety{true, 20.0, 0.2};
+  struct TimeToCollision {
+    bool enabled = true;
+    double weight = 20.0;
+    double threshold_s = 5.0;  // tau
+    double alpha = 1.0;
+    double graze_band = 0.1;  // taper near grazing passes (ttc_term.h); 0: printed eq. 5
+    friend bool operator==(const TimeToCollision&, const TimeToCollision&) = default;
+  } time_to_collision;
+  struct Directional {
+    bool enabled = true;
+    double weight = 20.0;
+    double threshold_per_s = 5.0;
+    friend bool operator==(const Directional&, const Directional&) = default;
+  } directional;
+  struct RelativeVelocity {
+    bool enabled = false;
+    double weight = 20.0;
+    double threshold = 1.5;
+    friend bool operator==(const RelativeVelocity&, const RelativeVelocity&) = default;
+  } relative_velocity;
+  struct Visibility {
+    bool enabled = false;
+    double weight = 10.0;
+    double field_of_view_rad = 2.0943951023931953;  // 120 degrees
+    double range_m = 3.0;
+    friend bool operator==(const Visibility&, const Visibility&) = default;
+  } visibility;
+
+  friend bool operator==(const TermsOptions&, const TermsOptions&) = default;
+};
+
+// Reads every key of the terms section (the keys of config/planner_terms.yaml) from `reader`,
+// range checking each value; errors are collected in the reader (its root's Finish() throws).
+TermsOptions ReadTermsOptions(OptionsReader& reader);
+
+// The footprint object the robot terms share.
+social::RobotFootprint MakeRobotFootprint(const RobotFootprintOptions& options);
+
+}  // namespace coopnav::planner

@@ -1,0 +1,7 @@
+include(${CMAKE_CURRENT_SOURCE_DIR}/terms/terms_tests.cmake)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/solver/solver_tests.cmake)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/solver/solver_tests.cmake)
+endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/core_tests.cmake)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/core_tests.cmake)
+endif()
