@@ -18,6 +18,8 @@ add_library(coopnav_planner_terms STATIC
   ${CMAKE_CURRENT_LIST_DIR}/relative_velocity_term.cc
   ${CMAKE_CURRENT_LIST_DIR}/robot_acceleration_term.cc
   ${CMAKE_CURRENT_LIST_DIR}/robot_goal_acceleration_term.cc
+  ${CMAKE_CURRENT_LIST_DIR}/robot_holonomic_acceleration_term.cc
+  ${CMAKE_CURRENT_LIST_DIR}/robot_holonomic_boundary_acceleration_term.cc
   ${CMAKE_CURRENT_LIST_DIR}/robot_holonomic_velocity_term.cc
   ${CMAKE_CURRENT_LIST_DIR}/robot_obstacle_term.cc
   ${CMAKE_CURRENT_LIST_DIR}/robot_start_acceleration_term.cc

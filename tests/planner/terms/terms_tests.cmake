@@ -17,6 +17,8 @@ coopnav_add_test(NAME planner_terms_test
     ${_terms_test_dir}/relative_velocity_term_test.cc
     ${_terms_test_dir}/robot_acceleration_term_test.cc
     ${_terms_test_dir}/robot_goal_acceleration_term_test.cc
+    ${_terms_test_dir}/robot_holonomic_acceleration_term_test.cc
+    ${_terms_test_dir}/robot_holonomic_boundary_acceleration_term_test.cc
     ${_terms_test_dir}/robot_holonomic_velocity_term_test.cc
     ${_terms_test_dir}/robot_obstacle_term_test.cc
     ${_terms_test_dir}/robot_start_acceleration_term_test.cc
