@@ -4,6 +4,7 @@
 set(_terms_test_dir ${CMAKE_CURRENT_LIST_DIR})
 coopnav_add_test(NAME planner_terms_test
   SOURCES
+    ${_terms_test_dir}/all_terms_test.cc
     ${_terms_test_dir}/directional_term_test.cc
     ${_terms_test_dir}/forward_drive_term_test.cc
     ${_terms_test_dir}/human_acceleration_term_test.cc
