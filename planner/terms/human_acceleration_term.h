@@ -3,8 +3,8 @@
 //   v1 = |p_{i+1} - p_i| / dt_i, v2 = |p_{i+2} - p_{i+1}| / dt_{i+1}   (walking speeds)
 //   w1, w2 the angular speeds (band_kinematics.h)
 //   a = 2 (v2 - v1) / (dt_i + dt_{i+1}),  alpha = 2 (w2 - w1) / (dt_i + dt_{i+1})
-//   r = [ interval(a, -max_linear, max_linear, eps), interval(alpha, -max_angular, max_angular,
-//   eps) ]
+//   r = [ interval(a, -max_linear, max_linear, eps),
+//         interval(alpha, -max_angular, max_angular, eps) ]
 // Blocks: pose i, pose i+1, pose i+2 (3 each), dt_i, dt_{i+1} (1 each). Returns false if a dt is
 // not positive.
 #pragma once

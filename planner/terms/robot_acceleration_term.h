@@ -4,8 +4,8 @@
 //   w1, w2 likewise for the angular speed                          (band_kinematics.h)
 //   a     = 2 (v2 - v1) / (dt_i + dt_{i+1})
 //   alpha = 2 (w2 - w1) / (dt_i + dt_{i+1})
-//   r = [ interval(a, -max_linear, max_linear, eps), interval(alpha, -max_angular, max_angular,
-//   eps) ]
+//   r = [ interval(a, -max_linear, max_linear, eps),
+//         interval(alpha, -max_angular, max_angular, eps) ]
 // Blocks: pose i, pose i+1, pose i+2 (3 each), dt_i, dt_{i+1} (1 each). Returns false if a dt is
 // not positive. The first and last pose pairs use RobotStartAccelerationTerm and
 // RobotGoalAccelerationTerm.

@@ -2,8 +2,8 @@
 //
 //   v1 = v(p_{n-1}, p_n, dt_{n-1}), w1 = omega(p_{n-1}, p_n, dt_{n-1})   (band_kinematics.h)
 //   a     = (v_goal - v1) / dt_{n-1},   alpha = (w_goal - w1) / dt_{n-1}
-//   r = [ interval(a, -max_linear, max_linear, eps), interval(alpha, -max_angular, max_angular,
-//   eps) ]
+//   r = [ interval(a, -max_linear, max_linear, eps),
+//         interval(alpha, -max_angular, max_angular, eps) ]
 // Blocks: pose n-1, pose n (3 each), dt_{n-1} (1). The goal velocity (default: stop at the goal)
 // is set with set_goal_velocity.
 #pragma once

@@ -2,8 +2,8 @@
 //
 //   v1 = v(p_0, p_1, dt_0), w1 = omega(p_0, p_1, dt_0)      (band_kinematics.h)
 //   a     = (v1 - v_start) / dt_0,   alpha = (w1 - w_start) / dt_0
-//   r = [ interval(a, -max_linear, max_linear, eps), interval(alpha, -max_angular, max_angular,
-//   eps) ]
+//   r = [ interval(a, -max_linear, max_linear, eps),
+//         interval(alpha, -max_angular, max_angular, eps) ]
 // Blocks: pose 0, pose 1 (3 each), dt_0 (1). v_start, w_start are the odometry's forward and
 // angular speed, set each cycle with set_start_velocity (default: at rest).
 #pragma once

@@ -13,6 +13,7 @@ add_library(coopnav_planner_terms STATIC
   ${CMAKE_CURRENT_LIST_DIR}/human_nominal_speed_term.cc
   ${CMAKE_CURRENT_LIST_DIR}/human_obstacle_term.cc
   ${CMAKE_CURRENT_LIST_DIR}/human_robot_safety_term.cc
+  ${CMAKE_CURRENT_LIST_DIR}/human_start_acceleration_term.cc
   ${CMAKE_CURRENT_LIST_DIR}/human_velocity_term.cc
   ${CMAKE_CURRENT_LIST_DIR}/kinematics_term.cc
   ${CMAKE_CURRENT_LIST_DIR}/relative_velocity_term.cc

@@ -24,6 +24,7 @@
 #include "planner/terms/human_nominal_speed_term.h"
 #include "planner/terms/human_obstacle_term.h"
 #include "planner/terms/human_robot_safety_term.h"
+#include "planner/terms/human_start_acceleration_term.h"
 #include "planner/terms/human_velocity_term.h"
 #include "planner/terms/kinematics_term.h"
 #include "planner/terms/relative_velocity_term.h"
@@ -104,6 +105,10 @@ std::vector<std::unique_ptr<Term>> AllTerms() {
   t.push_back(std::make_unique<HumanNominalSpeedTerm>(o.human_nominal_speed.nominal_speed_mps));
   t.push_back(std::make_unique<HumanAccelerationTerm>(
       o.human_acceleration.max_linear_mps2, o.human_acceleration.max_angular_radps2, eps));
+  auto human_start = std::make_unique<HumanStartAccelerationTerm>(
+      o.human_acceleration.max_linear_mps2, o.human_acceleration.max_angular_radps2, eps);
+  human_start->set_start_velocity(1.0, -0.2);
+  t.push_back(std::move(human_start));
   t.push_back(std::make_unique<HumanHumanSafetyTerm>(o.human_radius_m, o.human_radius_m,
                                                      o.human_human_safety.min_distance_m, eps));
   const auto& ttc = o.time_to_collision;
