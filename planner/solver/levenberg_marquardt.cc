@@ -1,0 +1,220 @@
+#include "planner/solver/levenberg_marquardt.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace coopnav::planner {
+
+const char* ToString(SolverStatus status) {
+  switch (status) {
+    case SolverStatus::kConverged: return "converged";
+    case SolverStatus::kMaxIterations: return "max_iterations";
+    case SolverStatus::kTimeout: return "timeout";
+    case SolverStatus::kNumericalFailure: return "numerical_failure";
+  }
+  return "unknown";
+}
+
+LevenbergMarquardt::LevenbergMarquardt(const SolverOptions& options)
+    : options_(options),
+      linear_solver_(MakeLinearSolver(options.linear_solver, options.use_cholmod_amd)) {}
+
+LevenbergMarquardt::~LevenbergMarquardt() = default;
+
+bool LevenbergMarquardt::Rebuild(const Problem& problem) {
+  equations_.Build(problem, options_.ordering);
+  free_blocks_.clear();
+  for (int b = 0; b < problem.num_blocks(); ++b) {
+    if (!problem.block(b).fixed) free_blocks_.push_back(b);
+  }
+  const size_t n = static_cast<size_t>(equations_.num_variables());
+  x_.assign(n, 0.0);
+  step_.assign(n, 0.0);
+  applied_.assign(n, 0.0);
+  rhs_.assign(n, 0.0);
+  product_.assign(n, 0.0);
+  return linear_solver_->Analyze(equations_.pattern());
+}
+
+void LevenbergMarquardt::Gather(const Problem& problem, double* x) const {
+  for (int b : free_blocks_) {
+    const Problem::Block& block = problem.block(b);
+    std::copy(block.values, block.values + block.size, x + equations_.offset(b));
+  }
+}
+
+void LevenbergMarquardt::ScatterStep(Problem& problem) const {
+  for (int b : free_blocks_) {
+    const Problem::Block& block = problem.block(b);
+    const int offset = equations_.offset(b);
+    for (int k = 0; k < block.size; ++k) {
+      double v = x_[offset + k] + step_[offset + k];
+      if (block.size == kTimeBlockSize) v = std::max(v, block.min_value);
+      block.values[k] = v;
+    }
+  }
+}
+
+void LevenbergMarquardt::Restore(Problem& problem) const {
+  for (int b : free_blocks_) {
+    const Problem::Block& block = problem.block(b);
+    std::copy(x_.data() + equations_.offset(b),
+              x_.data() + equations_.offset(b) + block.size, block.values);
+  }
+}
+
+double LevenbergMarquardt::PredictedReduction() {
+  // product = H * applied with H stored as its upper triangle.
+  const SymmetricPattern pattern = equations_.pattern();
+  const double* values = equations_.hessian_values();
+  std::fill(product_.begin(), product_.end(), 0.0);
+  for (int c = 0; c < pattern.n; ++c) {
+    double column_sum = 0.0;
+    for (int k = pattern.col_ptr[c]; k < pattern.col_ptr[c + 1]; ++k) {
+      const int r = pattern.row_idx[k];
+      column_sum += values[k] * applied_[r];
+      if (r != c) product_[r] += values[k] * applied_[c];
+    }
+    product_[c] += column_sum;
+  }
+  const double* g = equations_.gradient();
+  double hg = 0.0;
+  double hHh = 0.0;
+  for (int i = 0; i < pattern.n; ++i) {
+    hg += applied_[i] * g[i];
+    hHh += applied_[i] * product_[i];
+  }
+  return -hg - 0.5 * hHh;
+}
+
+SolverSummary LevenbergMarquardt::Solve(Problem& problem, const Clock& clock, Duration budget) {
+  SolverSummary summary;
+  const Time start = clock.Now();
+  const Time deadline = budget == Duration::Max()
+                            ? Time{std::numeric_limits<int64_t>::max()}
+                            : start + budget;
+  auto finish = [&](SolverStatus status, ConvergenceReason reason) {
+    summary.status = status;
+    summary.reason = reason;
+    summary.elapsed = clock.Now() - start;
+    return summary;
+  };
+
+  if (!equations_.IsBuiltFor(problem, options_.ordering)) {
+    summary.structure_rebuilt = true;
+    if (!Rebuild(problem)) return finish(SolverStatus::kNumericalFailure, ConvergenceReason::kNone);
+  }
+  const int n = equations_.num_variables();
+
+  double cost = 0.0;
+  if (!equations_.Assemble(problem, &cost)) {
+    return finish(SolverStatus::kNumericalFailure, ConvergenceReason::kNone);
+  }
+  summary.initial_cost = cost;
+  summary.final_cost = cost;
+  Gather(problem, x_.data());
+
+  auto gradient_small = [&]() {
+    const double* g = equations_.gradient();
+    double norm = 0.0;
+    for (int i = 0; i < n; ++i) norm = std::max(norm, std::abs(g[i]));
+    return norm <= options_.gradient_tolerance;
+  };
+  if (n == 0 || cost == 0.0 || gradient_small()) {
+    return finish(SolverStatus::kConverged, ConvergenceReason::kGradient);
+  }
+
+  double max_diagonal = 0.0;
+  for (int i = 0; i < n; ++i) {
+    max_diagonal = std::max(max_diagonal, equations_.hessian_values()[equations_.diagonal_index(i)]);
+  }
+  double mu = options_.initial_damping_factor * (max_diagonal > 0.0 ? max_diagonal : 1.0);
+  double nu = 2.0;
+
+  auto reject = [&]() {
+    mu *= nu;
+    nu *= 2.0;
+    return mu <= options_.max_damping && std::isfinite(mu);
+  };
+
+  while (summary.iterations < options_.max_iterations) {
+    if (clock.Now() >= deadline) return finish(SolverStatus::kTimeout, ConvergenceReason::kNone);
+    ++summary.iterations;
+
+    // Solve (H + mu I) h = -g.
+    const double* g = equations_.gradient();
+    for (int i = 0; i < n; ++i) rhs_[i] = -g[i];
+    const Time linear_start = clock.Now();
+    bool solved = true;
+    if (!options_.reuse_symbolic_factorisation) {
+      solved = linear_solver_->Analyze(equations_.pattern());
+    }
+    solved = solved && linear_solver_->Factorize(equations_.hessian_values(), mu) &&
+             linear_solver_->Solve(rhs_.data(), step_.data());
+    summary.linear_solver_time = summary.linear_solver_time + (clock.Now() - linear_start);
+    if (!solved) {
+      if (!reject()) return finish(SolverStatus::kNumericalFailure, ConvergenceReason::kNone);
+      continue;
+    }
+
+    double step_norm = 0.0;
+    double x_norm = 0.0;
+    for (int i = 0; i < n; ++i) {
+      step_norm += step_[i] * step_[i];
+      x_norm += x_[i] * x_[i];
+    }
+    step_norm = std::sqrt(step_norm);
+    x_norm = std::sqrt(x_norm);
+    if (step_norm <= options_.step_tolerance * (x_norm + options_.step_tolerance)) {
+      return finish(SolverStatus::kConverged, ConvergenceReason::kStep);
+    }
+
+    ScatterStep(problem);
+    for (int b : free_blocks_) {
+      const Problem::Block& block = problem.block(b);
+      const int offset = equations_.offset(b);
+      for (int k = 0; k < block.size; ++k) {
+        applied_[offset + k] = block.values[k] - x_[offset + k];
+      }
+    }
+    // Costs are sum w r^2 = 2 F; the model reduction is in F.
+    const double predicted = 2.0 * PredictedReduction();
+    double new_cost = 0.0;
+    const bool evaluated = problem.EvaluateCost(&new_cost);
+    const double rho = evaluated && predicted > 0.0 ? (cost - new_cost) / predicted : -1.0;
+    if (!(rho > 0.0)) {
+      Restore(problem);
+      if (!reject()) return finish(SolverStatus::kNumericalFailure, ConvergenceReason::kNone);
+      continue;
+    }
+
+    // Accepted: normalise the headings, relinearise at the new point.
+    for (int b : free_blocks_) {
+      const Problem::Block& block = problem.block(b);
+      if (block.size == kPoseBlockSize) block.values[2] = std::remainder(block.values[2], 2.0 * M_PI);
+    }
+    const double old_cost = cost;
+    if (!equations_.Assemble(problem, &cost)) {
+      // The residuals evaluated but the Jacobians did not: keep the last good point.
+      Restore(problem);
+      cost = old_cost;
+      return finish(SolverStatus::kNumericalFailure, ConvergenceReason::kNone);
+    }
+    Gather(problem, x_.data());
+    ++summary.accepted_steps;
+    summary.final_cost = cost;
+    const double t = 2.0 * rho - 1.0;
+    mu *= std::max(1.0 / 3.0, 1.0 - t * t * t);
+    nu = 2.0;
+    if (old_cost - cost <= options_.relative_cost_tolerance * old_cost) {
+      return finish(SolverStatus::kConverged, ConvergenceReason::kCostChange);
+    }
+    if (cost == 0.0 || gradient_small()) {
+      return finish(SolverStatus::kConverged, ConvergenceReason::kGradient);
+    }
+  }
+  return finish(SolverStatus::kMaxIterations, ConvergenceReason::kNone);
+}
+
+}  // namespace coopnav::planner

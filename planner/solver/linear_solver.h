@@ -1,0 +1,44 @@
+// Sparse symmetric positive definite solvers for the damped normal equations (H + mu I) h = b,
+// behind one interface so the optimiser and the benchmark can swap them.
+//
+// All three read the upper-triangular CSC pattern of NormalEquations in place and are given
+// the variables already in the chosen order (agent-major, time-major or block AMD): the
+// factorisers do not permute again, which keeps the numeric factorisation free of the
+// per-call permuted copy both Eigen and CHOLMOD otherwise make (an allocation per
+// iteration). CHOLMOD can optionally run its own scalar AMD for comparison in the benchmark.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+
+#include "planner/solver/normal_equations.h"
+
+namespace coopnav::planner {
+
+enum class LinearSolverType : uint8_t {
+  kEigenSimplicialLdlt = 0,  // Eigen 3.4 SimplicialLDLT (header only)
+  kCholmodSimplicial = 1,    // CHOLMOD simplicial LDL^T (SuiteSparse 5.12)
+  kCholmodSupernodal = 2,    // CHOLMOD supernodal LL^T (BLAS-3 on dense supernodes)
+};
+const char* ToString(LinearSolverType type);
+
+class LinearSolver {
+ public:
+  virtual ~LinearSolver() = default;
+
+  // Symbolic analysis (elimination tree, factor pattern) of a new pattern. Allocates; call it
+  // once per structure change. The pattern's arrays must stay valid until the next Analyze.
+  virtual bool Analyze(const SymmetricPattern& pattern) = 0;
+  // Numeric factorisation of H + shift * I, with H's values in the analysed pattern's order.
+  // Returns false if the matrix is not numerically positive definite.
+  virtual bool Factorize(const double* values, double shift) = 0;
+  // solution = (H + shift I)^-1 rhs with the last factorisation. rhs and solution have n
+  // entries and may not alias.
+  virtual bool Solve(const double* rhs, double* solution) = 0;
+};
+
+// use_cholmod_amd only affects the CHOLMOD solvers: let CHOLMOD reorder with its own AMD
+// (and postorder) on top of the given variable order. Off by default: see linear_solver.h.
+std::unique_ptr<LinearSolver> MakeLinearSolver(LinearSolverType type, bool use_cholmod_amd = false);
+
+}  // namespace coopnav::planner

@@ -1,0 +1,261 @@
+#include "planner/solver/normal_equations.h"
+
+#include <amd.h>
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <numeric>
+
+namespace coopnav::planner {
+
+const char* ToString(VariableOrdering ordering) {
+  switch (ordering) {
+    case VariableOrdering::kAgentMajor: return "agent_major";
+    case VariableOrdering::kTimeMajor: return "time_major";
+    case VariableOrdering::kAmd: return "amd";
+  }
+  return "unknown";
+}
+
+namespace {
+
+// Free blocks in agent-major order; also the input order for AMD (its tie-breaking follows
+// the input order, so a deterministic, structured start gives reproducible fill).
+std::vector<int> SortedFreeBlocks(const Problem& problem, bool time_major) {
+  std::vector<int> free_blocks;
+  for (int b = 0; b < problem.num_blocks(); ++b) {
+    if (!problem.block(b).fixed) free_blocks.push_back(b);
+  }
+  std::stable_sort(free_blocks.begin(), free_blocks.end(), [&](int a, int b) {
+    const BlockKey& ka = problem.block(a).key;
+    const BlockKey& kb = problem.block(b).key;
+    if (time_major) {
+      if (ka.time != kb.time) return ka.time < kb.time;
+      return ka.agent < kb.agent;
+    }
+    if (ka.agent != kb.agent) return ka.agent < kb.agent;
+    return ka.time < kb.time;
+  });
+  return free_blocks;
+}
+
+// Approximate minimum degree ordering of the block graph. Returns the blocks in elimination
+// order; falls back to the input order if AMD fails (it only fails on invalid input or when
+// out of memory, both of which would be bugs here).
+std::vector<int> AmdOrder(const Problem& problem, const std::vector<int>& blocks,
+                          const std::vector<int>& position_of_block) {
+  const int nb = static_cast<int>(blocks.size());
+  std::vector<std::vector<int>> adjacency(nb);
+  for (Problem::TermId t = 0; t < problem.num_terms(); ++t) {
+    const auto ids = problem.term_blocks(t);
+    for (size_t i = 0; i < ids.size(); ++i) {
+      const int pi = position_of_block[ids[i]];
+      if (pi < 0) continue;
+      for (size_t j = 0; j < ids.size(); ++j) {
+        const int pj = position_of_block[ids[j]];
+        if (pj < 0 || pi == pj) continue;
+        adjacency[pi].push_back(pj);
+      }
+    }
+  }
+  std::vector<int> ap(nb + 1, 0);
+  std::vector<int> ai;
+  for (int p = 0; p < nb; ++p) {
+    auto& adj = adjacency[p];
+    std::sort(adj.begin(), adj.end());
+    adj.erase(std::unique(adj.begin(), adj.end()), adj.end());
+    ai.insert(ai.end(), adj.begin(), adj.end());
+    ap[p + 1] = static_cast<int>(ai.size());
+  }
+  std::vector<int> perm(nb);
+  if (ai.empty()) ai.push_back(0);  // amd_order wants a valid pointer
+  const int status = amd_order(nb, ap.data(), ai.data(), perm.data(), nullptr, nullptr);
+  if (status != AMD_OK && status != AMD_OK_BUT_JUMBLED) return blocks;
+  std::vector<int> ordered(nb);
+  for (int k = 0; k < nb; ++k) ordered[k] = blocks[perm[k]];
+  return ordered;
+}
+
+}  // namespace
+
+void NormalEquations::Build(const Problem& problem, VariableOrdering ordering) {
+  const int num_blocks = problem.num_blocks();
+  std::vector<int> order =
+      SortedFreeBlocks(problem, ordering == VariableOrdering::kTimeMajor);
+  std::vector<int> position(num_blocks, -1);
+  for (size_t p = 0; p < order.size(); ++p) position[order[p]] = static_cast<int>(p);
+  if (ordering == VariableOrdering::kAmd) {
+    order = AmdOrder(problem, order, position);
+    for (size_t p = 0; p < order.size(); ++p) position[order[p]] = static_cast<int>(p);
+  }
+  const int nfree = static_cast<int>(order.size());
+
+  block_offset_.assign(num_blocks, -1);
+  std::vector<int> offset_at(nfree + 1, 0);
+  for (int p = 0; p < nfree; ++p) {
+    block_offset_[order[p]] = offset_at[p];
+    offset_at[p + 1] = offset_at[p] + problem.block(order[p]).size;
+  }
+  n_ = offset_at[nfree];
+
+  // Row blocks of every column block (earlier-or-equal positions sharing a term).
+  std::vector<std::vector<int>> rows_of(nfree);
+  for (int p = 0; p < nfree; ++p) rows_of[p].push_back(p);
+  for (Problem::TermId t = 0; t < problem.num_terms(); ++t) {
+    const auto ids = problem.term_blocks(t);
+    for (size_t i = 0; i < ids.size(); ++i) {
+      for (size_t j = 0; j < ids.size(); ++j) {
+        const int pi = position[ids[i]];
+        const int pj = position[ids[j]];
+        if (pi < 0 || pj < 0 || pi >= pj) continue;
+        rows_of[pj].push_back(pi);
+      }
+    }
+  }
+  // prefix_of[p][k]: offset of row block rows_of[p][k] inside each column of block p.
+  std::vector<std::vector<int>> prefix_of(nfree);
+  for (int p = 0; p < nfree; ++p) {
+    auto& rows = rows_of[p];
+    std::sort(rows.begin(), rows.end());
+    rows.erase(std::unique(rows.begin(), rows.end()), rows.end());
+    int prefix = 0;
+    for (int a : rows) {
+      prefix_of[p].push_back(prefix);
+      prefix += problem.block(order[a]).size;
+    }
+  }
+
+  col_ptr_.assign(n_ + 1, 0);
+  row_idx_.clear();
+  for (int p = 0; p < nfree; ++p) {
+    const int size = problem.block(order[p]).size;
+    for (int c = 0; c < size; ++c) {
+      const int column = offset_at[p] + c;
+      for (int a : rows_of[p]) {
+        const int row_size = (a == p) ? c + 1 : problem.block(order[a]).size;
+        for (int r = 0; r < row_size; ++r) row_idx_.push_back(offset_at[a] + r);
+      }
+      col_ptr_[column + 1] = static_cast<int>(row_idx_.size());
+    }
+  }
+  values_.assign(row_idx_.size(), 0.0);
+  gradient_.assign(n_, 0.0);
+
+  term_layout_.assign(problem.num_terms(), TermLayout{});
+  pairs_.clear();
+  int max_jacobian = 0;
+  for (Problem::TermId t = 0; t < problem.num_terms(); ++t) {
+    const auto ids = problem.term_blocks(t);
+    TermLayout& layout = term_layout_[t];
+    layout.first_pair = static_cast<int>(pairs_.size());
+    int free_size = 0;
+    for (size_t i = 0; i < ids.size(); ++i) {
+      const int pi = position[ids[i]];
+      if (pi < 0) continue;
+      free_size += problem.block(ids[i]).size;
+      for (size_t j = 0; j < ids.size(); ++j) {
+        const int pj = position[ids[j]];
+        if (pj < 0 || pi > pj) continue;  // (row, column) with row position <= column position
+        const auto& rows = rows_of[pj];
+        const auto it = std::lower_bound(rows.begin(), rows.end(), pi);
+        assert(it != rows.end() && *it == pi);
+        pairs_.push_back(PairEntry{static_cast<int>(i), static_cast<int>(j),
+                                   prefix_of[pj][static_cast<size_t>(it - rows.begin())]});
+      }
+    }
+    layout.num_pairs = static_cast<int>(pairs_.size()) - layout.first_pair;
+    layout.jacobian_size = free_size * problem.term(t).term->residual_dim();
+    max_jacobian = std::max(max_jacobian, layout.jacobian_size);
+  }
+  jacobian_scratch_.assign(std::max(max_jacobian, 1), 0.0);
+  residual_scratch_.assign(std::max(problem.max_residual_dim(), 1), 0.0);
+  built_version_ = problem.structure_version();
+  ordering_ = ordering;
+}
+
+bool NormalEquations::Assemble(const Problem& problem, double* cost) {
+  assert(built_version_ == problem.structure_version());
+  std::fill(values_.begin(), values_.end(), 0.0);
+  std::fill(gradient_.begin(), gradient_.end(), 0.0);
+  double total = 0.0;
+  const double* params[Problem::kMaxBlocksPerTerm];
+  double* jacobians[Problem::kMaxBlocksPerTerm];
+  int offsets[Problem::kMaxBlocksPerTerm];
+  int sizes[Problem::kMaxBlocksPerTerm];
+  double* r = residual_scratch_.data();
+
+  for (Problem::TermId t = 0; t < problem.num_terms(); ++t) {
+    const Problem::TermEntry& entry = problem.term(t);
+    if (entry.weight == 0.0) continue;  // a disabled term contributes nothing
+    const auto ids = problem.term_blocks(t);
+    const int nr = entry.term->residual_dim();
+    double* scratch = jacobian_scratch_.data();
+    for (int i = 0; i < entry.num_blocks; ++i) {
+      const Problem::Block& block = problem.block(ids[i]);
+      params[i] = block.values;
+      sizes[i] = block.size;
+      offsets[i] = block_offset_[ids[i]];
+      if (offsets[i] >= 0) {
+        jacobians[i] = scratch;
+        scratch += nr * block.size;
+      } else {
+        jacobians[i] = nullptr;
+      }
+    }
+    if (!entry.term->Evaluate(params, r, jacobians)) return false;
+
+    const double sqrt_weight = std::sqrt(entry.weight);
+    double squared = 0.0;
+    for (int k = 0; k < nr; ++k) {
+      r[k] *= sqrt_weight;
+      squared += r[k] * r[k];
+    }
+    total += squared;
+    const int jsize = term_layout_[t].jacobian_size;
+    for (int k = 0; k < jsize; ++k) jacobian_scratch_[k] *= sqrt_weight;
+
+    // g += J_i^T r for every free block i.
+    for (int i = 0; i < entry.num_blocks; ++i) {
+      if (jacobians[i] == nullptr) continue;
+      const double* ji = jacobians[i];
+      const int si = sizes[i];
+      double* g = gradient_.data() + offsets[i];
+      for (int c = 0; c < si; ++c) {
+        double sum = 0.0;
+        for (int k = 0; k < nr; ++k) sum += ji[k * si + c] * r[k];
+        g[c] += sum;
+      }
+    }
+    // H_ab += J_a^T J_b for every pair (upper triangle only on the diagonal blocks).
+    const TermLayout& layout = term_layout_[t];
+    for (int q = 0; q < layout.num_pairs; ++q) {
+      const PairEntry& pair = pairs_[layout.first_pair + q];
+      const double* ja = jacobians[pair.row_local];
+      const double* jb = jacobians[pair.col_local];
+      const int sa = sizes[pair.row_local];
+      const int sb = sizes[pair.col_local];
+      const bool diagonal = pair.row_local == pair.col_local;
+      for (int cb = 0; cb < sb; ++cb) {
+        double* column = values_.data() + col_ptr_[offsets[pair.col_local] + cb] + pair.prefix;
+        const int rows = diagonal ? cb + 1 : sa;
+        for (int ra = 0; ra < rows; ++ra) {
+          double sum = 0.0;
+          for (int k = 0; k < nr; ++k) sum += ja[k * sa + ra] * jb[k * sb + cb];
+          column[ra] += sum;
+        }
+      }
+    }
+  }
+  if (!std::isfinite(total)) return false;
+  for (int i = 0; i < n_; ++i) {
+    if (!std::isfinite(gradient_[i])) return false;
+  }
+  for (int i = 0; i < n_; ++i) {
+    if (!std::isfinite(values_[diagonal_index(i)])) return false;
+  }
+  *cost = total;
+  return true;
+}
+
+}  // namespace coopnav::planner

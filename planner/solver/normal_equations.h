@@ -1,0 +1,84 @@
+// The Gauss-Newton normal equations H dx = -g of a Problem, H = J^T W J, g = J^T W r, assembled
+// into a sparse upper-triangular CSC matrix whose pattern is computed once per structure change.
+//
+// Layout: the free (non-fixed) blocks are placed one after the other in the chosen variable
+// order; every block pair that shares a term gets a dense sub-block of H. Because a block's
+// scalars are contiguous, the rows of block a inside any column of block b are contiguous too,
+// so assembly adds a term's J_a^T J_b straight into the value array at precomputed offsets:
+// no search, no map, no allocation.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "planner/solver/problem.h"
+
+namespace coopnav::planner {
+
+// Order of the free blocks in the linear system; it decides the fill-in of the factor.
+enum class VariableOrdering : uint8_t {
+  kAgentMajor = 0,  // robot band, then human 1's band, ... (each band in time order)
+  kTimeMajor = 1,   // all agents' poses at t0, then at t1, ... (interleaved)
+  kAmd = 2,         // approximate minimum degree on the block graph (SuiteSparse AMD)
+};
+const char* ToString(VariableOrdering ordering);
+
+// Upper triangle (row <= column, diagonal always present and last in its column) in compressed
+// sparse column form, 0-based int indices: what both Eigen and CHOLMOD read without conversion.
+struct SymmetricPattern {
+  int n = 0;
+  const int* col_ptr = nullptr;  // n + 1 entries
+  const int* row_idx = nullptr;  // col_ptr[n] entries, ascending within each column
+  int nnz() const { return n == 0 ? 0 : col_ptr[n]; }
+};
+
+class NormalEquations {
+ public:
+  // Recomputes the layout and pattern for the problem's current structure (allocates).
+  void Build(const Problem& problem, VariableOrdering ordering);
+  // True when Build() saw this structure version and ordering.
+  bool IsBuiltFor(const Problem& problem, VariableOrdering ordering) const {
+    return built_version_ == problem.structure_version() && ordering_ == ordering;
+  }
+
+  // Evaluates every term with Jacobians at the current values and fills H, g and the cost
+  // sum w ||r||^2. Returns false if a term could not be evaluated or produced a non-finite
+  // value. Allocation free.
+  bool Assemble(const Problem& problem, double* cost);
+
+  int num_variables() const { return n_; }
+  SymmetricPattern pattern() const { return {n_, col_ptr_.data(), row_idx_.data()}; }
+  const double* hessian_values() const { return values_.data(); }
+  const double* gradient() const { return gradient_.data(); }
+  // Position of each free block's first scalar in the system (-1 for a fixed block).
+  int offset(Problem::BlockId block) const { return block_offset_[block]; }
+  // Index of the diagonal entry of column c in the value array.
+  int diagonal_index(int c) const { return col_ptr_[c + 1] - 1; }
+
+ private:
+  struct PairEntry {
+    int row_local = 0;  // position in the term's block list of the row block (earlier in order)
+    int col_local = 0;  // ... of the column block
+    int prefix = 0;     // offset of the row block inside each column of the column block
+  };
+  struct TermLayout {
+    int first_pair = 0;
+    int num_pairs = 0;
+    int jacobian_size = 0;  // doubles of Jacobian scratch this term needs
+  };
+
+  uint64_t built_version_ = 0;
+  VariableOrdering ordering_ = VariableOrdering::kAgentMajor;
+  int n_ = 0;
+  std::vector<int> block_offset_;
+  std::vector<int> col_ptr_;
+  std::vector<int> row_idx_;
+  std::vector<double> values_;
+  std::vector<double> gradient_;
+  std::vector<TermLayout> term_layout_;
+  std::vector<PairEntry> pairs_;
+  std::vector<double> jacobian_scratch_;
+  std::vector<double> residual_scratch_;
+};
+
+}  // namespace coopnav::planner

@@ -1,0 +1,450 @@
+#include "planner/solver/levenberg_marquardt.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <tuple>
+#include <vector>
+
+#include "tests/planner/solver/test_terms.h"
+
+namespace coopnav::planner {
+namespace {
+
+using testing::ChainLinkTerm;
+using testing::FragileTerm;
+using testing::LinearTerm;
+using testing::PoseBetweenTerm;
+using testing::PosePriorTerm;
+using testing::RosenbrockTerm;
+using testing::ScalarPriorTerm;
+using testing::SteppingClock;
+
+const SteadyClock kClock;
+
+SolverOptions Options(int max_iterations,
+                      LinearSolverType type = LinearSolverType::kEigenSimplicialLdlt,
+                      VariableOrdering ordering = VariableOrdering::kTimeMajor) {
+  SolverOptions options;
+  options.max_iterations = max_iterations;
+  options.linear_solver = type;
+  options.ordering = ordering;
+  return options;
+}
+
+TEST(LevenbergMarquardtTest, RosenbrockConvergesToOneOneFromClassicStart) {
+  double a = -1.2;
+  double b = 1.0;
+  Problem problem;
+  const auto ia = problem.AddTimeBlock(&a, {0, 0});
+  const auto ib = problem.AddTimeBlock(&b, {0, 1});
+  RosenbrockTerm term;
+  problem.AddTerm(&term, 1.0, {ia, ib});
+  LevenbergMarquardt lm(Options(200));
+  const SolverSummary summary = lm.Solve(problem, kClock, Duration::Max());
+  EXPECT_EQ(summary.status, SolverStatus::kConverged) << ToString(summary.status);
+  EXPECT_NEAR(a, 1.0, 1e-6);
+  EXPECT_NEAR(b, 1.0, 1e-6);
+  EXPECT_NEAR(summary.initial_cost, 2.2 * 2.2 + 10.0 * 10.0 * 0.44 * 0.44, 1e-9);
+  EXPECT_LT(summary.final_cost, 1e-12);
+  EXPECT_GT(summary.accepted_steps, 5);  // a curved valley: not solvable in one step
+  EXPECT_LE(summary.accepted_steps, summary.iterations);
+}
+
+TEST(LevenbergMarquardtTest, WeightScalesTheCost) {
+  double a = 0.0;
+  double b = 0.0;
+  Problem problem;
+  const auto ia = problem.AddTimeBlock(&a, {0, 0});
+  const auto ib = problem.AddTimeBlock(&b, {0, 1});
+  RosenbrockTerm term;
+  const auto t = problem.AddTerm(&term, 4.0, {ia, ib});
+  double cost = 0.0;
+  ASSERT_TRUE(problem.EvaluateCost(&cost));
+  EXPECT_DOUBLE_EQ(cost, 4.0 * 1.0);  // r = [1, 0]
+  EXPECT_DOUBLE_EQ(problem.TermCost(t), 4.0);
+  problem.SetWeight(t, 0.0);
+  ASSERT_TRUE(problem.EvaluateCost(&cost));
+  EXPECT_DOUBLE_EQ(cost, 0.0);
+}
+
+// Random overdetermined linear least squares over mixed pose and time blocks: the solution
+// of the normal equations computed densely here must be what LM reaches, for each linear
+// solver and each ordering.
+struct LinearProblem {
+  std::vector<std::vector<double>> values;  // per block
+  std::vector<LinearTerm> terms;
+  std::vector<double> weights;
+  std::vector<std::vector<int>> term_blocks;
+  std::vector<int> sizes;
+};
+
+LinearProblem MakeLinearProblem(unsigned seed, int num_blocks, int num_terms) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  LinearProblem lp;
+  for (int b = 0; b < num_blocks; ++b) {
+    const int size = (b % 3 == 2) ? 1 : 3;
+    lp.sizes.push_back(size);
+    lp.values.emplace_back(size, 0.0);
+    for (double& v : lp.values.back()) v = 0.1 * u(rng);  // headings stay inside (-pi, pi]
+  }
+  // A prior on each block keeps it full rank; the rest couple 2-3 random blocks.
+  for (int t = 0; t < num_terms + num_blocks; ++t) {
+    std::vector<int> blocks;
+    if (t < num_blocks) {
+      blocks = {t};
+    } else {
+      const int k = 2 + static_cast<int>(rng() % 2);
+      while (static_cast<int>(blocks.size()) < k) {
+        const int b = static_cast<int>(rng() % num_blocks);
+        if (std::find(blocks.begin(), blocks.end(), b) == blocks.end()) blocks.push_back(b);
+      }
+    }
+    const int nr = 1 + static_cast<int>(rng() % 3);
+    std::vector<int> sizes;
+    std::vector<std::vector<double>> a;
+    for (int b : blocks) {
+      sizes.push_back(lp.sizes[b]);
+      a.emplace_back(nr * lp.sizes[b]);
+      for (double& v : a.back()) v = u(rng);
+    }
+    std::vector<double> c(nr);
+    for (double& v : c) v = 0.2 * u(rng);  // small: the solution keeps |theta| < pi
+    lp.terms.emplace_back(sizes, a, c);
+    lp.term_blocks.push_back(blocks);
+    lp.weights.push_back(0.5 + std::abs(u(rng)));
+  }
+  return lp;
+}
+
+Problem BuildProblem(LinearProblem& lp) {
+  Problem problem;
+  for (size_t b = 0; b < lp.values.size(); ++b) {
+    const BlockKey key{static_cast<int>(b % 3), static_cast<int>(b / 3)};
+    if (lp.sizes[b] == 3) {
+      problem.AddPoseBlock(lp.values[b].data(), key);
+    } else {
+      problem.AddTimeBlock(lp.values[b].data(), key);
+    }
+  }
+  for (size_t t = 0; t < lp.terms.size(); ++t) {
+    problem.AddTerm(&lp.terms[t], lp.weights[t], std::span<const int>(lp.term_blocks[t]));
+  }
+  return problem;
+}
+
+// Dense solution of the weighted normal equations by Gaussian elimination with pivoting.
+std::vector<double> DenseSolution(const LinearProblem& lp) {
+  std::vector<int> offset(lp.sizes.size() + 1, 0);
+  for (size_t b = 0; b < lp.sizes.size(); ++b) offset[b + 1] = offset[b] + lp.sizes[b];
+  const int n = offset.back();
+  std::vector<std::vector<double>> h(n, std::vector<double>(n + 1, 0.0));
+  for (size_t t = 0; t < lp.terms.size(); ++t) {
+    const LinearTerm& term = lp.terms[t];
+    const int nr = term.residual_dim();
+    // J rows over all variables, and c, from the term at x = 0 (r(0) = -c).
+    std::vector<std::vector<double>> j(nr, std::vector<double>(n, 0.0));
+    std::vector<std::vector<double>> zeros;
+    std::vector<const double*> params;
+    std::vector<std::vector<double>> jb;
+    std::vector<double*> jp;
+    for (int b : lp.term_blocks[t]) {
+      zeros.emplace_back(lp.sizes[b], 0.0);
+      jb.emplace_back(nr * lp.sizes[b]);
+    }
+    for (size_t i = 0; i < zeros.size(); ++i) {
+      params.push_back(zeros[i].data());
+      jp.push_back(jb[i].data());
+    }
+    std::vector<double> r0(nr);
+    term.Evaluate(params.data(), r0.data(), jp.data());
+    for (size_t i = 0; i < lp.term_blocks[t].size(); ++i) {
+      const int b = lp.term_blocks[t][i];
+      for (int k = 0; k < nr; ++k) {
+        for (int c = 0; c < lp.sizes[b]; ++c) j[k][offset[b] + c] = jb[i][k * lp.sizes[b] + c];
+      }
+    }
+    for (int k = 0; k < nr; ++k) {
+      for (int p = 0; p < n; ++p) {
+        for (int q = 0; q < n; ++q) h[p][q] += lp.weights[t] * j[k][p] * j[k][q];
+        h[p][n] -= lp.weights[t] * j[k][p] * r0[k];
+      }
+    }
+  }
+  for (int c = 0; c < n; ++c) {
+    int pivot = c;
+    for (int r = c + 1; r < n; ++r) {
+      if (std::abs(h[r][c]) > std::abs(h[pivot][c])) pivot = r;
+    }
+    std::swap(h[c], h[pivot]);
+    for (int r = 0; r < n; ++r) {
+      if (r == c) continue;
+      const double f = h[r][c] / h[c][c];
+      for (int k = c; k <= n; ++k) h[r][k] -= f * h[c][k];
+    }
+  }
+  std::vector<double> x(n);
+  for (int i = 0; i < n; ++i) x[i] = h[i][n] / h[i][i];
+  return x;
+}
+
+class LinearSolversAgreeTest
+    : public ::testing::TestWithParam<std::tuple<LinearSolverType, VariableOrdering>> {};
+
+TEST_P(LinearSolversAgreeTest, LinearLeastSquaresReachesTheDenseSolution) {
+  const auto [type, ordering] = GetParam();
+  for (unsigned seed = 1; seed <= 5; ++seed) {
+    LinearProblem lp = MakeLinearProblem(seed, 30, 60);
+    const std::vector<double> expected = DenseSolution(lp);
+    Problem problem = BuildProblem(lp);
+    LevenbergMarquardt lm(Options(50, type, ordering));
+    const SolverSummary summary = lm.Solve(problem, kClock, Duration::Max());
+    EXPECT_EQ(summary.status, SolverStatus::kConverged) << ToString(summary.status);
+    int k = 0;
+    for (size_t b = 0; b < lp.values.size(); ++b) {
+      for (double v : lp.values[b]) {
+        EXPECT_NEAR(v, expected[k], 1e-7) << "seed " << seed << " block " << b;
+        ++k;
+      }
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    AllSolversAndOrderings, LinearSolversAgreeTest,
+    ::testing::Combine(::testing::Values(LinearSolverType::kEigenSimplicialLdlt,
+                                         LinearSolverType::kCholmodSimplicial,
+                                         LinearSolverType::kCholmodSupernodal),
+                       ::testing::Values(VariableOrdering::kAgentMajor,
+                                         VariableOrdering::kTimeMajor, VariableOrdering::kAmd)));
+
+TEST(LevenbergMarquardtTest, CholmodOwnAmdAgreesWithEigen) {
+  LinearProblem lp_eigen = MakeLinearProblem(7, 40, 90);
+  LinearProblem lp_cholmod = MakeLinearProblem(7, 40, 90);
+  Problem p_eigen = BuildProblem(lp_eigen);
+  Problem p_cholmod = BuildProblem(lp_cholmod);
+  SolverOptions cholmod_options = Options(50, LinearSolverType::kCholmodSupernodal);
+  cholmod_options.use_cholmod_amd = true;
+  LevenbergMarquardt lm_eigen(Options(50));
+  LevenbergMarquardt lm_cholmod(cholmod_options);
+  EXPECT_EQ(lm_eigen.Solve(p_eigen, kClock, Duration::Max()).status, SolverStatus::kConverged);
+  EXPECT_EQ(lm_cholmod.Solve(p_cholmod, kClock, Duration::Max()).status,
+            SolverStatus::kConverged);
+  for (size_t b = 0; b < lp_eigen.values.size(); ++b) {
+    for (size_t c = 0; c < lp_eigen.values[b].size(); ++c) {
+      EXPECT_NEAR(lp_eigen.values[b][c], lp_cholmod.values[b][c], 1e-9);
+    }
+  }
+}
+
+// A 1-D chain x0 (fixed at 2) -> x1 -> ... -> x9, links of length 0.5 and a prior pulling the
+// last one to 10: the least-squares solution spreads the misfit evenly over the 10 terms.
+TEST(LevenbergMarquardtTest, ChainWithFixedStartSpreadsTheMisfitAndKeepsTheStart) {
+  constexpr int kN = 10;
+  std::vector<double> x(kN, 0.0);
+  x[0] = 2.0;
+  Problem problem;
+  std::vector<int> ids;
+  for (int i = 0; i < kN; ++i) ids.push_back(problem.AddTimeBlock(&x[i], {0, i}));
+  problem.SetFixed(ids[0], true);
+  ChainLinkTerm link(0.5);
+  ScalarPriorTerm goal(10.0);
+  for (int i = 0; i + 1 < kN; ++i) problem.AddTerm(&link, 1.0, {ids[i], ids[i + 1]});
+  problem.AddTerm(&goal, 1.0, {ids[kN - 1]});
+  LevenbergMarquardt lm(Options(20));
+  const SolverSummary summary = lm.Solve(problem, kClock, Duration::Max());
+  EXPECT_EQ(summary.status, SolverStatus::kConverged);
+  EXPECT_EQ(x[0], 2.0);  // bit-exact: a fixed block is never written
+  // Misfit: 2 + 9 * 0.5 = 6.5 vs 10, i.e. 3.5 shared by 10 equal residuals of 0.35.
+  for (int i = 1; i < kN; ++i) EXPECT_NEAR(x[i], 2.0 + i * 0.85, 1e-8) << i;
+  EXPECT_NEAR(summary.final_cost, 10 * 0.35 * 0.35, 1e-10);
+  EXPECT_EQ(lm.normal_equations().num_variables(), kN - 1);
+}
+
+TEST(LevenbergMarquardtTest, FixingABlockChangesTheStructureAndIsRespected) {
+  double pose_a[3] = {0.0, 0.0, 0.0};
+  double pose_b[3] = {5.0, 5.0, 1.0};
+  Problem problem;
+  const auto a = problem.AddPoseBlock(pose_a, {0, 0});
+  const auto b = problem.AddPoseBlock(pose_b, {0, 1});
+  PosePriorTerm prior_a(1.0, 2.0, 0.5);
+  PoseBetweenTerm between(1.0, 0.0, 0.0);
+  problem.AddTerm(&prior_a, 1.0, {a});
+  problem.AddTerm(&between, 1.0, {a, b});
+  LevenbergMarquardt lm(Options(20));
+  SolverSummary summary = lm.Solve(problem, kClock, Duration::Max());
+  EXPECT_TRUE(summary.structure_rebuilt);
+  EXPECT_NEAR(pose_b[0], 2.0, 1e-8);
+  EXPECT_NEAR(pose_b[1], 2.0, 1e-8);
+  EXPECT_NEAR(pose_b[2], 0.5, 1e-8);
+
+  summary = lm.Solve(problem, kClock, Duration::Max());
+  EXPECT_FALSE(summary.structure_rebuilt);
+
+  problem.SetFixed(b, true);
+  pose_b[0] = 7.0;
+  pose_b[1] = -1.0;
+  pose_b[2] = 0.25;
+  summary = lm.Solve(problem, kClock, Duration::Max());
+  EXPECT_TRUE(summary.structure_rebuilt);
+  EXPECT_EQ(pose_b[0], 7.0);
+  EXPECT_EQ(pose_b[1], -1.0);
+  EXPECT_EQ(pose_b[2], 0.25);
+  // a now balances its prior (1, 2, 0.5) and b - (1, 0, 0) = (6, -1, 0.25): the mean.
+  EXPECT_NEAR(pose_a[0], 3.5, 1e-8);
+  EXPECT_NEAR(pose_a[1], 0.5, 1e-8);
+  EXPECT_NEAR(pose_a[2], 0.375, 1e-8);
+}
+
+TEST(LevenbergMarquardtTest, HeadingIsNormalisedAfterAcceptedSteps) {
+  // Start at 3.0 rad, pulled towards 3.0 + 0.6 (= -2.683 wrapped); the wrapped prior residual
+  // moves the heading across +pi, and the stored heading must come back into (-pi, pi].
+  double pose[3] = {0.0, 0.0, 3.0};
+  Problem problem;
+  const auto p = problem.AddPoseBlock(pose, {0, 0});
+  PosePriorTerm prior(0.0, 0.0, 3.6);
+  problem.AddTerm(&prior, 1.0, {p});
+  LevenbergMarquardt lm(Options(20));
+  const SolverSummary summary = lm.Solve(problem, kClock, Duration::Max());
+  EXPECT_EQ(summary.status, SolverStatus::kConverged);
+  EXPECT_LE(pose[2], M_PI);
+  EXPECT_GT(pose[2], -M_PI);
+  EXPECT_NEAR(pose[2], 3.6 - 2.0 * M_PI, 1e-8);
+}
+
+TEST(LevenbergMarquardtTest, TimeBlockLowerBoundIsRespected) {
+  // Prior pulls dt to -1 but dt may not go below 0.05.
+  double dt = 0.3;
+  Problem problem;
+  const auto b = problem.AddTimeBlock(&dt, {0, 0}, 0.05);
+  ScalarPriorTerm prior(-1.0);
+  problem.AddTerm(&prior, 1.0, {b});
+  LevenbergMarquardt lm(Options(30));
+  lm.Solve(problem, kClock, Duration::Max());
+  EXPECT_GE(dt, 0.05);
+  EXPECT_NEAR(dt, 0.05, 1e-6);
+}
+
+TEST(LevenbergMarquardtTest, TimeoutStopsWithTheBestAcceptedPoint) {
+  double a = -1.2;
+  double b = 1.0;
+  Problem problem;
+  const auto ia = problem.AddTimeBlock(&a, {0, 0});
+  const auto ib = problem.AddTimeBlock(&b, {0, 1});
+  RosenbrockTerm term;
+  problem.AddTerm(&term, 1.0, {ia, ib});
+  // Every clock read advances 1 ms; a 10 ms budget allows only a few steps.
+  SteppingClock clock(Duration::FromMilliseconds(1.0));
+  LevenbergMarquardt lm(Options(1000));
+  const SolverSummary summary = lm.Solve(problem, clock, Duration::FromMilliseconds(10.0));
+  EXPECT_EQ(summary.status, SolverStatus::kTimeout);
+  EXPECT_GE(summary.iterations, 1);
+  EXPECT_LT(summary.iterations, 10);
+  EXPECT_GE(summary.elapsed, Duration::FromMilliseconds(10.0));
+  // The values are those of the last accepted step: their cost is the reported final cost.
+  double cost = 0.0;
+  ASSERT_TRUE(problem.EvaluateCost(&cost));
+  EXPECT_DOUBLE_EQ(cost, summary.final_cost);
+  EXPECT_LE(summary.final_cost, summary.initial_cost);
+}
+
+TEST(LevenbergMarquardtTest, MaxIterationsIsReportedAndBoundsTheWork) {
+  double a = -1.2;
+  double b = 1.0;
+  Problem problem;
+  const auto ia = problem.AddTimeBlock(&a, {0, 0});
+  const auto ib = problem.AddTimeBlock(&b, {0, 1});
+  RosenbrockTerm term;
+  problem.AddTerm(&term, 1.0, {ia, ib});
+  LevenbergMarquardt lm(Options(3));
+  const SolverSummary summary = lm.Solve(problem, kClock, Duration::Max());
+  EXPECT_EQ(summary.status, SolverStatus::kMaxIterations);
+  EXPECT_EQ(summary.iterations, 3);
+  EXPECT_LT(summary.final_cost, summary.initial_cost);
+}
+
+TEST(LevenbergMarquardtTest, SingularSystemStillConverges) {
+  // Only x - y is observed: H is singular (rank 1 of 2). The identity damping keeps every
+  // factorisation positive definite; the solver must converge to a point on the minimiser
+  // line, not fail. Checked for every linear solver.
+  for (const auto type : {LinearSolverType::kEigenSimplicialLdlt,
+                          LinearSolverType::kCholmodSimplicial,
+                          LinearSolverType::kCholmodSupernodal}) {
+    double x = 0.0;
+    double y = 0.0;
+    Problem problem;
+    const auto ix = problem.AddTimeBlock(&x, {0, 0});
+    const auto iy = problem.AddTimeBlock(&y, {0, 1});
+    ChainLinkTerm diff(3.0);  // r = y - x - 3
+    problem.AddTerm(&diff, 1.0, {ix, iy});
+    LevenbergMarquardt lm(Options(50, type));
+    const SolverSummary summary = lm.Solve(problem, kClock, Duration::Max());
+    EXPECT_EQ(summary.status, SolverStatus::kConverged) << ToString(type);
+    EXPECT_NEAR(y - x, 3.0, 1e-6) << ToString(type);
+    EXPECT_LT(summary.final_cost, 1e-12);
+  }
+}
+
+TEST(LevenbergMarquardtTest, UnconstrainedVariableDoesNotBreakTheSolve) {
+  // A block no term touches has an all-zero row in H; it must stay where it is.
+  double free_x = 0.7;
+  double x = 5.0;
+  Problem problem;
+  problem.AddTimeBlock(&free_x, {0, 0});
+  const auto ix = problem.AddTimeBlock(&x, {0, 1});
+  ScalarPriorTerm prior(1.0);
+  problem.AddTerm(&prior, 1.0, {ix});
+  LevenbergMarquardt lm(Options(20));
+  const SolverSummary summary = lm.Solve(problem, kClock, Duration::Max());
+  EXPECT_EQ(summary.status, SolverStatus::kConverged);
+  EXPECT_NEAR(x, 1.0, 1e-8);
+  EXPECT_EQ(free_x, 0.7);
+}
+
+TEST(LevenbergMarquardtTest, UnevaluableStartIsANumericalFailure) {
+  double x = -1.0;  // FragileTerm cannot evaluate below 0.1
+  Problem problem;
+  const auto ix = problem.AddTimeBlock(&x, {0, 0});
+  FragileTerm fragile(0.1);
+  problem.AddTerm(&fragile, 1.0, {ix});
+  LevenbergMarquardt lm(Options(10));
+  EXPECT_EQ(lm.Solve(problem, kClock, Duration::Max()).status, SolverStatus::kNumericalFailure);
+  EXPECT_EQ(x, -1.0);
+}
+
+TEST(LevenbergMarquardtTest, NanResidualIsANumericalFailure) {
+  double x = 1.0;
+  Problem problem;
+  const auto ix = problem.AddTimeBlock(&x, {0, 0});
+  FragileTerm fragile(0.1);
+  fragile.set_poisoned(true);
+  problem.AddTerm(&fragile, 1.0, {ix});
+  LevenbergMarquardt lm(Options(10));
+  EXPECT_EQ(lm.Solve(problem, kClock, Duration::Max()).status, SolverStatus::kNumericalFailure);
+}
+
+TEST(LevenbergMarquardtTest, StepsIntoUnevaluableRegionAreRejectedNotFatal) {
+  // Minimising 1/x drives x up without bound; with a lower-bounded prior x -> 2 from 0.2.
+  // FragileTerm refuses x < 0.1, so a large first step to the left must be rejected and the
+  // solve continue. Starting near the limit with a prior at 0 (beyond the limit) forces such
+  // steps.
+  double x = 0.15;
+  Problem problem;
+  const auto ix = problem.AddTimeBlock(&x, {0, 0});
+  FragileTerm fragile(0.1);
+  ScalarPriorTerm prior(0.0, 3.0);
+  problem.AddTerm(&fragile, 0.001, {ix});
+  problem.AddTerm(&prior, 1.0, {ix});
+  LevenbergMarquardt lm(Options(100));
+  const SolverSummary summary = lm.Solve(problem, kClock, Duration::Max());
+  EXPECT_NE(summary.status, SolverStatus::kNumericalFailure);
+  EXPECT_GE(x, 0.1);
+  EXPECT_LT(summary.iterations, 100);
+  EXPECT_GT(summary.iterations, summary.accepted_steps);  // some steps were rejected
+  EXPECT_LT(summary.final_cost, summary.initial_cost);
+}
+
+}  // namespace
+}  // namespace coopnav::planner
