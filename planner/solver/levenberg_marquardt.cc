@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "common/geometry.h"
+
 namespace coopnav::planner {
 
 const char* ToString(SolverStatus status) {
@@ -91,9 +93,10 @@ double LevenbergMarquardt::PredictedReduction() {
 SolverSummary LevenbergMarquardt::Solve(Problem& problem, const Clock& clock, Duration budget) {
   SolverSummary summary;
   const Time start = clock.Now();
-  const Time deadline = budget == Duration::Max()
-                            ? Time{std::numeric_limits<int64_t>::max()}
-                            : start + budget;
+  // Saturating: a huge budget (Duration::Max() minus something) must not wrap around.
+  const int64_t max_ns = std::numeric_limits<int64_t>::max();
+  const Time deadline =
+      budget.ns >= max_ns - start.ns ? Time{max_ns} : start + budget;
   auto finish = [&](SolverStatus status, ConvergenceReason reason) {
     summary.status = status;
     summary.reason = reason;
@@ -192,7 +195,7 @@ SolverSummary LevenbergMarquardt::Solve(Problem& problem, const Clock& clock, Du
     // Accepted: normalise the headings, relinearise at the new point.
     for (int b : free_blocks_) {
       const Problem::Block& block = problem.block(b);
-      if (block.size == kPoseBlockSize) block.values[2] = std::remainder(block.values[2], 2.0 * M_PI);
+      if (block.size == kPoseBlockSize) block.values[2] = NormalizeAngle(block.values[2]);
     }
     const double old_cost = cost;
     if (!equations_.Assemble(problem, &cost)) {

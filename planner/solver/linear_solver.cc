@@ -40,6 +40,7 @@ class InPlaceLdlt final
   void FactorizeInPlace(const EigenMatrix& a) { this->template factorize_preordered<true>(a); }
   // vectorD() returns a copy (an allocation); this is the stored pivot vector itself.
   const Eigen::VectorXd& pivots() const { return this->m_diag; }
+  double factor_nonzeros() const { return static_cast<double>(this->m_matrix.nonZeros()); }
 };
 
 // Eigen's SimplicialLDLT with the natural ordering: the variables arrive already ordered.
@@ -81,6 +82,9 @@ class EigenLdltSolver final : public LinearSolver {
     ldlt_.matrixU().solveInPlace(x);
     return AllFinite(solution, n_);
   }
+
+  // Strictly lower entries plus the diagonal D, comparable with CHOLMOD's lnz.
+  double factor_nonzeros() const override { return ldlt_.factor_nonzeros() + n_; }
 
  private:
   int n_ = 0;
@@ -167,6 +171,8 @@ class CholmodSolver final : public LinearSolver {
     std::copy(x, x + n_, solution);
     return AllFinite(solution, n_);
   }
+
+  double factor_nonzeros() const override { return common_.lnz; }
 
  private:
   // cholmod_solve2 re-allocates its workspace on every call (measured: two allocations per

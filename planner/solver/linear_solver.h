@@ -35,6 +35,8 @@ class LinearSolver {
   // solution = (H + shift I)^-1 rhs with the last factorisation. rhs and solution have n
   // entries and may not alias.
   virtual bool Solve(const double* rhs, double* solution) = 0;
+  // Entries of the factor L after Analyze (fill-in; for the benchmark's report).
+  virtual double factor_nonzeros() const = 0;
 };
 
 // use_cholmod_amd only affects the CHOLMOD solvers: let CHOLMOD reorder with its own AMD

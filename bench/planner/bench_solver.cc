@@ -1,0 +1,130 @@
+// Solver benchmarks on the TEB-shaped problem (teb_shaped_problem.h):
+//   BM_LinearSolve/solver/ordering/reuse/humans: one factorisation + solve of the damped normal
+//     equations (reuse = 0 redoes the symbolic analysis every time, as a rebuild-per-iteration
+//     solver does). ordering 3 = agent-major input with CHOLMOD's own AMD (CHOLMOD only).
+//   BM_SolveStandIn/solver/ordering/humans: a full 5-iteration LM solve from the same start;
+//     counters report the time per LM iteration and the linear solver's share.
+#include <benchmark/benchmark.h>
+
+#include "bench/planner/teb_shaped_problem.h"
+#include "planner/solver/levenberg_marquardt.h"
+#include "planner/solver/linear_solver.h"
+#include "planner/solver/normal_equations.h"
+
+namespace coopnav::planner::bench {
+namespace {
+
+constexpr int kPoses = 60;
+
+void BM_LinearSolve(benchmark::State& state) {
+  const auto type = static_cast<LinearSolverType>(state.range(0));
+  const int ordering_arg = static_cast<int>(state.range(1));
+  const bool reuse = state.range(2) != 0;
+  const int humans = static_cast<int>(state.range(3));
+  const bool cholmod_amd = ordering_arg == 3;
+  const auto ordering =
+      cholmod_amd ? VariableOrdering::kAgentMajor : static_cast<VariableOrdering>(ordering_arg);
+
+  TebShapedProblem teb(humans, kPoses);
+  NormalEquations equations;
+  equations.Build(teb.problem, ordering);
+  double cost = 0.0;
+  if (!equations.Assemble(teb.problem, &cost)) {
+    state.SkipWithError("assembly failed");
+    return;
+  }
+  auto solver = MakeLinearSolver(type, cholmod_amd);
+  if (!solver->Analyze(equations.pattern())) {
+    state.SkipWithError("analysis failed");
+    return;
+  }
+  const int n = equations.num_variables();
+  std::vector<double> rhs(equations.gradient(), equations.gradient() + n);
+  std::vector<double> x(n);
+  const double mu = 1e-3;
+  for (auto _ : state) {
+    if (!reuse) solver->Analyze(equations.pattern());
+    const bool ok = solver->Factorize(equations.hessian_values(), mu) &&
+                    solver->Solve(rhs.data(), x.data());
+    if (!ok) {
+      state.SkipWithError("factorisation failed");
+      break;
+    }
+    benchmark::DoNotOptimize(x.data());
+  }
+  state.counters["n"] = n;
+  state.counters["nnz_H"] = equations.pattern().nnz();
+  state.counters["nnz_L"] = solver->factor_nonzeros();
+  state.SetLabel(std::string(ToString(type)) + "/" +
+                 (cholmod_amd ? "cholmod_amd" : ToString(ordering)) +
+                 (reuse ? "/reuse" : "/analyse_each"));
+}
+
+void LinearSolveArgs(benchmark::internal::Benchmark* b) {
+  b->ArgNames({"solver", "ordering", "reuse", "humans"});
+  for (int humans : {0, 2, 8, 16}) {
+    for (int solver = 0; solver < 3; ++solver) {
+      for (int ordering = 0; ordering < 4; ++ordering) {
+        if (ordering == 3 && solver == 0) continue;  // Eigen: no own ordering (see linear_solver.h)
+        // Agent-major fill is dense beyond a couple of humans (1.3 M factor entries at h = 8,
+        // ~1 s per factorisation): measured up to h = 8, not beyond.
+        if (ordering == 0 && humans > 8) continue;
+        for (int reuse : {1, 0}) b->Args({solver, ordering, reuse, humans});
+      }
+    }
+  }
+  b->Unit(benchmark::kMicrosecond);
+}
+BENCHMARK(BM_LinearSolve)->Apply(LinearSolveArgs);
+
+void BM_SolveStandIn(benchmark::State& state) {
+  SolverOptions options;
+  options.linear_solver = static_cast<LinearSolverType>(state.range(0));
+  options.ordering = static_cast<VariableOrdering>(state.range(1));
+  options.max_iterations = 5;
+  options.relative_cost_tolerance = 0.0;  // run the full 5 iterations
+  options.step_tolerance = 0.0;
+  options.gradient_tolerance = 0.0;
+  const int humans = static_cast<int>(state.range(2));
+  TebShapedProblem teb(humans, kPoses);
+  LevenbergMarquardt lm(options);
+  const SteadyClock clock;
+  lm.Solve(teb.problem, clock, Duration::Max());  // builds pattern + symbolic analysis
+  double iterations = 0.0;
+  double linear_ns = 0.0;
+  double total_ns = 0.0;
+  double final_cost = 0.0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    teb.Reset();
+    state.ResumeTiming();
+    const SolverSummary summary = lm.Solve(teb.problem, clock, Duration::Max());
+    iterations += summary.iterations;
+    linear_ns += static_cast<double>(summary.linear_solver_time.ns);
+    total_ns += static_cast<double>(summary.elapsed.ns);
+    final_cost = summary.final_cost;
+  }
+  state.counters["us_per_lm_iteration"] = total_ns / std::max(iterations, 1.0) * 1e-3;
+  state.counters["linear_share"] = linear_ns / std::max(total_ns, 1.0);
+  state.counters["final_cost"] = final_cost;
+  state.counters["n"] = lm.normal_equations().num_variables();
+}
+
+void SolveArgs(benchmark::internal::Benchmark* b) {
+  b->ArgNames({"solver", "ordering", "humans"});
+  for (int humans : {0, 2, 8, 16}) {
+    for (int solver = 0; solver < 3; ++solver) {
+      for (int ordering = 0; ordering < 3; ++ordering) {
+        if (ordering == 0 && humans > 2) continue;  // dense fill, see LinearSolveArgs
+        b->Args({solver, ordering, humans});
+      }
+    }
+  }
+  b->Unit(benchmark::kMillisecond);
+}
+BENCHMARK(BM_SolveStandIn)->Apply(SolveArgs);
+
+}  // namespace
+}  // namespace coopnav::planner::bench
+
+BENCHMARK_MAIN();

@@ -1,0 +1,99 @@
+// The robot's band and the human bands, all on ONE shared time grid.
+//
+// Why one grid: the social terms (safety, time to collision, directional) compare the robot
+// and a human *at the same time*. The references give every band its own time intervals and
+// pair poses by index, so after a few optimiser steps pose i of the robot and pose i of a human
+// no longer belong to the same instant (the sums of their dt drift apart). Here there is one
+// set of interval variables dt_0..dt_{n-2}, shared by every band: pose i of every agent is at
+// t_i = dt_0 + ... + dt_{i-1}, always, so pairing by index *is* pairing by time, exactly, with
+// no interpolation inside the terms. The price is that a human's band cannot stretch its time
+// independently of the robot's; its speed is still free (its poses move), which is what the
+// human terms (nominal speed, limits) act on. Resizing inserts or removes a pose in every band
+// at once, so the grid stays shared.
+//
+// Storage is sized once (max agents x max poses) and reused: resizing moves values inside the
+// arrays, never reallocates.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "common/geometry.h"
+
+namespace coopnav::planner {
+
+// A human's predicted path: positions at times after the cycle's start (seconds, ascending).
+struct PredictedSample {
+  double t_s = 0.0;
+  Vec2 position;
+};
+
+class BandSet {
+ public:
+  BandSet(int max_agents, int max_poses);
+
+  int max_agents() const { return max_agents_; }
+  int max_poses() const { return max_poses_; }
+  int num_agents() const { return num_agents_; }  // 1 (robot) + humans in the band set
+  int num_poses() const { return num_poses_; }
+  bool empty() const { return num_poses_ == 0; }
+
+  // Pose i of agent a (0 = robot), 3 doubles x, y, theta; stable until the next resize.
+  double* pose(int agent, int i) { return &poses_[Index(agent, i)]; }
+  const double* pose(int agent, int i) const { return &poses_[Index(agent, i)]; }
+  Pose2D pose2d(int agent, int i) const {
+    const double* p = pose(agent, i);
+    return {p[0], p[1], p[2]};
+  }
+  void SetPose(int agent, int i, const Pose2D& p);
+  // Interval between poses i and i+1, shared by every band.
+  double* dt(int i) { return &dts_[i]; }
+  double dt_value(int i) const { return dts_[i]; }
+  double duration_s() const;
+
+  // Robot band: a straight line from start to goal, heading along the line (the goal heading on
+  // the last pose), spaced so that cruising at cruise_speed_mps takes dt_ref_s per interval
+  // (clamped to the capacity, with longer intervals). The human bands keep their slots but
+  // must be initialised again (the grid changed).
+  void InitializeRobot(const Pose2D& start, const Pose2D& goal, double cruise_speed_mps,
+                       double dt_ref_s, int min_poses);
+  // Sets the number of human bands (agents 1..humans); new ones must be initialised next.
+  void SetNumHumans(int humans);
+  // Human band a from its predicted path, sampled at the grid times (linear interpolation,
+  // held at the last sample); pose 0 is the measured pose, headings follow the motion.
+  void InitializeHuman(int agent, const Pose2D& measured, std::span<const PredictedSample> path);
+
+  // Keeps every interval near dt_ref: splits dt_i > dt_ref + hysteresis (a new pose in every
+  // band at the midpoint), merges dt_i < dt_ref - hysteresis with its successor (removes pose
+  // i+1 from every band). The first and the last pose are never removed. Returns true if the
+  // number of poses changed (a structure change for the optimiser).
+  bool Resize(double dt_ref_s, double hysteresis_s, int min_poses);
+
+  // Warm start: drops the poses the robot has passed in elapsed_s (the grid times t_i <=
+  // elapsed_s, keeping at least min_poses), in every band, so the next cycle starts where time
+  // is now. Returns true if poses were removed.
+  bool PrunePassed(double elapsed_s, int min_poses);
+
+  // Moves a human band's slot (used when the set of humans changes): agent `to` takes the poses
+  // of agent `from`.
+  void CopyAgent(int from, int to);
+  // Agent `to` takes agent `from`'s poses of another band set with the same capacity.
+  void CopyAgentFrom(const BandSet& other, int from, int to);
+
+ private:
+  size_t Index(int agent, int i) const {
+    return (static_cast<size_t>(agent) * max_poses_ + i) * 3;
+  }
+  void InsertPose(int after);  // a pose between `after` and `after + 1` in every band
+  void RemovePose(int i);      // pose i from every band (0 < i < num_poses - 1)
+
+  int max_agents_;
+  int max_poses_;
+  int num_agents_ = 1;
+  int num_poses_ = 0;
+  std::vector<double> poses_;  // [agent][pose][x, y, theta]
+  std::vector<double> dts_;    // max_poses - 1
+};
+
+}  // namespace coopnav::planner

@@ -1,0 +1,243 @@
+#include "planner/cycle.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+
+namespace coopnav::planner {
+
+namespace {
+
+SolverOptions InnerSolverOptions(const CycleOptions& options) {
+  SolverOptions solver = options.solver;
+  solver.max_iterations = options.inner_iterations;
+  return solver;
+}
+
+bool InputIsValid(const CycleInput& input) {
+  if (!IsFinite(input.robot_pose_in_map)) return false;
+  if (input.has_goal && !IsFinite(input.goal_in_map)) return false;
+  for (const HumanInput& human : input.humans) {
+    if (!IsFinite(human.pose_in_map)) return false;
+    double last_t = 0.0;
+    for (const PredictedSample& s : human.predicted_path) {
+      if (!std::isfinite(s.t_s) || !std::isfinite(s.position.x) || !std::isfinite(s.position.y) ||
+          s.t_s < last_t) {
+        return false;
+      }
+      last_t = s.t_s;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+CyclePlanner::CyclePlanner(const CycleOptions& options, BandTermProvider* provider,
+                           const Clock* clock)
+    : options_(options),
+      provider_(provider),
+      clock_(clock),
+      bands_(options.max_humans_in_band + 1, options.max_poses),
+      previous_(options.max_humans_in_band + 1, options.max_poses),
+      solver_(InnerSolverOptions(options)) {
+  assert(provider_ != nullptr && clock_ != nullptr);
+  assert(options.max_humans_in_band >= 0 &&
+         options.max_humans_in_band <= CycleOptions::kMaxHumansInBand);
+  assert(options.min_poses >= 2 && options.max_poses >= options.min_poses);
+  human_ids_.reserve(options.max_humans_in_band);
+  pose_blocks_.assign(static_cast<size_t>(options.max_humans_in_band + 1) * options.max_poses, -1);
+  dt_blocks_.reserve(options.max_poses);
+}
+
+int CyclePlanner::SelectHumans(const CycleInput& input,
+                               std::array<int, CycleOptions::kMaxHumansInBand>& out) const {
+  // The K nearest by distance to the robot: an insertion into a sorted list of at most K,
+  // O(N K) and allocation free for any number of tracks. The others are left to the term
+  // provider as moving obstacles (it sees every input human in Update).
+  const int k_max = options_.max_humans_in_band;
+  std::array<double, CycleOptions::kMaxHumansInBand> best_distance{};
+  int count = 0;
+  const Vec2 robot = input.robot_pose_in_map.Position();
+  for (int h = 0; h < static_cast<int>(input.humans.size()); ++h) {
+    const double d = (input.humans[h].pose_in_map.Position() - robot).Norm();
+    if (count == k_max && (k_max == 0 || d >= best_distance[count - 1])) continue;
+    int pos = count < k_max ? count++ : count - 1;
+    while (pos > 0 && best_distance[pos - 1] > d) {
+      best_distance[pos] = best_distance[pos - 1];
+      out[pos] = out[pos - 1];
+      --pos;
+    }
+    best_distance[pos] = d;
+    out[pos] = h;
+  }
+  // Slots in track-id order: a stable assignment, so a human keeps its band (and warm start)
+  // while the set of the K nearest changes around it.
+  std::sort(out.begin(), out.begin() + count, [&](int a, int b) {
+    return input.humans[a].track_id < input.humans[b].track_id;
+  });
+  return count;
+}
+
+BandGraph CyclePlanner::Graph() const {
+  return BandGraph(bands_, human_ids_, pose_blocks_, dt_blocks_);
+}
+
+void CyclePlanner::RebuildProblem() {
+  problem_.Clear();
+  dt_blocks_.clear();
+  const int n = bands_.num_poses();
+  // Block keys give the solver's variable orderings: time index = grid index, shared
+  // intervals belong to no agent (-1), so in time-major order dt_i precedes the poses at t_i.
+  for (int i = 0; i + 1 < n; ++i) {
+    dt_blocks_.push_back(problem_.AddTimeBlock(bands_.dt(i), {-1, i}, options_.min_dt_s));
+  }
+  for (int a = 0; a < bands_.num_agents(); ++a) {
+    for (int i = 0; i < n; ++i) {
+      pose_blocks_[static_cast<size_t>(a) * bands_.max_poses() + i] =
+          problem_.AddPoseBlock(bands_.pose(a, i), {a, i});
+    }
+    // Measured start poses are fixed; so is the robot's (local) goal.
+    problem_.SetFixed(pose_blocks_[static_cast<size_t>(a) * bands_.max_poses()], true);
+  }
+  problem_.SetFixed(pose_blocks_[n - 1], true);
+  provider_->AddTerms(Graph(), problem_);
+  structure_dirty_ = false;
+}
+
+VelocityCommand CyclePlanner::CommandFromBand() const {
+  const Pose2D p0 = bands_.pose2d(0, 0);
+  const Pose2D p1 = bands_.pose2d(0, 1);
+  const double dt = std::max(bands_.dt_value(0), 1e-6);
+  const Vec2 delta = p1.Position() - p0.Position();
+  const double forward = delta.Dot({std::cos(p0.theta), std::sin(p0.theta)});
+  VelocityCommand command;
+  command.linear_mps = (forward >= 0.0 ? 1.0 : -1.0) * delta.Norm() / dt;
+  command.angular_rps = NormalizeAngle(p1.theta - p0.theta) / dt;
+  command.linear_mps =
+      std::clamp(command.linear_mps, -options_.max_backward_speed_mps, options_.max_speed_mps);
+  command.angular_rps = std::clamp(command.angular_rps, -options_.max_angular_speed_rps,
+                                   options_.max_angular_speed_rps);
+  return command;
+}
+
+CycleResult CyclePlanner::Plan(const CycleInput& input) {
+  const Time start = clock_->Now();
+  CycleResult result;
+  auto finish = [&](CycleStatus status) {
+    result.status = status;
+    if (!IsUsable(status)) result.command = VelocityCommand{};
+    result.humans_in_band = bands_.num_agents() - 1;
+    result.num_poses = bands_.num_poses();
+    result.elapsed = clock_->Now() - start;
+    return result;
+  };
+  if (!InputIsValid(input)) return finish(CycleStatus::kInvalidInput);
+  if (!input.has_goal) {
+    have_plan_ = false;
+    return finish(CycleStatus::kNoGoal);
+  }
+
+  // Robot band: warm start (prune what the elapsed time has consumed, pose 0 := measured) or
+  // fresh initialisation when there is no usable previous plan or the goal jumped.
+  const bool reinit =
+      !have_plan_ ||
+      (input.goal_in_map.Position() - last_goal_.Position()).Norm() > options_.reinit_goal_moved_m;
+  if (reinit) {
+    bands_.InitializeRobot(input.robot_pose_in_map, input.goal_in_map, options_.cruise_speed_mps,
+                           options_.dt_ref_s, options_.min_poses);
+    structure_dirty_ = true;
+    result.reinitialized = true;
+  } else {
+    const double elapsed_s = (input.stamp - last_stamp_).Seconds();
+    if (elapsed_s > 0.0 && bands_.PrunePassed(elapsed_s, options_.min_poses)) {
+      structure_dirty_ = true;
+    }
+    bands_.SetPose(0, 0, input.robot_pose_in_map);
+    bands_.SetPose(0, bands_.num_poses() - 1, input.goal_in_map);
+  }
+
+  // Human bands: the K nearest, re-slotted by track id; a human that was already in the band
+  // set keeps its (pruned) band, others start from their prediction.
+  std::array<int, CycleOptions::kMaxHumansInBand> selected{};
+  const int count = SelectHumans(input, selected);
+  bool same_humans = count == static_cast<int>(human_ids_.size());
+  for (int s = 0; same_humans && s < count; ++s) {
+    same_humans = input.humans[selected[s]].track_id == human_ids_[s];
+  }
+  std::array<bool, CycleOptions::kMaxHumansInBand> fresh{};
+  if (!same_humans) {
+    previous_ = bands_;  // same capacity: copies into the existing storage
+    const int old_count = static_cast<int>(human_ids_.size());
+    bands_.SetNumHumans(count);
+    for (int s = 0; s < count; ++s) {
+      const int64_t id = input.humans[selected[s]].track_id;
+      int old_slot = -1;
+      for (int o = 0; o < old_count; ++o) {
+        if (human_ids_[o] == id) old_slot = o;
+      }
+      if (old_slot >= 0 && !reinit) {
+        bands_.CopyAgentFrom(previous_, old_slot + 1, s + 1);
+      } else {
+        fresh[s] = true;
+      }
+    }
+    human_ids_.clear();
+    for (int s = 0; s < count; ++s) human_ids_.push_back(input.humans[selected[s]].track_id);
+    structure_dirty_ = true;
+  }
+  for (int s = 0; s < count; ++s) {
+    const HumanInput& human = input.humans[selected[s]];
+    const int agent = s + 1;
+    const double jump = (human.pose_in_map.Position() - bands_.pose2d(agent, 0).Position()).Norm();
+    if (reinit || fresh[s] || jump > options_.human_jump_m) {
+      bands_.InitializeHuman(agent, human.pose_in_map, human.predicted_path);
+    } else {
+      bands_.SetPose(agent, 0, human.pose_in_map);
+    }
+  }
+
+  if (structure_dirty_) {
+    RebuildProblem();
+    ++result.structure_rebuilds;
+  }
+  provider_->Update(input, Graph());
+
+  // Outer loop: resize (every band together, on the shared grid), rebuild if the structure
+  // changed, then the inner LM iterations within what is left of the budget.
+  bool timed_out = false;
+  for (int outer = 0; outer < options_.outer_iterations; ++outer) {
+    if (outer > 0 && bands_.Resize(options_.dt_ref_s, options_.dt_hysteresis_s, options_.min_poses)) {
+      RebuildProblem();
+      provider_->Update(input, Graph());
+      ++result.structure_rebuilds;
+    }
+    const Duration remaining = options_.budget - (clock_->Now() - start);
+    if (remaining <= Duration::Zero()) {
+      timed_out = true;
+      break;
+    }
+    const SolverSummary summary = solver_.Solve(problem_, *clock_, remaining);
+    ++result.outer_iterations;
+    result.lm_iterations += summary.iterations;
+    result.final_cost = summary.final_cost;
+    if (summary.status == SolverStatus::kNumericalFailure) {
+      have_plan_ = false;  // start afresh next cycle
+      return finish(CycleStatus::kSolverFailure);
+    }
+    if (summary.status == SolverStatus::kTimeout) {
+      timed_out = true;
+      break;
+    }
+  }
+
+  have_plan_ = true;
+  last_stamp_ = input.stamp;
+  last_goal_ = input.goal_in_map;
+  result.command = CommandFromBand();
+  const int check = std::min(options_.feasibility_check_poses, bands_.num_poses());
+  if (!provider_->IsFeasible(bands_, check)) return finish(CycleStatus::kInfeasible);
+  return finish(timed_out ? CycleStatus::kTimeout : CycleStatus::kOk);
+}
+
+}  // namespace coopnav::planner

@@ -1,0 +1,148 @@
+// One planning cycle: choose the humans that get bands, warm-start or initialise the bands,
+// keep them on the shared time grid (band.h), run the outer loop (resize, rebuild what changed,
+// inner Levenberg-Marquardt iterations) within the cycle's wall-clock budget, and turn the
+// first interval of the robot band into a velocity command.
+//
+// The cost terms are not known here: a BandTermProvider adds them for the current bands
+// whenever the structure changes, and updates their per-cycle data every cycle. The planner
+// owns the bands, the problem graph and the solver; it never throws and reports a CycleStatus.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "common/geometry.h"
+#include "common/status.h"
+#include "common/time.h"
+#include "planner/band.h"
+#include "planner/solver/levenberg_marquardt.h"
+#include "planner/solver/problem.h"
+
+namespace coopnav::planner {
+
+// A tracked human and its predicted path (times relative to the cycle's stamp).
+struct HumanInput {
+  int64_t track_id = 0;
+  Pose2D pose_in_map;
+  std::span<const PredictedSample> predicted_path;
+};
+
+struct CycleInput {
+  Time stamp;                // when the inputs were valid; the grid's t = 0
+  Pose2D robot_pose_in_map;
+  bool has_goal = false;
+  Pose2D goal_in_map;        // the local goal (from the global plan)
+  std::span<const HumanInput> humans;
+};
+
+struct VelocityCommand {
+  double linear_mps = 0.0;    // forward (+) / backward (-) along the robot's heading
+  double angular_rps = 0.0;   // counter-clockwise (+)
+};
+
+struct CycleOptions {
+  static constexpr int kMaxHumansInBand = 32;  // capacity of the band set (storage is static)
+
+  int max_humans_in_band = 8;      // K nearest humans get bands (issue: no hard cap below this)
+  int max_poses = 100;             // per band
+  int min_poses = 3;
+  double dt_ref_s = 0.3;
+  double dt_hysteresis_s = 0.1;
+  double min_dt_s = 0.01;          // lower bound on every interval
+  int outer_iterations = 4;
+  int inner_iterations = 5;
+  Duration budget = Duration::FromMilliseconds(50.0);
+  double cruise_speed_mps = 0.7;   // spacing of a freshly initialised robot band
+  double max_speed_mps = 0.7;
+  double max_backward_speed_mps = 0.2;
+  double max_angular_speed_rps = 1.2;
+  double reinit_goal_moved_m = 1.0;   // re-initialise the robot band when the goal jumps
+  double human_jump_m = 1.0;          // re-initialise a human band when its track jumps
+  int feasibility_check_poses = 3;    // poses of the robot band checked before commanding
+  SolverOptions solver;               // max_iterations is set from inner_iterations
+};
+
+// What a term provider sees: the bands, which track each human slot holds, and where each
+// variable sits in the problem.
+class BandGraph {
+ public:
+  BandGraph(const BandSet& bands, std::span<const int64_t> human_track_ids,
+            std::span<const Problem::BlockId> pose_blocks, std::span<const Problem::BlockId> dt_blocks)
+      : bands_(bands), ids_(human_track_ids), pose_blocks_(pose_blocks), dt_blocks_(dt_blocks) {}
+  const BandSet& bands() const { return bands_; }
+  int num_agents() const { return bands_.num_agents(); }
+  int num_poses() const { return bands_.num_poses(); }
+  int64_t human_track_id(int agent) const { return ids_[agent - 1]; }  // agent >= 1
+  Problem::BlockId pose_block(int agent, int i) const {
+    return pose_blocks_[static_cast<size_t>(agent) * bands_.max_poses() + i];
+  }
+  Problem::BlockId dt_block(int i) const { return dt_blocks_[i]; }
+
+ private:
+  const BandSet& bands_;
+  std::span<const int64_t> ids_;
+  std::span<const Problem::BlockId> pose_blocks_;
+  std::span<const Problem::BlockId> dt_blocks_;
+};
+
+class BandTermProvider {
+ public:
+  virtual ~BandTermProvider() = default;
+  // After every structure change: add the terms for the current bands (the problem has just
+  // been cleared and holds the blocks). May allocate (it is not the steady state).
+  virtual void AddTerms(const BandGraph& graph, Problem& problem) = 0;
+  // Every cycle, before optimising: update per-cycle data held by the terms (goal, obstacles,
+  // measured velocity). Must not allocate.
+  virtual void Update(const CycleInput& input, const BandGraph& graph) = 0;
+  // After optimising: whether the first `poses` robot poses are free of collisions.
+  virtual bool IsFeasible(const BandSet& bands, int poses) const = 0;
+};
+
+struct CycleResult {
+  CycleStatus status = CycleStatus::kSolverFailure;
+  VelocityCommand command;       // zero unless IsUsable(status)
+  int humans_in_band = 0;
+  int num_poses = 0;
+  int outer_iterations = 0;
+  int lm_iterations = 0;
+  int structure_rebuilds = 0;
+  bool reinitialized = false;    // the robot band was initialised afresh this cycle
+  double final_cost = 0.0;
+  Duration elapsed;
+};
+
+class CyclePlanner {
+ public:
+  // provider and clock must outlive the planner.
+  CyclePlanner(const CycleOptions& options, BandTermProvider* provider, const Clock* clock);
+
+  CycleResult Plan(const CycleInput& input);
+
+  const BandSet& bands() const { return bands_; }
+  const Problem& problem() const { return problem_; }
+
+ private:
+  int SelectHumans(const CycleInput& input, std::array<int, CycleOptions::kMaxHumansInBand>& out) const;
+  void RebuildProblem();
+  BandGraph Graph() const;
+  VelocityCommand CommandFromBand() const;
+
+  CycleOptions options_;
+  BandTermProvider* provider_;
+  const Clock* clock_;
+  BandSet bands_;
+  BandSet previous_;  // scratch copy for re-slotting humans (allocated once)
+  Problem problem_;
+  LevenbergMarquardt solver_;
+  std::vector<int64_t> human_ids_;           // slot a-1 -> track id
+  std::vector<Problem::BlockId> pose_blocks_;  // [agent][pose]
+  std::vector<Problem::BlockId> dt_blocks_;
+  bool have_plan_ = false;
+  bool structure_dirty_ = true;
+  Time last_stamp_;
+  Pose2D last_goal_;
+};
+
+}  // namespace coopnav::planner

@@ -1,0 +1,102 @@
+#include "planner/band.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+namespace coopnav::planner {
+namespace {
+
+TEST(BandSetTest, RobotBandIsAStraightLineDrivenAtCruiseSpeed) {
+  BandSet bands(3, 50);
+  bands.InitializeRobot({0.0, 0.0, 0.3}, {3.0, 0.0, 0.0}, 0.5, 0.3, 3);
+  // 3 m at 0.5 m/s in 0.3 s steps: 0.15 m per step, 20 intervals, 21 poses.
+  ASSERT_EQ(bands.num_poses(), 21);
+  EXPECT_NEAR(bands.duration_s(), 6.0, 1e-12);
+  for (int i = 0; i + 1 < bands.num_poses(); ++i) EXPECT_NEAR(bands.dt_value(i), 0.3, 1e-12);
+  EXPECT_NEAR(bands.pose(0, 10)[0], 1.5, 1e-12);
+  EXPECT_EQ(bands.pose(0, 0)[2], 0.3);   // measured heading kept
+  EXPECT_EQ(bands.pose(0, 10)[2], 0.0);  // along the line
+}
+
+TEST(BandSetTest, RobotBandIsClampedToCapacityWithLongerIntervals) {
+  BandSet bands(1, 10);
+  bands.InitializeRobot({0.0, 0.0, 0.0}, {9.0, 0.0, 0.0}, 0.5, 0.3, 3);
+  EXPECT_EQ(bands.num_poses(), 10);
+  EXPECT_NEAR(bands.duration_s(), 18.0, 1e-12);  // still 9 m at 0.5 m/s
+}
+
+TEST(BandSetTest, HumanBandSamplesThePredictionAtTheSharedGridTimes) {
+  BandSet bands(2, 50);
+  bands.InitializeRobot({0.0, 0.0, 0.0}, {3.0, 0.0, 0.0}, 0.5, 0.3, 3);
+  bands.SetNumHumans(1);
+  // Walking at (-1, 0.5) m/s from (5, 0), predicted every 0.5 s for 5 s.
+  std::vector<PredictedSample> path;
+  for (int k = 1; k <= 10; ++k) path.push_back({0.5 * k, {5.0 - 0.5 * k, 0.25 * k}});
+  bands.InitializeHuman(1, {5.0, 0.0, M_PI}, path);
+  double t = 0.0;
+  for (int i = 0; i < bands.num_poses(); ++i) {
+    const double tc = std::min(t, 5.0);  // held at the last sample
+    EXPECT_NEAR(bands.pose(1, i)[0], 5.0 - tc, 1e-9) << i;
+    EXPECT_NEAR(bands.pose(1, i)[1], 0.5 * tc, 1e-9) << i;
+    if (i + 1 < bands.num_poses()) t += bands.dt_value(i);
+  }
+  EXPECT_NEAR(bands.pose(1, 3)[2], std::atan2(0.5, -1.0), 1e-9);  // heading along the motion
+}
+
+TEST(BandSetTest, ResizeSplitsLongIntervalsInEveryBandAndKeepsTheDuration) {
+  BandSet bands(2, 50);
+  bands.InitializeRobot({0.0, 0.0, 0.0}, {1.2, 0.0, 0.0}, 1.0, 0.3, 3);  // 5 poses, dt 0.3
+  bands.SetNumHumans(1);
+  for (int i = 0; i < bands.num_poses(); ++i) bands.SetPose(1, i, {5.0, 1.0 * i, 0.0});
+  *bands.dt(1) = 0.9;  // between poses 1 and 2
+  const double duration = bands.duration_s();
+  ASSERT_TRUE(bands.Resize(0.3, 0.1, 3));
+  EXPECT_EQ(bands.num_poses(), 6);
+  EXPECT_NEAR(bands.duration_s(), duration, 1e-12);
+  EXPECT_NEAR(bands.dt_value(1), 0.45, 1e-12);
+  EXPECT_NEAR(bands.dt_value(2), 0.45, 1e-12);
+  // The new pose 2 is the midpoint in the robot band and in the human band alike.
+  EXPECT_NEAR(bands.pose(0, 2)[0], 0.45, 1e-12);
+  EXPECT_NEAR(bands.pose(1, 2)[1], 1.5, 1e-12);
+  EXPECT_NEAR(bands.pose(1, 3)[1], 2.0, 1e-12);  // old pose 2 moved to index 3
+  // 0.45 > 0.4: a second pass splits again.
+  EXPECT_TRUE(bands.Resize(0.3, 0.1, 3));
+  EXPECT_EQ(bands.num_poses(), 8);
+  for (int i = 0; i + 1 < bands.num_poses(); ++i) EXPECT_LE(bands.dt_value(i), 0.4) << i;
+}
+
+TEST(BandSetTest, ResizeMergesShortIntervalsButKeepsFirstAndLastPose) {
+  BandSet bands(2, 50);
+  bands.InitializeRobot({0.0, 0.0, 0.0}, {2.4, 0.0, 0.0}, 1.0, 0.3, 3);  // 9 poses
+  bands.SetNumHumans(1);
+  for (int i = 0; i < bands.num_poses(); ++i) bands.SetPose(1, i, {0.0, 1.0 * i, 0.0});
+  for (int i = 0; i + 1 < bands.num_poses(); ++i) *bands.dt(i) = 0.1;
+  const double duration = bands.duration_s();
+  ASSERT_TRUE(bands.Resize(0.3, 0.1, 3));
+  EXPECT_LT(bands.num_poses(), 9);
+  EXPECT_GE(bands.num_poses(), 3);
+  EXPECT_NEAR(bands.duration_s(), duration, 1e-12);
+  EXPECT_EQ(bands.pose(0, 0)[0], 0.0);
+  EXPECT_NEAR(bands.pose(0, bands.num_poses() - 1)[0], 2.4, 1e-12);  // goal kept
+  EXPECT_EQ(bands.pose(1, bands.num_poses() - 1)[1], 8.0);           // human end kept
+  EXPECT_FALSE(BandSet(bands).Resize(0.3, 10.0, 3));                  // inside hysteresis
+}
+
+TEST(BandSetTest, PruneDropsTheElapsedPosesFromEveryBand) {
+  BandSet bands(2, 50);
+  bands.InitializeRobot({0.0, 0.0, 0.0}, {3.0, 0.0, 0.0}, 0.5, 0.3, 3);  // 21 poses
+  bands.SetNumHumans(1);
+  for (int i = 0; i < bands.num_poses(); ++i) bands.SetPose(1, i, {10.0 - i, 0.0, 0.0});
+  ASSERT_TRUE(bands.PrunePassed(0.65, 3));  // t = 0.3 and 0.6 have passed
+  EXPECT_EQ(bands.num_poses(), 19);
+  EXPECT_NEAR(bands.pose(0, 0)[0], 0.3, 1e-12);
+  EXPECT_EQ(bands.pose(1, 0)[0], 8.0);
+  EXPECT_FALSE(bands.PrunePassed(0.2, 3));
+  EXPECT_TRUE(bands.PrunePassed(100.0, 3));  // never below min_poses
+  EXPECT_EQ(bands.num_poses(), 3);
+}
+
+}  // namespace
+}  // namespace coopnav::planner
