@@ -21,11 +21,12 @@ void BM_LinearSolve(benchmark::State& state) {
   const int ordering_arg = static_cast<int>(state.range(1));
   const bool reuse = state.range(2) != 0;
   const int humans = static_cast<int>(state.range(3));
+  const bool human_human = state.range(4) != 0;
   const bool cholmod_amd = ordering_arg == 3;
   const auto ordering =
       cholmod_amd ? VariableOrdering::kAgentMajor : static_cast<VariableOrdering>(ordering_arg);
 
-  TebShapedProblem teb(humans, kPoses);
+  TebShapedProblem teb(humans, kPoses, human_human);
   NormalEquations equations;
   equations.Build(teb.problem, ordering);
   double cost = 0.0;
@@ -61,7 +62,7 @@ void BM_LinearSolve(benchmark::State& state) {
 }
 
 void LinearSolveArgs(benchmark::internal::Benchmark* b) {
-  b->ArgNames({"solver", "ordering", "reuse", "humans"});
+  b->ArgNames({"solver", "ordering", "reuse", "humans", "hh"});
   for (int humans : {0, 2, 8, 16}) {
     for (int solver = 0; solver < 3; ++solver) {
       for (int ordering = 0; ordering < 4; ++ordering) {
@@ -69,8 +70,14 @@ void LinearSolveArgs(benchmark::internal::Benchmark* b) {
         // Agent-major fill is dense beyond a couple of humans (1.3 M factor entries at h = 8,
         // ~1 s per factorisation): measured up to h = 8, not beyond.
         if (ordering == 0 && humans > 8) continue;
-        for (int reuse : {1, 0}) b->Args({solver, ordering, reuse, humans});
+        for (int reuse : {1, 0}) b->Args({solver, ordering, reuse, humans, 1});
       }
+    }
+  }
+  // Without human-human pairs (distance-gated in practice): symbolic reuse, all solvers.
+  for (int humans : {2, 8, 16}) {
+    for (int solver = 0; solver < 3; ++solver) {
+      for (int ordering = 1; ordering < 3; ++ordering) b->Args({solver, ordering, 1, humans, 0});
     }
   }
   b->Unit(benchmark::kMicrosecond);

@@ -74,7 +74,10 @@ struct TebShapedProblem {
   std::vector<std::unique_ptr<SmoothStandInTerm>> terms;
   Problem problem;
 
-  TebShapedProblem(int humans, int num_poses, unsigned seed = 42)
+  // human_human_pairs: every pair of humans at every pose (what the issue asks for by
+  // default; it makes every time slice a clique), or none (a provider that gates the
+  // human-human terms by distance sees few pairs).
+  TebShapedProblem(int humans, int num_poses, bool human_human_pairs = true, unsigned seed = 42)
       : agents(1 + humans), poses(num_poses) {
     std::mt19937 rng(seed);
     pose_values.assign(static_cast<size_t>(agents) * poses * 3, 0.0);
@@ -113,6 +116,7 @@ struct TebShapedProblem {
         if (i + 1 < poses) {
           add({pose[0][i], pose[0][i + 1], pose[h][i], pose[h][i + 1], dt[i]}, 2, 20.0);  // ttc, dir
         }
+        if (!human_human_pairs) continue;
         for (int k = h + 1; k < agents; ++k) add({pose[h][i], pose[k][i]}, 1, 20.0);  // h-h safety
       }
     }

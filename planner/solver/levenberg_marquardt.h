@@ -55,7 +55,8 @@ struct SolverOptions {
   double initial_damping_factor = 1e-4;   // tau in mu0 = tau * max diag(H)
   double max_damping = 1e32;              // beyond this the problem is numerically hopeless
   LinearSolverType linear_solver = LinearSolverType::kEigenSimplicialLdlt;
-  VariableOrdering ordering = VariableOrdering::kTimeMajor;
+  // Defaults chosen by measurement (docs/planner_solver.md): Eigen LDLT on the block-AMD order.
+  VariableOrdering ordering = VariableOrdering::kAmd;
   // Off only for the benchmark: redo the symbolic analysis before every factorisation.
   bool reuse_symbolic_factorisation = true;
   bool use_cholmod_amd = false;  // see MakeLinearSolver
