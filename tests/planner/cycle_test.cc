@@ -6,6 +6,8 @@
 #include <memory>
 #include <vector>
 
+// This binary counts heap allocations (for the steady-state test at the end).
+#include "tests/planner/solver/counting_allocator.h"
 #include "tests/planner/solver/test_terms.h"
 
 namespace coopnav::planner {
@@ -393,6 +395,38 @@ TEST(CyclePlannerTest, InvalidOrMissingInputIsReported) {
   const std::vector<HumanInput> humans = {{1, {2.0, 0.0, 0.0}, backwards}};
   input.humans = humans;
   EXPECT_EQ(planner.Plan(input).status, CycleStatus::kInvalidInput);
+}
+
+TEST(CyclePlannerTest, SteadyStateWarmStartedCycleDoesNotAllocate) {
+  StandInProvider provider;
+  CycleOptions options = Options();
+  CyclePlanner planner(options, &provider, &kClock);
+  const std::vector<PredictedSample> path_a = {{5.0, {-2.0, 2.0}}};
+  const std::vector<PredictedSample> path_b = {{5.0, {0.0, -3.0}}};
+  const std::vector<HumanInput> humans = {{1, {3.0, 2.0, M_PI}, path_a}, {2, {2.0, -1.0, 0.0}, path_b}};
+  CycleInput input = StraightInput();
+  input.humans = humans;
+  // Let the structure settle (initialisation, resizing) over a few cycles.
+  for (int k = 0; k < 5; ++k) {
+    input.stamp = input.stamp + Duration::FromSeconds(0.02);
+    ASSERT_TRUE(IsUsable(planner.Plan(input).status));
+  }
+  CycleResult result;
+  input.stamp = input.stamp + Duration::FromSeconds(0.02);
+  const auto counts = counting_allocator::CountAllocations([&] { result = planner.Plan(input); });
+  ASSERT_EQ(result.status, CycleStatus::kOk);
+  ASSERT_EQ(result.structure_rebuilds, 0);  // the steady state this test is about
+  EXPECT_GE(result.lm_iterations, 1);
+  EXPECT_EQ(result.humans_in_band, 2);
+  EXPECT_EQ(counts.news, 0);
+  EXPECT_EQ(counts.mallocs, 0);
+  // The counter does see allocations (a structure change: a third human appears).
+  const std::vector<HumanInput> three = {humans[0], humans[1], {3, {1.0, 3.0, 0.0}, path_b}};
+  input.humans = three;
+  input.stamp = input.stamp + Duration::FromSeconds(0.02);
+  const auto rebuild = counting_allocator::CountAllocations([&] { result = planner.Plan(input); });
+  EXPECT_GE(result.structure_rebuilds, 1);
+  EXPECT_GT(rebuild.news + rebuild.mallocs, 0);
 }
 
 }  // namespace

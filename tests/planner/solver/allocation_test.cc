@@ -7,56 +7,11 @@
 #include <gtest/gtest.h>
 
 #include <array>
-#include <atomic>
-#include <cstdlib>
-#include <new>
 #include <vector>
 
 #include "planner/solver/levenberg_marquardt.h"
+#include "tests/planner/solver/counting_allocator.h"
 #include "tests/planner/solver/test_terms.h"
-
-extern "C" {
-void* __libc_malloc(size_t size);
-void* __libc_calloc(size_t n, size_t size);
-void* __libc_realloc(void* p, size_t size);
-void __libc_free(void* p);
-}
-
-namespace {
-std::atomic<long> g_new_calls{0};
-std::atomic<long> g_malloc_calls{0};
-std::atomic<bool> g_counting{false};
-// Out of line so a debugger can break on exactly the counted allocations
-// (gdb -ex 'break NoteMalloc' ...) to find which call allocates.
-[[gnu::noinline]] void NoteMalloc() { g_malloc_calls.fetch_add(1); }
-}  // namespace
-
-extern "C" {
-void* malloc(size_t size) {
-  if (g_counting.load(std::memory_order_relaxed)) NoteMalloc();
-  return __libc_malloc(size);
-}
-void* calloc(size_t n, size_t size) {
-  if (g_counting.load(std::memory_order_relaxed)) NoteMalloc();
-  return __libc_calloc(n, size);
-}
-void* realloc(void* p, size_t size) {
-  if (g_counting.load(std::memory_order_relaxed)) NoteMalloc();
-  return __libc_realloc(p, size);
-}
-void free(void* p) { __libc_free(p); }
-}
-
-void* operator new(size_t size) {
-  if (g_counting.load(std::memory_order_relaxed)) g_new_calls.fetch_add(1);
-  if (void* p = __libc_malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](size_t size) { return operator new(size); }
-void operator delete(void* p) noexcept { __libc_free(p); }
-void operator delete[](void* p) noexcept { __libc_free(p); }
-void operator delete(void* p, size_t) noexcept { __libc_free(p); }
-void operator delete[](void* p, size_t) noexcept { __libc_free(p); }
 
 namespace coopnav::planner {
 namespace {
@@ -65,20 +20,8 @@ using testing::PoseBetweenTerm;
 using testing::PosePriorTerm;
 using testing::ScalarPriorTerm;
 
-struct Counts {
-  long news = 0;
-  long mallocs = 0;
-};
-
-template <typename F>
-Counts CountAllocations(F&& f) {
-  g_new_calls = 0;
-  g_malloc_calls = 0;
-  g_counting = true;
-  f();
-  g_counting = false;
-  return {g_new_calls.load(), g_malloc_calls.load()};
-}
+using counting_allocator::CountAllocations;
+using counting_allocator::Counts;
 
 // A chain-of-poses problem shaped like a band: 3 agents x 20 poses with shared time blocks.
 struct BandLike {
