@@ -1,4 +1,6 @@
-include(${CMAKE_CURRENT_SOURCE_DIR}/terms/terms.cmake)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/terms/terms.cmake)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/terms/terms.cmake)
+endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/solver/solver.cmake)
   include(${CMAKE_CURRENT_SOURCE_DIR}/solver/solver.cmake)
 endif()
