@@ -1,0 +1,10 @@
+# coopnav_perception: human track filter, odometry history, human-free obstacle map from laser
+# scans (OctoMap) merged with the static map, local obstacle query (2-D distance field) and human
+# prediction. A library with no DDS and no threads: the daemon feeds it common/messages.h values.
+add_library(coopnav_perception STATIC
+  track_filter.cc
+)
+coopnav_common_settings(coopnav_perception)
+target_include_directories(coopnav_perception PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(coopnav_perception PUBLIC coopnav_common coopnav_deps::octomap
+                                                coopnav_deps::dynamicedt3d)
