@@ -1,2 +1,8 @@
 coopnav_add_test(NAME perception_track_filter_test SOURCES track_filter_test.cc
                  LIBS coopnav_perception)
+coopnav_add_test(NAME perception_odometry_history_test SOURCES odometry_history_test.cc
+                 LIBS coopnav_perception)
+coopnav_add_test(NAME perception_obstacle_map_test SOURCES obstacle_map_test.cc
+                 LIBS coopnav_perception)
+coopnav_add_test(NAME perception_local_obstacles_test SOURCES local_obstacles_test.cc
+                 LIBS coopnav_perception)
