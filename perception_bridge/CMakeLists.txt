@@ -2,9 +2,11 @@
 # scans (OctoMap) merged with the static map, local obstacle query (2-D distance field) and human
 # prediction. A library with no DDS and no threads: the daemon feeds it common/messages.h values.
 add_library(coopnav_perception STATIC
+  grid_search.cc
   local_obstacles.cc
   obstacle_map.cc
   odometry_history.cc
+  prediction.cc
   track_filter.cc
 )
 coopnav_common_settings(coopnav_perception)

@@ -6,3 +6,7 @@ coopnav_add_test(NAME perception_obstacle_map_test SOURCES obstacle_map_test.cc
                  LIBS coopnav_perception)
 coopnav_add_test(NAME perception_local_obstacles_test SOURCES local_obstacles_test.cc
                  LIBS coopnav_perception)
+coopnav_add_test(NAME perception_grid_search_test SOURCES grid_search_test.cc
+                 LIBS coopnav_perception)
+coopnav_add_test(NAME perception_prediction_test SOURCES prediction_test.cc
+                 LIBS coopnav_perception)
