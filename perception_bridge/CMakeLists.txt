@@ -6,6 +6,7 @@ add_library(coopnav_perception STATIC
   local_obstacles.cc
   obstacle_map.cc
   odometry_history.cc
+  perception_bridge.cc
   perception_options.cc
   prediction.cc
   track_filter.cc

@@ -11,3 +11,4 @@ coopnav_add_test(NAME perception_grid_search_test SOURCES grid_search_test.cc
 coopnav_add_test(NAME perception_prediction_test SOURCES prediction_test.cc
                  LIBS coopnav_perception)
 coopnav_add_test(NAME perception_options_test SOURCES options_test.cc LIBS coopnav_perception)
+coopnav_add_test(NAME perception_bridge_test SOURCES bridge_test.cc LIBS coopnav_perception)

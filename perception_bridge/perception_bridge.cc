@@ -1,0 +1,42 @@
+#include "perception_bridge/perception_bridge.h"
+
+namespace coopnav::perception {
+
+PerceptionBridge::PerceptionBridge(const PerceptionOptions& options)
+    : options_(options),
+      filter_(options.track_filter),
+      odometry_(options.odometry),
+      map_(options.obstacle_map),
+      predictor_(options.prediction) {}
+
+CycleStatus PerceptionBridge::OnTrackedHumans(const TrackedHumansMsg& msg) {
+  return filter_.Update(msg, odometry_.PoseAt(msg.header.stamp));
+}
+
+CycleStatus PerceptionBridge::OnStaticMap(const OccupancyGridMsg& grid) {
+  const CycleStatus s = map_.SetStaticMap(grid);
+  if (s != CycleStatus::kOk) return s;
+  return predictor_.SetStaticMap(grid);
+}
+
+ScanInsertResult PerceptionBridge::OnScan(const LaserScanMsg& scan) {
+  const std::optional<Pose2D> pose = odometry_.PoseAt(scan.header.stamp);
+  if (!pose) {
+    ++scans_without_pose_;
+    ScanInsertResult r;
+    r.status = CycleStatus::kStaleInput;
+    return r;
+  }
+  ScanInsertResult r = map_.InsertScan(scan, *pose, filter_.tracks());
+  if (r.status == CycleStatus::kOk) {
+    local_.Build(map_, pose->Position(), options_.local_obstacles.window_half_size_m,
+                 scan.header.stamp);
+  }
+  return r;
+}
+
+PerceptionCounters PerceptionBridge::counters() const {
+  return {filter_.counters(), odometry_.counters(), map_.counters(), scans_without_pose_};
+}
+
+}  // namespace coopnav::perception
