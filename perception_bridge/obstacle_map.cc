@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <limits>
 
 namespace coopnav::perception {
 
@@ -18,6 +19,11 @@ ObstacleMap::ObstacleMap(const ObstacleMapOptions& options)
   hit_keys_.rehash(1 << 12);
   human_pos_.reserve(64);
   human_r2_.reserve(64);
+  free_cells_.reserve(1 << 17);
+  hit_cells_.reserve(1 << 12);
+  octomap::OcTreeKey k;
+  tree_->coordToKeyChecked(octomap::point3d(0.0f, 0.0f, static_cast<float>(plane_z_m())), k);
+  plane_kz_ = k[2];
 }
 
 CycleStatus ObstacleMap::SetStaticMap(const OccupancyGridMsg& grid) {
@@ -31,6 +37,7 @@ CycleStatus ObstacleMap::SetStaticMap(const OccupancyGridMsg& grid) {
   static_ = grid;
   static_cos_ = std::cos(grid.origin.theta);
   static_sin_ = std::sin(grid.origin.theta);
+  shadow_.clear();  // re-fitted to the new map (and refilled from the octree) at the next scan
   return CycleStatus::kOk;
 }
 
@@ -65,6 +72,95 @@ bool ObstacleMap::IsOccupied(Vec2 p) const {
   return IsOccupiedInStaticMap(p) || IsOccupiedInOctree(p);
 }
 
+void ObstacleMap::AllocateShadow(int kx0, int ky0, int nx, int ny) {
+  shadow_kx0_ = kx0;
+  shadow_ky0_ = ky0;
+  shadow_nx_ = nx;
+  shadow_ny_ = ny;
+  const size_t cells = static_cast<size_t>(nx) * static_cast<size_t>(ny);
+  shadow_.assign(cells, std::numeric_limits<float>::quiet_NaN());
+  stamp_.assign(cells, 0);
+  scan_id_ = 0;
+  if (tree_->getRoot() == nullptr) return;
+  for (auto it = tree_->begin_leafs(), end = tree_->end_leafs(); it != end; ++it) {
+    const octomap::OcTreeKey k = it.getIndexKey();
+    const int span = 1 << (tree_->getTreeDepth() - it.getDepth());
+    if (plane_kz_ < k[2] || plane_kz_ >= k[2] + span) continue;
+    for (int dy = 0; dy < span; ++dy) {
+      for (int dx = 0; dx < span; ++dx) {
+        size_t idx;
+        const octomap::OcTreeKey c(static_cast<uint16_t>(k[0] + dx),
+                                   static_cast<uint16_t>(k[1] + dy), plane_kz_);
+        if (ShadowIndex(c, idx)) shadow_[idx] = it->getLogOdds();
+      }
+    }
+  }
+}
+
+void ObstacleMap::EnsureShadow(Vec2 scan_origin) {
+  if (!shadow_.empty()) return;
+  double x0, y0, x1, y1;
+  if (!static_.data.empty()) {
+    // The static map's bounding box (it may be rotated), grown by the insert range.
+    const double w = static_.width * static_.resolution_m, h = static_.height * static_.resolution_m;
+    x0 = y0 = std::numeric_limits<double>::infinity();
+    x1 = y1 = -x0;
+    for (const Vec2 c : {Vec2{0, 0}, Vec2{w, 0}, Vec2{0, h}, Vec2{w, h}}) {
+      const double x = static_.origin.x + static_cos_ * c.x - static_sin_ * c.y;
+      const double y = static_.origin.y + static_sin_ * c.x + static_cos_ * c.y;
+      x0 = std::min(x0, x);
+      y0 = std::min(y0, y);
+      x1 = std::max(x1, x);
+      y1 = std::max(y1, y);
+    }
+    const double m = options_.max_insert_range_m;
+    x0 -= m;
+    y0 -= m;
+    x1 += m;
+    y1 += m;
+  } else {
+    const double h = 0.5 * options_.shadow_size_m;
+    x0 = scan_origin.x - h;
+    y0 = scan_origin.y - h;
+    x1 = scan_origin.x + h;
+    y1 = scan_origin.y + h;
+  }
+  // At most 4096 x 4096 cells (64 MB with the stamps); beyond, the plain octree path is used.
+  const double limit = 4096 * options_.resolution_m;
+  auto fit = [&](double& lo, double& hi, double centre) {
+    if (hi - lo > limit) {
+      lo = centre - 0.5 * limit;
+      hi = centre + 0.5 * limit;
+    }
+  };
+  fit(x0, x1, scan_origin.x);
+  fit(y0, y1, scan_origin.y);
+  octomap::OcTreeKey k0, k1;
+  const auto z = static_cast<float>(plane_z_m());
+  if (!tree_->coordToKeyChecked(octomap::point3d(static_cast<float>(x0), static_cast<float>(y0), z), k0) ||
+      !tree_->coordToKeyChecked(octomap::point3d(static_cast<float>(x1), static_cast<float>(y1), z), k1)) {
+    return;  // beyond the octree's range: slow path only
+  }
+  AllocateShadow(k0[0], k0[1], k1[0] - k0[0] + 1, k1[1] - k0[1] + 1);
+}
+
+void ObstacleMap::ApplyShadowed(size_t idx, bool hit) {
+  float& v = shadow_[idx];
+  const float lo = tree_->getClampingThresMinLog(), hi = tree_->getClampingThresMaxLog();
+  // Exactly OctoMap's early abort: an update towards a clamp the cell is already at changes
+  // nothing, so it is skipped without descending the tree.
+  if (!std::isnan(v) && (hit ? v >= hi : v <= lo)) return;
+  const float delta = hit ? tree_->getProbHitLog() : tree_->getProbMissLog();
+  const int ix = static_cast<int>(idx % static_cast<size_t>(shadow_nx_));
+  const int iy = static_cast<int>(idx / static_cast<size_t>(shadow_nx_));
+  const octomap::OcTreeKey key(static_cast<uint16_t>(shadow_kx0_ + ix),
+                               static_cast<uint16_t>(shadow_ky0_ + iy), plane_kz_);
+  // Not lazy: only the changed cells' ancestors are refreshed (no whole-tree pass). With one
+  // voxel layer no node ever has 8 equal children, so nothing is pruned.
+  const octomap::OcTreeNode* n = tree_->updateNode(key, delta, false);
+  v = n != nullptr ? n->getLogOdds() : std::clamp((std::isnan(v) ? 0.0f : v) + delta, lo, hi);
+}
+
 ScanInsertResult ObstacleMap::InsertScan(const LaserScanMsg& scan, const Pose2D& robot_pose,
                                          std::span<const FilteredTrack> humans) {
   ScanInsertResult result;
@@ -81,6 +177,12 @@ ScanInsertResult ObstacleMap::InsertScan(const LaserScanMsg& scan, const Pose2D&
   const double z = plane_z_m();
   const octomap::point3d origin(static_cast<float>(laser.x), static_cast<float>(laser.y),
                                 static_cast<float>(z));
+  EnsureShadow(laser.Position());
+  if (++scan_id_ >= (1u << 31)) {  // stamps hold 2 * id + 1
+    std::fill(stamp_.begin(), stamp_.end(), 0);
+    scan_id_ = 1;
+  }
+  const uint32_t seen_free = 2 * scan_id_, seen_hit = 2 * scan_id_ + 1;
 
   human_pos_.clear();
   human_r2_.clear();
@@ -96,6 +198,8 @@ ScanInsertResult ObstacleMap::InsertScan(const LaserScanMsg& scan, const Pose2D&
 
   free_keys_.clear();
   hit_keys_.clear();
+  free_cells_.clear();
+  hit_cells_.clear();
   const double range_max = scan.range_max_m;
   const double range_min = std::max(0.0, static_cast<double>(scan.range_min_m));
   const double clear_range = std::min(options_.max_insert_range_m, range_max);
@@ -111,12 +215,9 @@ ScanInsertResult ObstacleMap::InsertScan(const LaserScanMsg& scan, const Pose2D&
       continue;
     }
     if (r >= range_max) {  // no return (inf or at max range)
-      if (!options_.clear_on_no_return) {
-        ++result.beams_clear_only;
-        continue;
-      }
-      ray_len = clear_range;
       ++result.beams_clear_only;
+      if (!options_.clear_on_no_return) continue;
+      ray_len = clear_range;
     } else if (r > options_.max_insert_range_m) {
       ray_len = options_.max_insert_range_m;
       ++result.beams_clear_only;
@@ -143,18 +244,45 @@ ScanInsertResult ObstacleMap::InsertScan(const LaserScanMsg& scan, const Pose2D&
     // The end voxel is not part of the ray: a human beam leaves it untouched, so a wall right
     // behind a person is neither confirmed nor erased by that beam.
     if (tree_->computeRayKeys(origin, end3, ray_)) {
-      free_keys_.insert(ray_.begin(), ray_.end());
+      for (const octomap::OcTreeKey& k : ray_) {
+        size_t idx;
+        if (ShadowIndex(k, idx)) {
+          if (stamp_[idx] < seen_free) {
+            stamp_[idx] = seen_free;
+            free_cells_.push_back(static_cast<uint32_t>(idx));
+          }
+        } else {
+          free_keys_.insert(k);
+        }
+      }
     }
     if (hit) {
       octomap::OcTreeKey key;
-      if (tree_->coordToKeyChecked(end3, key)) hit_keys_.insert(key);
+      if (tree_->coordToKeyChecked(end3, key)) {
+        size_t idx;
+        if (ShadowIndex(key, idx)) {
+          if (stamp_[idx] != seen_hit) {
+            stamp_[idx] = seen_hit;
+            hit_cells_.push_back(static_cast<uint32_t>(idx));
+          }
+        } else {
+          hit_keys_.insert(key);
+        }
+      }
     }
   }
-  for (const octomap::OcTreeKey& k : free_keys_) {
-    if (hit_keys_.find(k) == hit_keys_.end()) tree_->updateNode(k, false, true);
+  // A cell both passed through and hit in one scan is a hit (OctoMap's computeUpdate rule).
+  for (const uint32_t idx : free_cells_) {
+    if (stamp_[idx] != seen_hit) ApplyShadowed(idx, false);
   }
-  for (const octomap::OcTreeKey& k : hit_keys_) tree_->updateNode(k, true, true);
-  tree_->updateInnerOccupancy();
+  for (const uint32_t idx : hit_cells_) ApplyShadowed(idx, true);
+  if (!free_keys_.empty() || !hit_keys_.empty()) {
+    for (const octomap::OcTreeKey& k : free_keys_) {
+      if (hit_keys_.find(k) == hit_keys_.end()) tree_->updateNode(k, false, true);
+    }
+    for (const octomap::OcTreeKey& k : hit_keys_) tree_->updateNode(k, true, true);
+    tree_->updateInnerOccupancy();
+  }
 
   ++counters_.scans_inserted;
   counters_.beams_human += result.beams_human;
@@ -178,8 +306,30 @@ void ObstacleMap::RasterizeWindow(Vec2 origin, int nx, int ny,
     }
   }
   if (tree_->getRoot() == nullptr) return;
-  // Leaf iteration in the window's box (≈ 3x faster than a search() per cell, platform notes).
   const double z = plane_z_m();
+  octomap::OcTreeKey k0;
+  size_t i0 = 0, i1 = 0;
+  if (!shadow_.empty() &&
+      tree_->coordToKeyChecked(octomap::point3d(static_cast<float>(origin.x + 0.5 * res),
+                                                static_cast<float>(origin.y + 0.5 * res),
+                                                static_cast<float>(z)),
+                               k0) &&
+      ShadowIndex(k0, i0) &&
+      ShadowIndex(octomap::OcTreeKey(static_cast<uint16_t>(k0[0] + nx - 1),
+                                     static_cast<uint16_t>(k0[1] + ny - 1), plane_kz_),
+                  i1)) {
+    // The window lies in the shadow, an exact mirror of the laser layer: read it directly.
+    const float thres = tree_->getOccupancyThresLog();
+    for (int iy = 0; iy < ny; ++iy) {
+      const float* row = &shadow_[i0 + static_cast<size_t>(iy) * static_cast<size_t>(shadow_nx_)];
+      uint8_t* out = &occupied[static_cast<size_t>(iy) * nx];
+      for (int ix = 0; ix < nx; ++ix) {
+        if (row[ix] >= thres) out[ix] = 1;  // false for NaN (never observed)
+      }
+    }
+    return;
+  }
+  // Leaf iteration in the window's box (≈ 3x faster than a search() per cell, platform notes).
   const octomap::point3d lo(static_cast<float>(origin.x + 0.25 * res),
                             static_cast<float>(origin.y + 0.25 * res), static_cast<float>(z));
   const octomap::point3d hi(static_cast<float>(origin.x + (nx - 0.25) * res),

@@ -10,6 +10,15 @@
 //
 // The merged map is the union: a cell is an obstacle when the static map or the octree says so.
 // Scans never erase static-map obstacles (the static map is what the site says is fixed).
+//
+// Speed: a 720-beam scan clearing out to 10 m touches ~165 k ray cells (~77 k distinct) per
+// scan; a hash set plus one OcTree::updateNode per distinct cell costs 15 + 60 ms here. Almost
+// all of those cells are already clamped, so the update would be a no-op (OctoMap's own early
+// abort, after a full tree descent). A dense 2-D mirror of the laser layer's log-odds (the
+// "shadow", same float arithmetic as the octree) deduplicates ray cells with a stamp array and
+// skips exactly those no-op updates, so only cells whose value changes reach the octree. The
+// octree stays the map of record; the shadow covers the static map (plus the insert range) or
+// `shadow_size_m` around the first scan, and cells outside it take the plain OctoMap path.
 #pragma once
 
 #include <octomap/OcTree.h>
@@ -42,6 +51,7 @@ struct ObstacleMapOptions {
   double occupancy_threshold = 0.5;   // octree: occupied at or above this probability
   int static_occupied_threshold = 65; // static map: values >= this are obstacles (0..100)
   bool static_unknown_is_obstacle = false;  // static map value -1
+  double shadow_size_m = 60.0;        // fast-path area without a static map (square, metres)
 };
 
 struct ScanInsertResult {
@@ -89,8 +99,22 @@ class ObstacleMap {
   bool has_static_map() const { return !static_.data.empty(); }
   // The z of the laser plane's voxel layer (every point is inserted at this height).
   double plane_z_m() const { return 0.5 * options_.resolution_m; }
+  // Cells of the laser layer mirrored for the fast path (0 before the first scan).
+  size_t shadow_cells() const { return shadow_.size(); }
 
  private:
+  // (Re)allocates the shadow over the given key rectangle and fills it from the octree.
+  void AllocateShadow(int kx0, int ky0, int nx, int ny);
+  void EnsureShadow(Vec2 scan_origin);
+  bool ShadowIndex(const octomap::OcTreeKey& k, size_t& idx) const {
+    const int ix = static_cast<int>(k[0]) - shadow_kx0_;
+    const int iy = static_cast<int>(k[1]) - shadow_ky0_;
+    if (ix < 0 || iy < 0 || ix >= shadow_nx_ || iy >= shadow_ny_) return false;
+    idx = static_cast<size_t>(iy) * static_cast<size_t>(shadow_nx_) + static_cast<size_t>(ix);
+    return true;
+  }
+  void ApplyShadowed(size_t idx, bool hit);
+
   int StaticValueAt(Vec2 p) const;  // -2 outside the static map
   bool StaticCellIsObstacle(int value) const;
 
@@ -100,8 +124,15 @@ class ObstacleMap {
   double static_cos_ = 1.0, static_sin_ = 0.0;
   ObstacleMapCounters counters_;
   // Scratch, reused between scans.
-  octomap::KeySet free_keys_;
+  octomap::KeySet free_keys_;  // slow path (outside the shadow)
   octomap::KeySet hit_keys_;
+  std::vector<float> shadow_;      // log-odds of the laser layer; NaN = never observed
+  std::vector<uint32_t> stamp_;    // 2 * scan id: seen free this scan; 2 * scan id + 1: hit
+  uint32_t scan_id_ = 0;
+  int shadow_kx0_ = 0, shadow_ky0_ = 0, shadow_nx_ = 0, shadow_ny_ = 0;
+  uint16_t plane_kz_ = 0;
+  std::vector<uint32_t> free_cells_;
+  std::vector<uint32_t> hit_cells_;
   octomap::KeyRay ray_;
   std::vector<Vec2> human_pos_;
   std::vector<double> human_r2_;

@@ -185,6 +185,50 @@ TEST(ObstacleMap, StaticMapIsMergedAndNotErasedByScans) {
   EXPECT_TRUE(map.IsOccupied({1.02, 0.02}));  // old map kept
 }
 
+// The fast path (a 2-D mirror skipping no-op updates) must give exactly the octree plain
+// OctoMap insertion gives: compare a map whose mirror covers everything with one whose mirror
+// covers only 1 x 1 m, cell by cell, on a scene with moving people and boxes.
+TEST(ObstacleMap, FastPathEqualsPlainOctoMapInsertion) {
+  ObstacleMapOptions fast_o, plain_o;
+  plain_o.shadow_size_m = 1.0;
+  ObstacleMap fast(fast_o), plain(plain_o);
+  World world;
+  world.segments.push_back({{6.0, -6.0}, {6.0, 6.0}});
+  world.segments.push_back({{-6.0, 4.0}, {6.0, 4.0}});
+  world.AddBox(2.0, -1.0, 2.5, -0.5);
+  for (int i = 0; i < 40; ++i) {
+    const Pose2D robot{0.05 * i, 0.02 * i, 0.03 * i};
+    world.circles = {{{3.0, -3.0 + 0.15 * i}, 0.3}, {{-2.0, 1.0 + 0.05 * i}, 0.3}};
+    if (i == 20) world.segments.resize(2);  // the box is taken away
+    FilteredTrack h = StandingHuman({3.0, -3.0 + 0.15 * i}, Time::FromSeconds(1 + 0.1 * i));
+    const auto scan = testing::SimulateScan(robot, world, 720, Time::FromSeconds(1 + 0.1 * i));
+    const auto rf = fast.InsertScan(scan, robot, {&h, 1});
+    const auto rp = plain.InsertScan(scan, robot, {&h, 1});
+    ASSERT_EQ(rf.beams_hit, rp.beams_hit);
+  }
+  ASSERT_GT(fast.shadow_cells(), 100000u);
+  ASSERT_LT(plain.shadow_cells(), 1000u);
+  size_t occupied = 0;
+  for (double x = -8.0; x < 8.0; x += 0.05) {
+    for (double y = -8.0; y < 8.0; y += 0.05) {
+      const Vec2 p{x + 0.01, y + 0.01};
+      const octomap::OcTreeNode* a = fast.octree().search(p.x, p.y, fast.plane_z_m());
+      const octomap::OcTreeNode* b = plain.octree().search(p.x, p.y, plain.plane_z_m());
+      ASSERT_EQ(a == nullptr, b == nullptr) << p.x << ", " << p.y;
+      if (a != nullptr) {
+        ASSERT_EQ(a->getLogOdds(), b->getLogOdds()) << p.x << ", " << p.y;
+      }
+      occupied += fast.IsOccupiedInOctree(p) ? 1 : 0;
+    }
+  }
+  EXPECT_GT(occupied, 300u);
+  // The window read from the mirror equals the one read from the octree's leaves.
+  std::vector<uint8_t> wf, wp;
+  fast.RasterizeWindow({-4.0, -4.0}, 160, 160, wf);
+  plain.RasterizeWindow({-4.0, -4.0}, 160, 160, wp);
+  EXPECT_EQ(wf, wp);
+}
+
 TEST(ObstacleMap, BadScansAreRejectedOrBeamsSkipped) {
   ObstacleMap map(ObstacleMapOptions{});
   const Pose2D robot{0.0, 0.0, 0.0};

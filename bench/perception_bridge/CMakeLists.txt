@@ -1,0 +1,3 @@
+add_executable(bench_perception bench_perception.cc)
+coopnav_common_settings(bench_perception)
+target_link_libraries(bench_perception PRIVATE coopnav_perception benchmark::benchmark)
