@@ -1,0 +1,7 @@
+coopnav_add_test(NAME global_map_io_test SOURCES map_io_test.cc LIBS coopnav_global)
+coopnav_add_test(NAME global_costmap_test SOURCES costmap_test.cc LIBS coopnav_global)
+coopnav_add_test(NAME global_human_costs_test SOURCES human_costs_test.cc LIBS coopnav_global)
+coopnav_add_test(NAME global_path_utils_test SOURCES path_utils_test.cc LIBS coopnav_global)
+coopnav_add_test(NAME global_planner_test SOURCES planner_test.cc LIBS coopnav_global)
+coopnav_add_test(NAME global_replan_policy_test SOURCES replan_policy_test.cc LIBS coopnav_global)
+coopnav_add_test(NAME global_options_test SOURCES options_test.cc LIBS coopnav_global)

@@ -1,0 +1,296 @@
+#include "global/global_planner.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "global/ompl_log.h"
+#include "global/path_utils.h"
+#include "tests/global/grid_astar.h"
+#include "tests/global/test_maps.h"
+
+namespace coopnav::global {
+namespace {
+
+using testing::GridAStar;
+
+OmplPlannerOptions TestPlannerOptions(PlannerType type = PlannerType::kInformedRrtStar) {
+  OmplPlannerOptions o;
+  o.planner = type;
+  o.time_budget_s = 0.5;
+  o.simplify_time_s = 0.1;
+  o.random_seed = 42;
+  return o;
+}
+
+// Every segment of the output lies in cells the robot may occupy.
+void ExpectCollisionFree(const Costmap& map, const GlobalPlanResult& r) {
+  ASSERT_GE(r.waypoints.size(), 2u);
+  ASSERT_GE(r.via_points.size(), 2u);
+  EXPECT_TRUE(std::isfinite(PathObjective(map, r.waypoints, 0.0)));
+  EXPECT_FALSE(IsPathBlocked(map, r.via_points));
+}
+
+struct Case {
+  std::string name;
+  OccupancyGridMsg (*map)();
+  Pose2D start;
+  Pose2D goal;
+};
+
+OccupancyGridMsg Corridor() { return testing::CorridorWithDoors(); }
+OccupancyGridMsg SmallOffice() { return testing::Office(24.0); }
+OccupancyGridMsg Maze() { return testing::Maze(); }
+
+class OracleTest : public ::testing::TestWithParam<std::tuple<Case, PlannerType, double>> {};
+
+// The OMPL path is collision free and within 10 % of the grid A* optimum of the same objective.
+TEST_P(OracleTest, WithinTenPercentOfGridAStar) {
+  const auto& [c, type, weight] = GetParam();
+  OmplPlannerOptions o = TestPlannerOptions(type);
+  o.cost_weight = weight;
+  GlobalPlanner planner(CostmapOptions{}, HumanCostOptions{}, o);
+  ASSERT_EQ(planner.SetMap(c.map()), "");
+  const GlobalPlanResult r = planner.Plan(c.start, c.goal);
+  ASSERT_EQ(r.status, GlobalPlanStatus::kOk) << r.message;
+  ExpectCollisionFree(planner.costmap(), r);
+  EXPECT_NEAR(r.waypoints.front().x, c.start.x, 1e-9);
+  EXPECT_NEAR(r.waypoints.back().y, c.goal.y, 1e-9);
+  EXPECT_DOUBLE_EQ(r.via_points.back().theta, c.goal.theta);
+
+  const auto oracle = GridAStar(planner.costmap(), c.start.Position(), c.goal.Position(), weight);
+  ASSERT_TRUE(oracle.found);
+  const double j_astar = PathObjective(planner.costmap(), oracle.path, weight);
+  const double j_ompl = PathObjective(planner.costmap(), r.waypoints, weight);
+  EXPECT_NEAR(j_ompl, r.objective, 1e-9);
+  EXPECT_LE(j_ompl, 1.10 * j_astar) << "A* " << j_astar << " OMPL " << j_ompl;
+  if (weight == 0.0) {
+    EXPECT_LE(r.length_m, 1.10 * PolylineLength(std::span<const Vec2>(oracle.path)));
+  }
+}
+
+const Case kCases[] = {
+    {"corridor", &Corridor, {1.0, 1.0, 0.0}, {19.0, 1.0, 0.0}},
+    {"corridor_back", &Corridor, {18.5, 5.0, 0.0}, {2.0, 3.0, 1.0}},
+    {"office", &SmallOffice, {2.0, 2.0, 0.0}, {20.0, 17.0, 0.0}},       // room to room
+    {"office_rooms", &SmallOffice, {5.0, 6.0, 0.0}, {18.0, 19.0, 0.0}},
+    {"maze", &Maze, {1.0, 1.0, 0.0}, {15.0, 15.0, 0.0}},
+    {"maze_cross", &Maze, {15.0, 1.0, 0.0}, {1.0, 15.0, 0.0}},
+};
+
+INSTANTIATE_TEST_SUITE_P(
+    Maps, OracleTest,
+    ::testing::Combine(::testing::ValuesIn(kCases),
+                       ::testing::Values(PlannerType::kInformedRrtStar, PlannerType::kBitStar),
+                       ::testing::Values(0.0, 1.0)),
+    [](const auto& info) {
+      return std::get<0>(info.param).name + "_" +
+             std::string(ToString(std::get<1>(info.param))) + "_w" +
+             std::to_string(static_cast<int>(std::get<2>(info.param)));
+    });
+
+class AllPlannersTest : public ::testing::TestWithParam<PlannerType> {};
+
+TEST_P(AllPlannersTest, SolveTheCorridorWithACollisionFreePath) {
+  GlobalPlanner planner(CostmapOptions{}, HumanCostOptions{}, TestPlannerOptions(GetParam()));
+  ASSERT_EQ(planner.SetMap(testing::CorridorWithDoors()), "");
+  const GlobalPlanResult r = planner.Plan({1.0, 1.0, 0.0}, {19.0, 1.0, 0.0});
+  ASSERT_EQ(r.status, GlobalPlanStatus::kOk) << r.message;
+  ExpectCollisionFree(planner.costmap(), r);
+  // Through three doors: at least the straight-line distance, and less than a detour twice that.
+  EXPECT_GT(r.length_m, 18.0);
+  EXPECT_LT(r.length_m, 36.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Planners, AllPlannersTest,
+                         ::testing::Values(PlannerType::kRrtConnect, PlannerType::kRrtStar,
+                                           PlannerType::kInformedRrtStar, PlannerType::kBitStar,
+                                           PlannerType::kPrmStar),
+                         [](const auto& info) { return std::string(ToString(info.param)); });
+
+TEST(GlobalPlannerTest, UnreachableGoalReportedWithoutSampling) {
+  OmplPlannerOptions o = TestPlannerOptions();
+  o.time_budget_s = 5.0;
+  GlobalPlanner planner(CostmapOptions{}, HumanCostOptions{}, o);
+  ASSERT_EQ(planner.SetMap(testing::SealedRoom()), "");
+  const GlobalPlanResult r = planner.Plan({2.0, 4.0, 0.0}, {10.0, 4.0, 0.0});
+  EXPECT_EQ(r.status, GlobalPlanStatus::kUnreachable) << r.message;
+  EXPECT_TRUE(r.via_points.empty());
+  EXPECT_EQ(r.solve_time_s, 0.0);  // OMPL never ran: not a timeout
+  EXPECT_EQ(ToCycleStatus(r.status), CycleStatus::kNoPath);
+  EXPECT_FALSE(GridAStar(planner.costmap(), {2.0, 4.0}, {10.0, 4.0}, 0.0).found);
+  // Same room: fine.
+  EXPECT_EQ(planner.Plan({2.0, 4.0, 0.0}, {6.0, 2.0, 0.0}).status, GlobalPlanStatus::kOk);
+}
+
+TEST(GlobalPlannerTest, NarrowingBelowTheRobotMakesAGoalUnreachable) {
+  // A door 0.6 m wide is open on the map but closed for a robot of inscribed radius 0.34.
+  testing::GridBuilder b(10.0, 4.0, 0.05);
+  b.Border(0.2).VWall(0, 4, 5.0, 0.2, {{2.0, 0.6}});
+  GlobalPlanner planner(CostmapOptions{}, HumanCostOptions{}, TestPlannerOptions());
+  ASSERT_EQ(planner.SetMap(b.Build()), "");
+  EXPECT_EQ(planner.Plan({2.0, 2.0, 0.0}, {8.0, 2.0, 0.0}).status, GlobalPlanStatus::kUnreachable);
+  CostmapOptions small;
+  small.inscribed_radius_m = 0.15;
+  small.inflation_radius_m = 0.5;
+  GlobalPlanner small_robot(small, HumanCostOptions{}, TestPlannerOptions());
+  ASSERT_EQ(small_robot.SetMap(b.Build()), "");
+  EXPECT_EQ(small_robot.Plan({2.0, 2.0, 0.0}, {8.0, 2.0, 0.0}).status, GlobalPlanStatus::kOk);
+}
+
+TEST(GlobalPlannerTest, BadStartAndGoalReportedClearly) {
+  GlobalPlanner planner(CostmapOptions{}, HumanCostOptions{}, TestPlannerOptions());
+  EXPECT_EQ(planner.Plan({1, 1, 0}, {2, 2, 0}).status, GlobalPlanStatus::kNoMap);
+  ASSERT_EQ(planner.SetMap(testing::CorridorWithDoors()), "");
+  const Pose2D ok{1.0, 1.0, 0.0};
+  EXPECT_EQ(planner.Plan({-1.0, 1.0, 0.0}, ok).status, GlobalPlanStatus::kStartOffMap);
+  EXPECT_EQ(planner.Plan(ok, {1.0, 60.0, 0.0}).status, GlobalPlanStatus::kGoalOffMap);
+  const GlobalPlanResult in_wall = planner.Plan({5.0, 2.0, 0.0}, ok);  // inside the first wall
+  EXPECT_EQ(in_wall.status, GlobalPlanStatus::kStartInCollision);
+  EXPECT_NE(in_wall.message.find("in collision"), std::string::npos);
+  // 0.2 m from the wall's face: inside the inscribed radius.
+  EXPECT_EQ(planner.Plan(ok, {4.7, 2.0, 0.0}).status, GlobalPlanStatus::kGoalInCollision);
+  EXPECT_EQ(planner.Plan({std::nan(""), 1.0, 0.0}, ok).status, GlobalPlanStatus::kInvalidInput);
+  EXPECT_EQ(ToCycleStatus(GlobalPlanStatus::kStartInCollision), CycleStatus::kInfeasible);
+  OccupancyGridMsg bad = testing::CorridorWithDoors();
+  bad.data.resize(10);
+  EXPECT_NE(planner.SetMap(bad), "");
+}
+
+TEST(GlobalPlannerTest, StopAtFirstSolutionDoesNotUseTheWholeBudget) {
+  OmplPlannerOptions o = TestPlannerOptions(PlannerType::kRrtStar);
+  o.time_budget_s = 10.0;
+  o.stop_at_first_solution = true;
+  GlobalPlanner planner(CostmapOptions{}, HumanCostOptions{}, o);
+  ASSERT_EQ(planner.SetMap(testing::CorridorWithDoors()), "");
+  const GlobalPlanResult r = planner.Plan({1.0, 1.0, 0.0}, {19.0, 1.0, 0.0});
+  ASSERT_EQ(r.status, GlobalPlanStatus::kOk) << r.message;
+  EXPECT_LT(r.solve_time_s, 2.0);  // a 10 s budget would otherwise be used in full
+}
+
+TEST(GlobalPlannerTest, ViaPointsAtFixedSpacing) {
+  OmplPlannerOptions o = TestPlannerOptions();
+  o.via_point_spacing_m = 0.4;
+  GlobalPlanner planner(CostmapOptions{}, HumanCostOptions{}, o);
+  ASSERT_EQ(planner.SetMap(testing::CorridorWithDoors()), "");
+  const GlobalPlanResult r = planner.Plan({1.0, 1.0, 0.0}, {19.0, 1.0, 0.5});
+  ASSERT_TRUE(r.ok()) << r.message;
+  for (size_t i = 1; i < r.via_points.size(); ++i) {
+    const double d = (r.via_points[i].Position() - r.via_points[i - 1].Position()).Norm();
+    EXPECT_LE(d, 0.4 + 1e-9);
+    if (i + 1 < r.via_points.size()) EXPECT_GT(d, 0.3);  // chords of 0.4 m arcs
+  }
+  EXPECT_NEAR(PolylineLength(std::span<const Pose2D>(r.via_points)), r.length_m, 0.05 * r.length_m);
+}
+
+TEST(GlobalPlannerTest, OmplLogIsRoutedToOurCallback) {
+  std::vector<std::string> messages;
+  InstallOmplLogCallback(
+      [&](OmplLogLevel level, std::string_view text) {
+        if (level >= OmplLogLevel::kInfo) messages.emplace_back(text);
+      },
+      OmplLogLevel::kInfo);
+  GlobalPlanner planner(CostmapOptions{}, HumanCostOptions{}, TestPlannerOptions());
+  ASSERT_EQ(planner.SetMap(testing::CorridorWithDoors()), "");
+  ASSERT_TRUE(planner.Plan({1.0, 1.0, 0.0}, {19.0, 1.0, 0.0}).ok());
+  InstallOmplLogCallback(nullptr, OmplLogLevel::kError);
+  ASSERT_FALSE(messages.empty());
+  const bool mentions_planner = std::any_of(messages.begin(), messages.end(), [](const auto& m) {
+    return m.find("InformedRRTstar") != std::string::npos;
+  });
+  EXPECT_TRUE(mentions_planner) << messages.front();
+}
+
+// --- Humans known at planning time -----------------------------------------------------------
+
+// Hallway 4 m wide (free y in [0.2, 4.2]), 16 m long; a person stands in the middle.
+struct HallwayPass {
+  double min_distance_m;
+  double y_at_person_m;  // the path's y where it passes the person's x
+};
+
+HallwayPass PassPerson(double facing, bool human_costs, double hallway_width = 4.0,
+                       double person_y_offset = 0.0) {
+  HumanCostOptions h;
+  h.enabled = human_costs;
+  OmplPlannerOptions o = TestPlannerOptions();
+  o.time_budget_s = 1.0;
+  GlobalPlanner planner(CostmapOptions{}, h, o);
+  EXPECT_EQ(planner.SetMap(testing::Hallway(hallway_width)), "");
+  const double mid_y = 0.2 + hallway_width / 2;
+  PlanningHuman person;
+  person.track.pose = {8.0, mid_y + person_y_offset, facing};
+  person.track.radius_m = 0.3;
+  const std::vector<PlanningHuman> humans{person};
+  planner.SetHumans(humans);
+  const GlobalPlanResult r = planner.Plan({1.0, mid_y, 0.0}, {15.0, mid_y, 0.0});
+  EXPECT_EQ(r.status, GlobalPlanStatus::kOk) << r.message;
+  HallwayPass pass{std::numeric_limits<double>::infinity(), 0.0};
+  for (const Pose2D& p : r.via_points) {
+    pass.min_distance_m = std::min(pass.min_distance_m, (p.Position() - person.track.pose.Position()).Norm());
+  }
+  for (size_t i = 1; i < r.via_points.size(); ++i) {
+    const Pose2D& a = r.via_points[i - 1];
+    const Pose2D& b = r.via_points[i];
+    if ((a.x - 8.0) * (b.x - 8.0) <= 0.0 && a.x != b.x) {
+      pass.y_at_person_m = a.y + (8.0 - a.x) / (b.x - a.x) * (b.y - a.y);
+    }
+  }
+  return pass;
+}
+
+TEST(HumanAwareTest, PassesInFrontAtSocialDistance) {
+  const double mid_y = 2.2;
+  // Facing +y: in front is the +y half of the hallway.
+  const HallwayPass up = PassPerson(std::numbers::pi / 2, true);
+  EXPECT_GT(up.y_at_person_m, mid_y + 0.9);
+  EXPECT_GT(up.min_distance_m, 1.0);
+  // Facing -y: the path switches sides.
+  const HallwayPass down = PassPerson(-std::numbers::pi / 2, true);
+  EXPECT_LT(down.y_at_person_m, mid_y - 0.9);
+  EXPECT_GT(down.min_distance_m, 1.0);
+  // Without the social costs only the body is avoided: the path passes much closer.
+  const HallwayPass plain = PassPerson(std::numbers::pi / 2, false);
+  EXPECT_LT(plain.min_distance_m, 0.9);
+  EXPECT_GT(plain.min_distance_m, 0.64 - 0.05);  // body radius + inscribed radius
+}
+
+TEST(HumanAwareTest, PassesBehindWhenTheHallwayLeavesNoOtherWay) {
+  // 3 m hallway, the person stands 0.5 m from the lower wall facing it: the only gap is behind.
+  const HallwayPass pass = PassPerson(-std::numbers::pi / 2, true, 3.0, -0.95);
+  EXPECT_GT(pass.y_at_person_m, 1.7 - 0.95 + 0.64);  // above the person
+  EXPECT_GT(pass.min_distance_m, 0.64 - 0.05);
+}
+
+TEST(HumanAwareTest, MovingHumansAreLeftToTheLocalPlanner) {
+  GlobalPlanner planner(CostmapOptions{}, HumanCostOptions{}, TestPlannerOptions());
+  ASSERT_EQ(planner.SetMap(testing::Hallway(4.0)), "");
+  PlanningHuman walker;
+  walker.track.pose = {8.0, 2.2, 0.0};
+  walker.is_static = false;
+  const std::vector<PlanningHuman> humans{walker};
+  planner.SetHumans(humans);
+  EXPECT_EQ(planner.costmap().CostAt({8.0, 2.2}), kFreeCost);
+  const GlobalPlanResult r = planner.Plan({1.0, 2.2, 0.0}, {15.0, 2.2, 0.0});
+  ASSERT_TRUE(r.ok());
+  EXPECT_LT(r.length_m, 14.0 * 1.01);  // straight through
+}
+
+TEST(HumanAwareTest, GoalInsideAPersonIsInCollision) {
+  GlobalPlanner planner(CostmapOptions{}, HumanCostOptions{}, TestPlannerOptions());
+  ASSERT_EQ(planner.SetMap(testing::Hallway(4.0)), "");
+  PlanningHuman person;
+  person.track.pose = {8.0, 2.2, 0.0};
+  const std::vector<PlanningHuman> humans{person};
+  planner.SetHumans(humans);
+  EXPECT_EQ(planner.Plan({1.0, 2.2, 0.0}, {8.1, 2.2, 0.0}).status,
+            GlobalPlanStatus::kGoalInCollision);
+}
+
+}  // namespace
+}  // namespace coopnav::global
