@@ -6,3 +6,14 @@ add_library(coopnav_daemon_core STATIC
   signals.cc systemd_notify.cc daemon_options.cc)
 coopnav_common_settings(coopnav_daemon_core)
 target_link_libraries(coopnav_daemon_core PUBLIC coopnav_common coopnav_transport PRIVATE PkgConfig::COOPNAV_SYSTEMD)
+
+# coopnav_navigator: the per-cycle logic (perception, global worker, planner, safety), shared by
+# coopnavd, the lockstep simulator and the replay tests.
+add_library(coopnav_navigator STATIC global_worker.cc navigator.cc)
+coopnav_common_settings(coopnav_navigator)
+target_link_libraries(coopnav_navigator PUBLIC coopnav_daemon_core coopnav_perception coopnav_global
+                                               coopnav_planner)
+
+add_executable(coopnavd coopnavd_main.cc)
+coopnav_common_settings(coopnavd)
+target_link_libraries(coopnavd PRIVATE coopnav_navigator coopnav_transport CLI11::CLI11 spdlog::spdlog)
