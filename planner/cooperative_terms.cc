@@ -1,0 +1,514 @@
+#include "planner/cooperative_terms.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <limits>
+#include <utility>
+
+#include "planner/terms/directional_term.h"
+#include "planner/terms/forward_drive_term.h"
+#include "planner/terms/human_acceleration_term.h"
+#include "planner/terms/human_human_safety_term.h"
+#include "planner/terms/human_nominal_speed_term.h"
+#include "planner/terms/human_obstacle_term.h"
+#include "planner/terms/human_robot_safety_term.h"
+#include "planner/terms/human_start_acceleration_term.h"
+#include "planner/terms/human_velocity_term.h"
+#include "planner/terms/kinematics_term.h"
+#include "planner/terms/relative_velocity_term.h"
+#include "planner/terms/robot_acceleration_term.h"
+#include "planner/terms/robot_goal_acceleration_term.h"
+#include "planner/terms/robot_holonomic_acceleration_term.h"
+#include "planner/terms/robot_holonomic_boundary_acceleration_term.h"
+#include "planner/terms/robot_holonomic_velocity_term.h"
+#include "planner/terms/robot_obstacle_term.h"
+#include "planner/terms/robot_start_acceleration_term.h"
+#include "planner/terms/robot_velocity_term.h"
+#include "planner/terms/time_optimal_term.h"
+#include "planner/terms/ttc_term.h"
+#include "planner/terms/via_point_term.h"
+#include "planner/terms/visibility_term.h"
+
+namespace coopnav::planner {
+
+Vec2 PredictedPositionAt(Vec2 measured, std::span<const PredictedSample> path, double t_s) {
+  if (path.empty() || t_s <= 0.0) return measured;
+  if (t_s <= path.front().t_s) {
+    const double f = path.front().t_s > 0.0 ? t_s / path.front().t_s : 1.0;
+    return measured + f * (path.front().position - measured);
+  }
+  if (t_s >= path.back().t_s) return path.back().position;
+  size_t k = 1;
+  while (k < path.size() && path[k].t_s < t_s) ++k;
+  const PredictedSample& a = path[k - 1];
+  const PredictedSample& b = path[k];
+  const double f = (t_s - a.t_s) / std::max(b.t_s - a.t_s, 1e-9);
+  return a.position + f * (b.position - a.position);
+}
+
+Vec2 NearestPointOnPolyline(std::span<const Vec2> polyline, Vec2 p) {
+  if (polyline.empty()) return p;
+  Vec2 best = polyline.front();
+  double best_d2 = (best - p).SquaredNorm();
+  for (size_t k = 1; k < polyline.size(); ++k) {
+    const Vec2 a = polyline[k - 1];
+    const Vec2 ab = polyline[k] - a;
+    const double len2 = ab.SquaredNorm();
+    const double f = len2 > 1e-12 ? std::clamp((p - a).Dot(ab) / len2, 0.0, 1.0) : 0.0;
+    const Vec2 q = a + f * ab;
+    const double d2 = (q - p).SquaredNorm();
+    if (d2 < best_d2) {
+      best_d2 = d2;
+      best = q;
+    }
+  }
+  return best;
+}
+
+CooperativeTerms::CooperativeTerms(const TermsOptions& terms,
+                                   const CooperativeTermsOptions& options, int max_agents,
+                                   int max_poses)
+    : terms_(terms),
+      options_(options),
+      max_agents_(max_agents),
+      max_poses_(max_poses),
+      footprint_(std::make_unique<social::RobotFootprint>(MakeRobotFootprint(terms.robot_footprint))) {
+  assert(options.obstacles_per_pose >= 0 && options.moving_obstacles_per_pose >= 0);
+  const double eps = terms_.penalty_epsilon;
+  const auto& rv = terms_.robot_velocity;
+  const auto& ra = terms_.robot_acceleration;
+  if (terms_.robot_model == RobotDriveModel::kHolonomic) {
+    robot_velocity_ = Make<RobotHolonomicVelocityTerm>(rv.max_forward_mps, rv.max_backward_mps,
+                                                       rv.max_lateral_mps, rv.max_angular_radps, eps);
+    robot_acceleration_ =
+        Make<RobotHolonomicAccelerationTerm>(ra.max_linear_mps2, ra.max_angular_radps2, eps);
+    holonomic_start_ = Make<RobotHolonomicBoundaryAccelerationTerm>(
+        RobotHolonomicBoundaryAccelerationTerm::Boundary::kStart, ra.max_linear_mps2,
+        ra.max_angular_radps2, eps);
+    holonomic_goal_ = Make<RobotHolonomicBoundaryAccelerationTerm>(
+        RobotHolonomicBoundaryAccelerationTerm::Boundary::kGoal, ra.max_linear_mps2,
+        ra.max_angular_radps2, eps);
+  } else {
+    robot_velocity_ =
+        Make<RobotVelocityTerm>(rv.max_forward_mps, rv.max_backward_mps, rv.max_angular_radps, eps);
+    robot_acceleration_ = Make<RobotAccelerationTerm>(ra.max_linear_mps2, ra.max_angular_radps2, eps);
+    robot_start_ = Make<RobotStartAccelerationTerm>(ra.max_linear_mps2, ra.max_angular_radps2, eps);
+    robot_goal_ = Make<RobotGoalAccelerationTerm>(ra.max_linear_mps2, ra.max_angular_radps2, eps);
+    kinematics_ = Make<KinematicsTerm>();
+    // Forward drive is a one-sided preference with no tolerance band: eps = 0 (terms engineer).
+    forward_drive_ = Make<ForwardDriveTerm>(0.0);
+  }
+  robot_time_ = Make<TimeOptimalTerm>("robot_time_optimal");
+  human_velocity_ = Make<HumanVelocityTerm>(terms_.human_velocity.max_speed_mps,
+                                            terms_.human_velocity.max_angular_radps, eps);
+  human_acceleration_ =
+      Make<HumanAccelerationTerm>(terms_.human_acceleration.max_linear_mps2,
+                                  terms_.human_acceleration.max_angular_radps2, eps);
+  directional_ = Make<DirectionalTerm>(terms_.directional.threshold_per_s, eps);
+  relative_velocity_ = Make<RelativeVelocityTerm>(terms_.relative_velocity.threshold, eps);
+  visibility_ = Make<VisibilityTerm>(terms_.visibility.field_of_view_rad,
+                                     terms_.visibility.range_m, eps);
+  // The shared terms above went to owned_ through Make; keep them for the object's life.
+  shared_ = std::move(owned_);
+  owned_.clear();
+
+  const int m = options_.moving_obstacles_per_pose;
+  moving_values_.assign(static_cast<size_t>(max_poses_) * std::max(m, 1) * 3, 0.0);
+  grid_times_.assign(max_poses_, 0.0);
+  const int k = std::max({options_.obstacles_per_pose, m, 1});
+  nearest_index_.assign(k, -1);
+  nearest_distance_.assign(k, 0.0);
+  human_slots_.reserve(max_agents_);
+}
+
+CooperativeTerms::~CooperativeTerms() = default;
+
+template <typename T, typename... Args>
+T* CooperativeTerms::Make(Args&&... args) {
+  auto term = std::make_unique<T>(std::forward<Args>(args)...);
+  T* raw = term.get();
+  owned_.push_back(std::move(term));
+  return raw;
+}
+
+void CooperativeTerms::SetBandScales(double robot_band_scale, double human_band_scale) {
+  options_.robot_band_scale = robot_band_scale;
+  options_.human_band_scale = human_band_scale;
+  if (problem_ == nullptr) return;
+  for (const ScaledTerm& s : scaled_) {
+    problem_->SetWeight(s.id, s.base_weight * (s.robot ? robot_band_scale : human_band_scale));
+  }
+}
+
+void CooperativeTerms::AddScaled(Problem& problem, const Term* term, double weight, bool robot,
+                                 std::span<const Problem::BlockId> blocks) {
+  const double scale = robot ? options_.robot_band_scale : options_.human_band_scale;
+  const Problem::TermId id = problem.AddTerm(term, weight * scale, blocks);
+  scaled_.push_back({id, weight, robot});
+}
+
+void CooperativeTerms::AddTerms(const BandGraph& graph, Problem& problem) {
+  owned_.clear();
+  obstacle_slots_.clear();
+  via_slots_.clear();
+  moving_slots_.clear();
+  human_slots_.clear();
+  pair_slots_.clear();
+  scaled_.clear();
+  problem_ = &problem;
+  AddRobotTerms(graph, problem);
+  for (int a = 1; a < graph.num_agents(); ++a) {
+    AddHumanTerms(graph, problem, a);
+    AddSocialTerms(graph, problem, a);
+  }
+  const auto& hh = terms_.human_human_safety;
+  if (hh.enabled) {
+    const int n = graph.num_poses();
+    for (int k = 1; k < graph.num_agents(); ++k) {
+      for (int l = k + 1; l < graph.num_agents(); ++l) {
+        auto* term = Make<HumanHumanSafetyTerm>(terms_.human_radius_m, terms_.human_radius_m,
+                                                hh.min_distance_m, terms_.penalty_epsilon);
+        pair_slots_.push_back({term, k, l});
+        for (int i = 1; i < n; ++i) {
+          problem.AddTerm(term, hh.weight, {graph.pose_block(k, i), graph.pose_block(l, i)});
+        }
+      }
+    }
+  }
+}
+
+void CooperativeTerms::AddRobotTerms(const BandGraph& graph, Problem& problem) {
+  const TermsOptions& o = terms_;
+  const int n = graph.num_poses();
+  const bool holonomic = o.robot_model == RobotDriveModel::kHolonomic;
+  for (int i = 0; i + 1 < n; ++i) {
+    const Problem::BlockId p = graph.pose_block(0, i);
+    const Problem::BlockId q = graph.pose_block(0, i + 1);
+    const Problem::BlockId t = graph.dt_block(i);
+    if (o.robot_velocity.enabled) {
+      const Problem::BlockId b[] = {p, q, t};
+      AddScaled(problem, robot_velocity_, o.robot_velocity.weight, true, b);
+    }
+    if (!holonomic && o.kinematics.enabled) problem.AddTerm(kinematics_, o.kinematics.weight, {p, q});
+    if (!holonomic && o.forward_drive.enabled) {
+      problem.AddTerm(forward_drive_, o.forward_drive.weight, {p, q});
+    }
+    if (o.robot_time_optimal.enabled) problem.AddTerm(robot_time_, o.robot_time_optimal.weight, {t});
+  }
+  if (o.robot_acceleration.enabled && n >= 2) {
+    const double w = o.robot_acceleration.weight;
+    const Term* start = holonomic ? static_cast<const Term*>(holonomic_start_) : robot_start_;
+    const Term* goal = holonomic ? static_cast<const Term*>(holonomic_goal_) : robot_goal_;
+    const Problem::BlockId first[] = {graph.pose_block(0, 0), graph.pose_block(0, 1),
+                                      graph.dt_block(0)};
+    AddScaled(problem, start, w, true, first);
+    for (int i = 0; i + 2 < n; ++i) {
+      const Problem::BlockId b[] = {graph.pose_block(0, i), graph.pose_block(0, i + 1),
+                                    graph.pose_block(0, i + 2), graph.dt_block(i),
+                                    graph.dt_block(i + 1)};
+      AddScaled(problem, robot_acceleration_, w, true, b);
+    }
+    if (n >= 3) {
+      const Problem::BlockId last[] = {graph.pose_block(0, n - 2), graph.pose_block(0, n - 1),
+                                       graph.dt_block(n - 2)};
+      AddScaled(problem, goal, w, true, last);
+    }
+  }
+  // Pose 0 (measured) and pose n-1 (the local goal) are fixed: via-points and obstacles only
+  // on the poses that can move.
+  for (int i = 1; i + 1 < n; ++i) {
+    const Problem::BlockId p = graph.pose_block(0, i);
+    if (o.robot_via_point.enabled) {
+      auto* term = Make<ViaPointTerm>("robot_via_point");
+      const Problem::BlockId b[] = {p};
+      AddScaled(problem, term, o.robot_via_point.weight, true, b);
+      via_slots_.push_back({scaled_.back().id, 0, i, term});
+    }
+    if (o.robot_obstacle.enabled) {
+      for (int k = 0; k < options_.obstacles_per_pose; ++k) {
+        auto* term = Make<RobotObstacleTerm>(footprint_.get(), o.robot_obstacle.min_distance_m,
+                                             o.robot_obstacle.shape_s, o.penalty_epsilon);
+        const Problem::TermId id = problem.AddTerm(term, o.robot_obstacle.weight, {p});
+        obstacle_slots_.push_back({id, 0, i, term, nullptr});
+      }
+    }
+    if (o.human_robot_safety.enabled) {
+      const int m = options_.moving_obstacles_per_pose;
+      for (int s = 0; s < m; ++s) {
+        double* values = &moving_values_[(static_cast<size_t>(i) * m + s) * 3];
+        const Problem::BlockId crowd = problem.AddPoseBlock(values, {max_agents_ + s, i});
+        problem.SetFixed(crowd, true);
+        auto* term = Make<HumanRobotSafetyTerm>(footprint_.get(), o.human_radius_m,
+                                                o.human_robot_safety.min_distance_m,
+                                                o.penalty_epsilon);
+        const Problem::TermId id = problem.AddTerm(term, 0.0, {p, crowd});
+        moving_slots_.push_back({id, i, term, values});
+      }
+    }
+  }
+}
+
+void CooperativeTerms::AddHumanTerms(const BandGraph& graph, Problem& problem, int agent) {
+  const TermsOptions& o = terms_;
+  const int n = graph.num_poses();
+  const double eps = o.penalty_epsilon;
+  HumanSlot slot;
+  slot.start = Make<HumanStartAccelerationTerm>(o.human_acceleration.max_linear_mps2,
+                                                o.human_acceleration.max_angular_radps2, eps);
+  slot.nominal = Make<HumanNominalSpeedTerm>(o.human_nominal_speed.nominal_speed_mps);
+  for (int i = 0; i + 1 < n; ++i) {
+    const Problem::BlockId b[] = {graph.pose_block(agent, i), graph.pose_block(agent, i + 1),
+                                  graph.dt_block(i)};
+    if (o.human_velocity.enabled) AddScaled(problem, human_velocity_, o.human_velocity.weight, false, b);
+    if (o.human_nominal_speed.enabled) {
+      AddScaled(problem, slot.nominal, o.human_nominal_speed.weight, false, b);
+    }
+  }
+  if (o.human_acceleration.enabled && n >= 2) {
+    const double w = o.human_acceleration.weight;
+    const Problem::BlockId first[] = {graph.pose_block(agent, 0), graph.pose_block(agent, 1),
+                                      graph.dt_block(0)};
+    AddScaled(problem, slot.start, w, false, first);
+    for (int i = 0; i + 2 < n; ++i) {
+      const Problem::BlockId b[] = {graph.pose_block(agent, i), graph.pose_block(agent, i + 1),
+                                    graph.pose_block(agent, i + 2), graph.dt_block(i),
+                                    graph.dt_block(i + 1)};
+      AddScaled(problem, human_acceleration_, w, false, b);
+    }
+  }
+  for (int i = 1; i < n; ++i) {
+    const Problem::BlockId p = graph.pose_block(agent, i);
+    if (o.human_via_point.enabled) {
+      auto* term = Make<ViaPointTerm>("human_via_point");
+      const Problem::BlockId b[] = {p};
+      AddScaled(problem, term, o.human_via_point.weight, false, b);
+      via_slots_.push_back({scaled_.back().id, agent, i, term});
+    }
+    if (o.human_obstacle.enabled) {
+      for (int k = 0; k < options_.obstacles_per_pose; ++k) {
+        auto* term = Make<HumanObstacleTerm>(o.human_radius_m, o.human_obstacle.min_distance_m,
+                                             o.human_obstacle.shape_s, eps);
+        const Problem::TermId id = problem.AddTerm(term, o.human_obstacle.weight, {p});
+        obstacle_slots_.push_back({id, agent, i, nullptr, term});
+      }
+    }
+  }
+  human_slots_.push_back(slot);
+}
+
+void CooperativeTerms::AddSocialTerms(const BandGraph& graph, Problem& problem, int agent) {
+  const TermsOptions& o = terms_;
+  const int n = graph.num_poses();
+  const double eps = o.penalty_epsilon;
+  HumanSlot& slot = human_slots_[agent - 1];
+  if (o.human_robot_safety.enabled) {
+    slot.safety = Make<HumanRobotSafetyTerm>(footprint_.get(), o.human_radius_m,
+                                             o.human_robot_safety.min_distance_m, eps);
+  }
+  if (o.time_to_collision.enabled) {
+    const auto& t = o.time_to_collision;
+    slot.ttc = Make<TtcTerm>(footprint_->circumscribed_radius_m(), o.human_radius_m,
+                             t.threshold_s, t.alpha, t.graze_band, eps);
+  }
+  // Robot pose i and human pose i are at the same time t_i (one shared grid, band.h). The
+  // six-block terms read the shared interval dt_i for both agents.
+  for (int i = 0; i + 1 < n; ++i) {
+    const Problem::BlockId r0 = graph.pose_block(0, i);
+    const Problem::BlockId r1 = graph.pose_block(0, i + 1);
+    const Problem::BlockId h0 = graph.pose_block(agent, i);
+    const Problem::BlockId h1 = graph.pose_block(agent, i + 1);
+    const Problem::BlockId t = graph.dt_block(i);
+    if (slot.ttc != nullptr) problem.AddTerm(slot.ttc, o.time_to_collision.weight, {r0, r1, t, h0, h1, t});
+    if (o.directional.enabled) problem.AddTerm(directional_, o.directional.weight, {r0, r1, t, h0, h1, t});
+    if (o.relative_velocity.enabled) {
+      problem.AddTerm(relative_velocity_, o.relative_velocity.weight, {r0, r1, t, h0, h1, t});
+    }
+  }
+  for (int i = 1; i < n; ++i) {
+    const Problem::BlockId r = graph.pose_block(0, i);
+    const Problem::BlockId h = graph.pose_block(agent, i);
+    if (slot.safety != nullptr) problem.AddTerm(slot.safety, o.human_robot_safety.weight, {r, h});
+    if (o.visibility.enabled) problem.AddTerm(visibility_, o.visibility.weight, {r, h});
+  }
+}
+
+int CooperativeTerms::FindInput(uint64_t id) const {
+  for (size_t k = 0; k < data_.humans.size(); ++k) {
+    if (data_.humans[k].id == id) return static_cast<int>(k);
+  }
+  return -1;
+}
+
+void CooperativeTerms::Update(const CycleInput& /*input*/, const BandGraph& graph) {
+  const BandSet& bands = graph.bands();
+  const int n = graph.num_poses();
+  double t = 0.0;
+  for (int i = 0; i < n; ++i) {
+    grid_times_[i] = t;
+    if (i + 1 < n) t += bands.dt_value(i);
+  }
+
+  // Per-human data: radius, tracked start velocity, nominal pace (a standing person's is 0).
+  for (int a = 1; a < graph.num_agents(); ++a) {
+    HumanSlot& slot = human_slots_[a - 1];
+    slot.id = static_cast<uint64_t>(graph.human_track_id(a));
+    slot.input_index = FindInput(slot.id);
+    const PlannerHuman* human = slot.input_index >= 0 ? &data_.humans[slot.input_index] : nullptr;
+    const double radius = human != nullptr ? human->radius_m : terms_.human_radius_m;
+    if (slot.safety != nullptr) slot.safety->set_human_radius(radius);
+    if (slot.ttc != nullptr) slot.ttc->set_human_radius(radius);
+    if (human != nullptr) {
+      const Twist2D& v = human->velocity_in_map;
+      slot.start->set_start_velocity(std::hypot(v.vx, v.vy), v.omega);
+      slot.nominal->set_nominal_speed(human->is_static ? 0.0
+                                                       : terms_.human_nominal_speed.nominal_speed_mps);
+    }
+  }
+  for (const PairSlot& pair : pair_slots_) {
+    const int ik = human_slots_[pair.agent_k - 1].input_index;
+    const int il = human_slots_[pair.agent_l - 1].input_index;
+    pair.term->set_radii(ik >= 0 ? data_.humans[ik].radius_m : terms_.human_radius_m,
+                         il >= 0 ? data_.humans[il].radius_m : terms_.human_radius_m);
+  }
+
+  // Robot boundary velocities: measured now, wanted at the band's end.
+  const Twist2D& v0 = data_.robot_velocity_in_base;
+  if (robot_start_ != nullptr) robot_start_->set_start_velocity(v0.vx, v0.omega);
+  if (robot_goal_ != nullptr) robot_goal_->set_goal_velocity(data_.goal_speed_mps, 0.0);
+  if (holonomic_start_ != nullptr) holonomic_start_->set_reference_velocity(v0);
+  if (holonomic_goal_ != nullptr) holonomic_goal_->set_reference_velocity({data_.goal_speed_mps, 0.0, 0.0});
+
+  // Via-points: the robot's on the local path nearest to each pose; a human's on its predicted
+  // path at the pose's time (it keeps its timing unless the optimiser finds a reason).
+  for (const ViaSlot& via : via_slots_) {
+    const double* p = bands.pose(via.agent, via.pose);
+    Vec2 target{p[0], p[1]};
+    if (via.agent == 0) {
+      target = NearestPointOnPolyline(data_.local_path_in_map, target);
+    } else {
+      const int idx = human_slots_[via.agent - 1].input_index;
+      if (idx >= 0) {
+        const PlannerHuman& h = data_.humans[idx];
+        target = PredictedPositionAt(h.pose_in_map.Position(), h.predicted_path, grid_times_[via.pose]);
+      }
+    }
+    via.term->set_via_point(target);
+  }
+  for (const ObstacleSlot& s : obstacle_slots_) {
+    if (s.human == nullptr) continue;
+    const int idx = human_slots_[s.agent - 1].input_index;
+    s.human->set_human_radius(idx >= 0 ? data_.humans[idx].radius_m : terms_.human_radius_m);
+  }
+  UpdateObstacles(bands);
+  UpdateMovingObstacles(graph);
+}
+
+void CooperativeTerms::UpdateObstacles(const BandSet& bands) {
+  const int k_max = options_.obstacles_per_pose;
+  if (k_max == 0) return;
+  const std::span<const Vec2> obstacles = data_.obstacles_in_map;
+  // Slots come in groups of k_max consecutive entries per (agent, pose).
+  for (size_t g = 0; g + k_max <= obstacle_slots_.size(); g += k_max) {
+    const ObstacleSlot& first = obstacle_slots_[g];
+    const double* p = bands.pose(first.agent, first.pose);
+    const Vec2 at{p[0], p[1]};
+    int count = 0;
+    for (int o = 0; o < static_cast<int>(obstacles.size()); ++o) {
+      const double d = (obstacles[o] - at).SquaredNorm();
+      if (count == k_max && d >= nearest_distance_[count - 1]) continue;
+      int pos = count < k_max ? count++ : count - 1;
+      while (pos > 0 && nearest_distance_[pos - 1] > d) {
+        nearest_distance_[pos] = nearest_distance_[pos - 1];
+        nearest_index_[pos] = nearest_index_[pos - 1];
+        --pos;
+      }
+      nearest_distance_[pos] = d;
+      nearest_index_[pos] = o;
+    }
+    const double weight =
+        first.agent == 0 ? terms_.robot_obstacle.weight : terms_.human_obstacle.weight;
+    for (int k = 0; k < k_max; ++k) {
+      const ObstacleSlot& s = obstacle_slots_[g + k];
+      if (k < count) {
+        const Vec2 o = obstacles[nearest_index_[k]];
+        if (s.robot != nullptr) s.robot->set_obstacle(o);
+        if (s.human != nullptr) s.human->set_obstacle(o);
+        problem_->SetWeight(s.id, weight);
+      } else {
+        problem_->SetWeight(s.id, 0.0);  // fewer obstacles than slots
+      }
+    }
+  }
+}
+
+void CooperativeTerms::UpdateMovingObstacles(const BandGraph& graph) {
+  const int m = options_.moving_obstacles_per_pose;
+  if (m == 0 || moving_slots_.empty()) return;
+  const BandSet& bands = graph.bands();
+  for (size_t g = 0; g + m <= moving_slots_.size(); g += m) {
+    const int i = moving_slots_[g].pose;
+    const double* rp = bands.pose(0, i);
+    const Vec2 robot{rp[0], rp[1]};
+    int count = 0;
+    for (int h = 0; h < static_cast<int>(data_.humans.size()); ++h) {
+      bool in_band = false;
+      for (const HumanSlot& slot : human_slots_) in_band = in_band || slot.input_index == h;
+      if (in_band) continue;
+      const PlannerHuman& human = data_.humans[h];
+      const Vec2 at =
+          PredictedPositionAt(human.pose_in_map.Position(), human.predicted_path, grid_times_[i]);
+      const double d = (at - robot).SquaredNorm();
+      if (count == m && d >= nearest_distance_[count - 1]) continue;
+      int pos = count < m ? count++ : count - 1;
+      while (pos > 0 && nearest_distance_[pos - 1] > d) {
+        nearest_distance_[pos] = nearest_distance_[pos - 1];
+        nearest_index_[pos] = nearest_index_[pos - 1];
+        --pos;
+      }
+      nearest_distance_[pos] = d;
+      nearest_index_[pos] = h;
+    }
+    for (int s = 0; s < m; ++s) {
+      const MovingSlot& slot = moving_slots_[g + s];
+      if (s < count) {
+        const PlannerHuman& human = data_.humans[nearest_index_[s]];
+        const Vec2 at = PredictedPositionAt(human.pose_in_map.Position(), human.predicted_path,
+                                            grid_times_[i]);
+        slot.values[0] = at.x;
+        slot.values[1] = at.y;
+        slot.values[2] = human.pose_in_map.theta;
+        slot.term->set_human_radius(human.radius_m);
+        problem_->SetWeight(slot.id, terms_.human_robot_safety.weight);
+      } else {
+        problem_->SetWeight(slot.id, 0.0);
+      }
+    }
+  }
+}
+
+bool CooperativeTerms::IsFeasible(const BandSet& bands, int poses) const {
+  const int n = std::min(poses, bands.num_poses());
+  double t = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const double* rp = bands.pose(0, i);
+    for (const Vec2& o : data_.obstacles_in_map) {
+      if (footprint_->SignedDistance(rp, o, nullptr, nullptr) < 0.0) return false;
+    }
+    // The proposed human bands at the same time, and every human's own prediction.
+    for (int a = 1; a < bands.num_agents(); ++a) {
+      const double* hp = bands.pose(a, i);
+      const int idx = a - 1 < static_cast<int>(human_slots_.size()) ? human_slots_[a - 1].input_index : -1;
+      const double radius = idx >= 0 ? data_.humans[idx].radius_m : terms_.human_radius_m;
+      if (footprint_->SignedDistance(rp, {hp[0], hp[1]}, nullptr, nullptr) < radius) return false;
+    }
+    for (const PlannerHuman& human : data_.humans) {
+      const Vec2 at = PredictedPositionAt(human.pose_in_map.Position(), human.predicted_path, t);
+      if (footprint_->SignedDistance(rp, at, nullptr, nullptr) < human.radius_m) return false;
+    }
+    if (i + 1 < bands.num_poses()) t += bands.dt_value(i);
+  }
+  return true;
+}
+
+}  // namespace coopnav::planner

@@ -1,0 +1,210 @@
+// The cost terms of the cooperative planner, added to the band graph (planner/cycle.h).
+//
+// CooperativeTerms is the BandTermProvider of the real planner: from TermsOptions it builds
+//   robot band   velocity, acceleration (start / interior / goal), kinematics + forward drive
+//                (differential drive) or the holonomic variants, time optimal, via-points along
+//                the local part of the global path, obstacle clearance against the nearest
+//                `obstacles_per_pose` obstacle points of each pose;
+//   human bands  velocity, nominal speed, acceleration (start against the tracked velocity,
+//                interior), via-points on the predicted path *at the grid times*, obstacle
+//                clearance (nearest points per pose);
+//   social       between robot pose i and human pose i, which are at the SAME time because all
+//                bands share one time grid (band.h): safety (eq. 4), time to collision (eq. 5),
+//                directional (eqs. 6-7, bounded from above), relative velocity and visibility
+//                when enabled; human-human safety between every pair of human bands;
+//   crowd        humans without a band (beyond the K nearest) are moving obstacles: each robot
+//                pose i gets a safety term against the `moving_obstacles_per_pose` nearest of
+//                them at time t_i, on their predicted paths (fixed pose blocks owned here). The
+//                references drop every human beyond the second.
+// Weights go to Problem::AddTerm as given (the graph applies sqrt(weight) to the residual).
+//
+// Effort sharing (paper Fig. 6): the weights of each band's own kinodynamic and path terms
+// (velocity, acceleration, nominal speed, via-points) are multiplied by robot_band_scale and
+// human_band_scale; a tighter band moves less, so the looser agent takes the load.
+//
+// One shared grid means a human band cannot have its own time variables, so the human
+// time-optimal term (a term on dt only) would just be a second, larger robot time-optimal term
+// on the shared intervals; it is therefore not added. The human's pace is the nominal-speed
+// term's job (its poses move along the shared time).
+//
+// Real time: terms without per-cycle data are shared by every edge; the others (obstacle
+// points, via-points, start velocities, radii) are per edge or per human slot, created in
+// AddTerms (a structure change, may allocate) and updated in Update (never allocates).
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "common/geometry.h"
+#include "planner/band.h"
+#include "planner/cycle.h"
+#include "planner/social/footprint.h"
+#include "planner/solver/problem.h"
+#include "planner/terms/terms_options.h"
+
+namespace coopnav::planner {
+
+class RobotObstacleTerm;
+class HumanObstacleTerm;
+class ViaPointTerm;
+class HumanRobotSafetyTerm;
+class HumanHumanSafetyTerm;
+class TtcTerm;
+class HumanStartAccelerationTerm;
+class HumanNominalSpeedTerm;
+class RobotStartAccelerationTerm;
+class RobotGoalAccelerationTerm;
+class RobotHolonomicBoundaryAccelerationTerm;
+
+// A tracked human as the planner sees it (map frame).
+struct PlannerHuman {
+  uint64_t id = 0;
+  Pose2D pose_in_map;
+  Twist2D velocity_in_map;  // vx, vy [m/s] in the map frame, omega [rad/s]
+  double radius_m = 0.3;
+  bool is_static = false;
+  std::span<const PredictedSample> predicted_path;  // times after the cycle's stamp
+};
+
+struct CooperativeTermsOptions {
+  int obstacles_per_pose = 3;         // nearest obstacle points per band pose
+  int moving_obstacles_per_pose = 2;  // nearest humans without a band per robot pose
+  double robot_band_scale = 1.0;      // effort sharing, see above
+  double human_band_scale = 1.0;
+};
+
+// Data for one cycle, valid from SetCycleData until the cycle's Plan returns.
+struct CooperativeCycleData {
+  Twist2D robot_velocity_in_base;
+  double goal_speed_mps = 0.0;             // wanted speed at the band's last pose
+  std::span<const Vec2> local_path_in_map;  // via-points of the robot band (>= 1 point)
+  std::span<const Vec2> obstacles_in_map;
+  std::span<const PlannerHuman> humans;  // every tracked human, in band or not
+};
+
+class CooperativeTerms final : public BandTermProvider {
+ public:
+  // robot_model, footprint and robot limits must already be those of the robot (the facade
+  // takes them from the RobotProfile). max_agents / max_poses: the band set's capacity.
+  CooperativeTerms(const TermsOptions& terms, const CooperativeTermsOptions& options,
+                   int max_agents, int max_poses);
+  ~CooperativeTerms() override;
+  CooperativeTerms(const CooperativeTerms&) = delete;
+  CooperativeTerms& operator=(const CooperativeTerms&) = delete;
+
+  void SetCycleData(const CooperativeCycleData& data) { data_ = data; }
+  void SetBandScales(double robot_band_scale, double human_band_scale);
+
+  void AddTerms(const BandGraph& graph, Problem& problem) override;
+  void Update(const CycleInput& input, const BandGraph& graph) override;
+  bool IsFeasible(const BandSet& bands, int poses) const override;
+
+  const TermsOptions& terms_options() const { return terms_; }
+  // Track id of human band agent (1..) as of the last Update.
+  uint64_t band_human_id(int agent) const { return human_slots_[agent - 1].id; }
+  const social::RobotFootprint& footprint() const { return *footprint_; }
+
+ private:
+  struct ObstacleSlot {
+    Problem::TermId id = -1;
+    int agent = 0;
+    int pose = 0;
+    RobotObstacleTerm* robot = nullptr;
+    HumanObstacleTerm* human = nullptr;
+  };
+  struct ViaSlot {
+    Problem::TermId id = -1;
+    int agent = 0;
+    int pose = 0;
+    ViaPointTerm* term = nullptr;
+  };
+  struct MovingSlot {
+    Problem::TermId id = -1;
+    int pose = 0;
+    HumanRobotSafetyTerm* term = nullptr;
+    double* values = nullptr;  // the fixed pose block this slot reads
+  };
+  // Per human band slot (agent a = slot + 1): the terms that carry the human's own data.
+  struct HumanSlot {
+    HumanRobotSafetyTerm* safety = nullptr;
+    TtcTerm* ttc = nullptr;
+    HumanStartAccelerationTerm* start = nullptr;
+    HumanNominalSpeedTerm* nominal = nullptr;
+    int input_index = -1;                          // into data_.humans this cycle
+    uint64_t id = 0;                               // the track in this slot
+  };
+  // Terms whose weight depends on the effort scales, with their base weight.
+  struct ScaledTerm {
+    Problem::TermId id = -1;
+    double base_weight = 0.0;
+    bool robot = true;
+  };
+
+  template <typename T, typename... Args>
+  T* Make(Args&&... args);
+  void AddScaled(Problem& problem, const Term* term, double weight, bool robot,
+                 std::span<const Problem::BlockId> blocks);
+  void AddRobotTerms(const BandGraph& graph, Problem& problem);
+  void AddHumanTerms(const BandGraph& graph, Problem& problem, int agent);
+  void AddSocialTerms(const BandGraph& graph, Problem& problem, int agent);
+  void UpdateObstacles(const BandSet& bands);
+  void UpdateMovingObstacles(const BandGraph& graph);
+  int FindInput(uint64_t id) const;
+
+  TermsOptions terms_;
+  CooperativeTermsOptions options_;
+  int max_agents_;
+  int max_poses_;
+  // Footprints shared by pointer by the robot terms (they outlive every term: members here).
+  std::unique_ptr<social::RobotFootprint> footprint_;         // obstacle clearance
+  std::unique_ptr<social::RobotFootprint> social_footprint_;  // human-robot distances
+  CooperativeCycleData data_;
+  Problem* problem_ = nullptr;  // the problem the terms were last added to
+
+  // Shared terms (no per-cycle data), created once.
+  std::vector<std::unique_ptr<Term>> shared_;
+  const Term* robot_velocity_ = nullptr;
+  const Term* robot_acceleration_ = nullptr;
+  const Term* kinematics_ = nullptr;
+  const Term* forward_drive_ = nullptr;
+  const Term* robot_time_ = nullptr;
+  const Term* human_velocity_ = nullptr;
+  const Term* human_acceleration_ = nullptr;
+  const Term* directional_ = nullptr;
+  const Term* relative_velocity_ = nullptr;
+  const Term* visibility_ = nullptr;
+  RobotStartAccelerationTerm* robot_start_ = nullptr;
+  RobotGoalAccelerationTerm* robot_goal_ = nullptr;
+  RobotHolonomicBoundaryAccelerationTerm* holonomic_start_ = nullptr;
+  RobotHolonomicBoundaryAccelerationTerm* holonomic_goal_ = nullptr;
+
+  // Per-structure terms, recreated in AddTerms.
+  std::vector<std::unique_ptr<Term>> owned_;
+  std::vector<ObstacleSlot> obstacle_slots_;
+  std::vector<ViaSlot> via_slots_;
+  std::vector<MovingSlot> moving_slots_;
+  std::vector<HumanSlot> human_slots_;
+  struct PairSlot {
+    HumanHumanSafetyTerm* term = nullptr;
+    int agent_k = 0;
+    int agent_l = 0;
+  };
+  std::vector<PairSlot> pair_slots_;
+  std::vector<ScaledTerm> scaled_;
+  std::vector<double> moving_values_;  // [pose][slot][x, y, theta], sized once
+  std::vector<double> grid_times_;     // t_i, sized once
+  // Nearest-k scratch, sized once.
+  std::vector<int> nearest_index_;
+  std::vector<double> nearest_distance_;
+};
+
+// Position on a predicted path at time t after the stamp (linear interpolation from the
+// measured position to the first sample, held after the last; band.h's convention).
+Vec2 PredictedPositionAt(Vec2 measured, std::span<const PredictedSample> path, double t_s);
+
+// The point of a polyline nearest to p (the single point if it has one).
+Vec2 NearestPointOnPolyline(std::span<const Vec2> polyline, Vec2 p);
+
+}  // namespace coopnav::planner
