@@ -10,7 +10,8 @@ BandSet::BandSet(int max_agents, int max_poses)
     : max_agents_(max_agents),
       max_poses_(max_poses),
       poses_(static_cast<size_t>(max_agents) * max_poses * 3, 0.0),
-      dts_(static_cast<size_t>(std::max(max_poses - 1, 1)), 0.0) {
+      dts_(static_cast<size_t>(std::max(max_poses - 1, 1)), 0.0),
+      agent_poses_(static_cast<size_t>(max_agents), 0) {
   assert(max_agents >= 1 && max_poses >= 2);
 }
 
@@ -47,39 +48,50 @@ void BandSet::InitializeRobot(const Pose2D& start, const Pose2D& goal, double cr
   // time when start and goal coincide).
   const double dt = std::max(distance / (n - 1) / std::max(cruise_speed_mps, 1e-3), 1e-2);
   for (int i = 0; i + 1 < n; ++i) dts_[i] = dt;
+  for (int a = 1; a < max_agents_; ++a) agent_poses_[a] = std::min(agent_poses_[a], n);
 }
 
 void BandSet::SetNumHumans(int humans) {
   assert(humans >= 0 && humans + 1 <= max_agents_);
+  // New slots span the whole grid until they are initialised.
+  for (int a = num_agents_; a < humans + 1; ++a) agent_poses_[a] = num_poses_;
   num_agents_ = humans + 1;
 }
 
-void BandSet::InitializeHuman(int agent, const Pose2D& measured,
-                              std::span<const PredictedSample> path) {
-  assert(agent >= 1 && agent < num_agents_);
-  double t = 0.0;
-  for (int i = 0; i < num_poses_; ++i) {
-    Vec2 p = measured.Position();
-    if (i > 0 && !path.empty()) {
-      if (t <= path.front().t_s) {
-        const double f = path.front().t_s > 0.0 ? t / path.front().t_s : 1.0;
-        p = measured.Position() + f * (path.front().position - measured.Position());
-      } else if (t >= path.back().t_s) {
-        p = path.back().position;
-      } else {
-        size_t k = 1;
-        while (k < path.size() && path[k].t_s < t) ++k;
-        const PredictedSample& a = path[k - 1];
-        const PredictedSample& b = path[k];
-        const double f = (t - a.t_s) / std::max(b.t_s - a.t_s, 1e-9);
-        p = a.position + f * (b.position - a.position);
-      }
-    }
-    SetPose(agent, i, {p.x, p.y, measured.theta});
-    if (i + 1 < num_poses_) t += dts_[i];
+namespace {
+
+// The predicted position at time t (relative to now): linear interpolation between samples,
+// from the measured position before the first, held at the last.
+Vec2 PredictedAt(const Vec2& measured, std::span<const PredictedSample> path, double t) {
+  if (path.empty() || t <= 0.0) return measured;
+  if (t <= path.front().t_s) {
+    const double f = path.front().t_s > 0.0 ? t / path.front().t_s : 1.0;
+    return measured + f * (path.front().position - measured);
   }
-  // Headings along the motion; a standing human keeps the measured heading.
-  for (int i = 1; i < num_poses_; ++i) {
+  if (t >= path.back().t_s) return path.back().position;
+  size_t k = 1;
+  while (k < path.size() && path[k].t_s < t) ++k;
+  const PredictedSample& a = path[k - 1];
+  const PredictedSample& b = path[k];
+  const double f = (t - a.t_s) / std::max(b.t_s - a.t_s, 1e-9);
+  return a.position + f * (b.position - a.position);
+}
+
+}  // namespace
+
+int BandSet::PosesWithin(double horizon_s) const {
+  int m = 1;
+  double t = 0.0;
+  while (m < num_poses_ && t + dts_[m - 1] <= horizon_s + 1e-9) {
+    t += dts_[m - 1];
+    ++m;
+  }
+  return std::clamp(m, std::min(2, num_poses_), num_poses_);
+}
+
+void BandSet::SetHumanHeadings(int agent, int from) {
+  // Headings along the motion; a standing human keeps the previous heading.
+  for (int i = std::max(from, 1); i < agent_poses_[agent]; ++i) {
     const double* prev = pose(agent, i - 1);
     double* cur = pose(agent, i);
     const double dx = cur[0] - prev[0];
@@ -88,10 +100,43 @@ void BandSet::InitializeHuman(int agent, const Pose2D& measured,
   }
 }
 
+void BandSet::InitializeHuman(int agent, const Pose2D& measured,
+                              std::span<const PredictedSample> path, double horizon_s) {
+  assert(agent >= 1 && agent < num_agents_);
+  agent_poses_[agent] = PosesWithin(horizon_s);
+  double t = 0.0;
+  for (int i = 0; i < agent_poses_[agent]; ++i) {
+    const Vec2 p = PredictedAt(measured.Position(), path, t);
+    SetPose(agent, i, {p.x, p.y, measured.theta});
+    t += dts_[i];
+  }
+  SetHumanHeadings(agent, 1);
+}
+
+bool BandSet::ExtendHuman(int agent, std::span<const PredictedSample> path, double horizon_s) {
+  assert(agent >= 1 && agent < num_agents_);
+  const int target = PosesWithin(horizon_s);
+  const int have = agent_poses_[agent];
+  if (target <= have) return false;
+  double t = 0.0;
+  for (int i = 0; i < have; ++i) t += dts_[i];
+  const Pose2D first = pose2d(agent, 0);
+  for (int i = have; i < target; ++i) {
+    const Vec2 p = PredictedAt(first.Position(), path, t);
+    SetPose(agent, i, {p.x, p.y, pose(agent, i - 1)[2]});
+    t += dts_[i];
+  }
+  agent_poses_[agent] = target;
+  SetHumanHeadings(agent, have);
+  return true;
+}
+
 void BandSet::InsertPose(int after) {
   assert(num_poses_ < max_poses_ && after + 1 < num_poses_);
   for (int a = 0; a < num_agents_; ++a) {
-    for (int i = num_poses_; i > after + 1; --i) {
+    const int m = num_poses(a);
+    if (m <= after + 1) continue;  // a human band that ends at or before pose `after`
+    for (int i = m; i > after + 1; --i) {
       std::copy(pose(a, i - 1), pose(a, i - 1) + 3, pose(a, i));
     }
     const double* p0 = pose(a, after);
@@ -100,6 +145,7 @@ void BandSet::InsertPose(int after) {
     p1[0] = 0.5 * (p0[0] + p2[0]);
     p1[1] = 0.5 * (p0[1] + p2[1]);
     p1[2] = NormalizeAngle(p0[2] + 0.5 * NormalizeAngle(p2[2] - p0[2]));
+    if (a > 0) ++agent_poses_[a];
   }
   for (int i = num_poses_ - 1; i > after + 1; --i) dts_[i] = dts_[i - 1];
   const double half = 0.5 * dts_[after];
@@ -111,7 +157,11 @@ void BandSet::InsertPose(int after) {
 void BandSet::RemovePose(int i) {
   assert(i > 0 && i < num_poses_ - 1);
   for (int a = 0; a < num_agents_; ++a) {
-    for (int k = i; k + 1 < num_poses_; ++k) std::copy(pose(a, k + 1), pose(a, k + 1) + 3, pose(a, k));
+    const int m = num_poses(a);
+    if (m <= i) continue;      // the band ends before pose i
+    if (a > 0 && m == 2) continue;  // keep two poses: the last one just moves to the later time
+    for (int k = i; k + 1 < m; ++k) std::copy(pose(a, k + 1), pose(a, k + 1) + 3, pose(a, k));
+    if (a > 0) --agent_poses_[a];
   }
   // The interval before pose i absorbs the one after it.
   dts_[i - 1] += dts_[i];
@@ -144,7 +194,14 @@ bool BandSet::PrunePassed(double elapsed_s, int min_poses) {
   }
   if (k == 0) return false;
   for (int a = 0; a < num_agents_; ++a) {
-    for (int i = 0; i + k < num_poses_; ++i) std::copy(pose(a, i + k), pose(a, i + k) + 3, pose(a, i));
+    const int m = num_poses(a);
+    // A human band keeps at least two poses (its remaining end stands still).
+    const int remaining = std::max(m - k, 2);
+    for (int i = 0; i < remaining; ++i) {
+      const int from = std::min(i + k, m - 1);
+      std::copy(pose(a, from), pose(a, from) + 3, pose(a, i));
+    }
+    if (a > 0) agent_poses_[a] = std::min(remaining, num_poses_ - k);
   }
   for (int i = 0; i + k + 1 < num_poses_; ++i) dts_[i] = dts_[i + k];
   num_poses_ -= k;
@@ -153,6 +210,7 @@ bool BandSet::PrunePassed(double elapsed_s, int min_poses) {
 
 void BandSet::CopyAgent(int from, int to) {
   if (from == to) return;
+  agent_poses_[to] = num_poses(from);
   std::copy(pose(from, 0), pose(from, 0) + 3 * static_cast<size_t>(max_poses_), pose(to, 0));
 }
 
@@ -162,6 +220,7 @@ namespace coopnav::planner {
 
 void BandSet::CopyAgentFrom(const BandSet& other, int from, int to) {
   assert(other.max_poses_ == max_poses_);
+  agent_poses_[to] = other.num_poses(from);
   std::copy(other.pose(from, 0), other.pose(from, 0) + 3 * static_cast<size_t>(max_poses_),
             pose(to, 0));
 }

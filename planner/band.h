@@ -11,6 +11,11 @@
 // human terms (nominal speed, limits) act on. Resizing inserts or removes a pose in every band
 // at once, so the grid stays shared.
 //
+// A human band covers only its prediction horizon (5 s in the references), i.e. the first
+// num_poses(a) <= num_poses() poses of the grid: a robot band to a goal 10 m away has ~60
+// poses, a human band over 5 s at dt_ref 0.3 s ~17, and the linear system shrinks accordingly.
+// Pose i of a human, when it exists, is still at the grid time t_i.
+//
 // Storage is sized once (max agents x max poses) and reused: resizing moves values inside the
 // arrays, never reallocates.
 #pragma once
@@ -36,7 +41,8 @@ class BandSet {
   int max_agents() const { return max_agents_; }
   int max_poses() const { return max_poses_; }
   int num_agents() const { return num_agents_; }  // 1 (robot) + humans in the band set
-  int num_poses() const { return num_poses_; }
+  int num_poses() const { return num_poses_; }  // of the grid = of the robot band
+  int num_poses(int agent) const { return agent == 0 ? num_poses_ : agent_poses_[agent]; }
   bool empty() const { return num_poses_ == 0; }
 
   // Pose i of agent a (0 = robot), 3 doubles x, y, theta; stable until the next resize.
@@ -58,11 +64,17 @@ class BandSet {
   // must be initialised again (the grid changed).
   void InitializeRobot(const Pose2D& start, const Pose2D& goal, double cruise_speed_mps,
                        double dt_ref_s, int min_poses);
-  // Sets the number of human bands (agents 1..humans); new ones must be initialised next.
+  // Sets the number of human bands (agents 1..humans); new ones span the grid and must be
+  // initialised next.
   void SetNumHumans(int humans);
-  // Human band a from its predicted path, sampled at the grid times (linear interpolation,
-  // held at the last sample); pose 0 is the measured pose, headings follow the motion.
-  void InitializeHuman(int agent, const Pose2D& measured, std::span<const PredictedSample> path);
+  // Human band a from its predicted path, sampled at the grid times t_i <= horizon_s (at
+  // least 2 poses; linear interpolation, held at the last sample); pose 0 is the measured
+  // pose, headings follow the motion.
+  void InitializeHuman(int agent, const Pose2D& measured, std::span<const PredictedSample> path,
+                       double horizon_s);
+  // Warm start of a human band: appends poses from the prediction (times relative to now) at
+  // the grid times up to horizon_s, after the poses it still has. Returns true if it grew.
+  bool ExtendHuman(int agent, std::span<const PredictedSample> path, double horizon_s);
 
   // Keeps every interval near dt_ref: splits dt_i > dt_ref + hysteresis (a new pose in every
   // band at the midpoint), merges dt_i < dt_ref - hysteresis with its successor (removes pose
@@ -86,6 +98,9 @@ class BandSet {
     return (static_cast<size_t>(agent) * max_poses_ + i) * 3;
   }
   void InsertPose(int after);  // a pose between `after` and `after + 1` in every band
+  // Poses of the grid with t_i <= horizon_s (at least 2, at most num_poses_).
+  int PosesWithin(double horizon_s) const;
+  void SetHumanHeadings(int agent, int from);
   void RemovePose(int i);      // pose i from every band (0 < i < num_poses - 1)
 
   int max_agents_;
@@ -94,6 +109,7 @@ class BandSet {
   int num_poses_ = 0;
   std::vector<double> poses_;  // [agent][pose][x, y, theta]
   std::vector<double> dts_;    // max_poses - 1
+  std::vector<int> agent_poses_;  // band length per agent (entry 0 unused: the grid's)
 };
 
 }  // namespace coopnav::planner

@@ -93,7 +93,7 @@ void CyclePlanner::RebuildProblem() {
     dt_blocks_.push_back(problem_.AddTimeBlock(bands_.dt(i), {-1, i}, options_.min_dt_s));
   }
   for (int a = 0; a < bands_.num_agents(); ++a) {
-    for (int i = 0; i < n; ++i) {
+    for (int i = 0; i < bands_.num_poses(a); ++i) {
       pose_blocks_[static_cast<size_t>(a) * bands_.max_poses() + i] =
           problem_.AddPoseBlock(bands_.pose(a, i), {a, i});
     }
@@ -191,9 +191,16 @@ CycleResult CyclePlanner::Plan(const CycleInput& input) {
     const int agent = s + 1;
     const double jump = (human.pose_in_map.Position() - bands_.pose2d(agent, 0).Position()).Norm();
     if (reinit || fresh[s] || jump > options_.human_jump_m) {
-      bands_.InitializeHuman(agent, human.pose_in_map, human.predicted_path);
+      const int before = bands_.num_poses(agent);
+      bands_.InitializeHuman(agent, human.pose_in_map, human.predicted_path,
+                             options_.human_horizon_s);
+      if (bands_.num_poses(agent) != before) structure_dirty_ = true;
     } else {
       bands_.SetPose(agent, 0, human.pose_in_map);
+      // Pruning shortened the band: extend it along the new prediction to the horizon.
+      if (bands_.ExtendHuman(agent, human.predicted_path, options_.human_horizon_s)) {
+        structure_dirty_ = true;
+      }
     }
   }
 

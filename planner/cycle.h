@@ -60,6 +60,7 @@ struct CycleOptions {
   double max_angular_speed_rps = 1.2;
   double reinit_goal_moved_m = 1.0;   // re-initialise the robot band when the goal jumps
   double human_jump_m = 1.0;          // re-initialise a human band when its track jumps
+  double human_horizon_s = 5.0;       // human bands cover their prediction up to this time
   int feasibility_check_poses = 3;    // poses of the robot band checked before commanding
   SolverOptions solver;               // max_iterations is set from inner_iterations
 };
@@ -73,7 +74,8 @@ class BandGraph {
       : bands_(bands), ids_(human_track_ids), pose_blocks_(pose_blocks), dt_blocks_(dt_blocks) {}
   const BandSet& bands() const { return bands_; }
   int num_agents() const { return bands_.num_agents(); }
-  int num_poses() const { return bands_.num_poses(); }
+  int num_poses() const { return bands_.num_poses(); }       // of the grid (robot band)
+  int num_poses(int agent) const { return bands_.num_poses(agent); }  // of one band
   int64_t human_track_id(int agent) const { return ids_[agent - 1]; }  // agent >= 1
   Problem::BlockId pose_block(int agent, int i) const {
     return pose_blocks_[static_cast<size_t>(agent) * bands_.max_poses() + i];

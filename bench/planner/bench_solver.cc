@@ -22,11 +22,12 @@ void BM_LinearSolve(benchmark::State& state) {
   const bool reuse = state.range(2) != 0;
   const int humans = static_cast<int>(state.range(3));
   const bool human_human = state.range(4) != 0;
+  const int human_poses = static_cast<int>(state.range(5));
   const bool cholmod_amd = ordering_arg == 3;
   const auto ordering =
       cholmod_amd ? VariableOrdering::kAgentMajor : static_cast<VariableOrdering>(ordering_arg);
 
-  TebShapedProblem teb(humans, kPoses, human_human);
+  TebShapedProblem teb(humans, kPoses, human_human, human_poses);
   NormalEquations equations;
   equations.Build(teb.problem, ordering);
   double cost = 0.0;
@@ -62,7 +63,7 @@ void BM_LinearSolve(benchmark::State& state) {
 }
 
 void LinearSolveArgs(benchmark::internal::Benchmark* b) {
-  b->ArgNames({"solver", "ordering", "reuse", "humans", "hh"});
+  b->ArgNames({"solver", "ordering", "reuse", "humans", "hh", "hposes"});
   for (int humans : {0, 2, 8, 16}) {
     for (int solver = 0; solver < 3; ++solver) {
       for (int ordering = 0; ordering < 4; ++ordering) {
@@ -70,14 +71,20 @@ void LinearSolveArgs(benchmark::internal::Benchmark* b) {
         // Agent-major fill is dense beyond a couple of humans (1.3 M factor entries at h = 8,
         // ~1 s per factorisation): measured up to h = 8, not beyond.
         if (ordering == 0 && humans > 8) continue;
-        for (int reuse : {1, 0}) b->Args({solver, ordering, reuse, humans, 1});
+        for (int reuse : {1, 0}) b->Args({solver, ordering, reuse, humans, 1, kPoses});
       }
     }
   }
   // Without human-human pairs (distance-gated in practice): symbolic reuse, all solvers.
   for (int humans : {2, 8, 16}) {
     for (int solver = 0; solver < 3; ++solver) {
-      for (int ordering = 1; ordering < 3; ++ordering) b->Args({solver, ordering, 1, humans, 0});
+      for (int ordering = 1; ordering < 3; ++ordering) b->Args({solver, ordering, 1, humans, 0, kPoses});
+    }
+  }
+  // The standard problem: human bands over a 5 s prediction (17 poses at 0.3 s).
+  for (int humans : {2, 8, 16, 32}) {
+    for (int solver = 0; solver < 3; ++solver) {
+      for (int ordering = 1; ordering < 3; ++ordering) b->Args({solver, ordering, 1, humans, 1, 17});
     }
   }
   b->Unit(benchmark::kMicrosecond);
@@ -93,7 +100,8 @@ void BM_SolveStandIn(benchmark::State& state) {
   options.step_tolerance = 0.0;
   options.gradient_tolerance = 0.0;
   const int humans = static_cast<int>(state.range(2));
-  TebShapedProblem teb(humans, kPoses);
+  const int human_poses = static_cast<int>(state.range(3));
+  TebShapedProblem teb(humans, kPoses, true, human_poses);
   LevenbergMarquardt lm(options);
   const SteadyClock clock;
   lm.Solve(teb.problem, clock, Duration::Max());  // builds pattern + symbolic analysis
@@ -118,15 +126,16 @@ void BM_SolveStandIn(benchmark::State& state) {
 }
 
 void SolveArgs(benchmark::internal::Benchmark* b) {
-  b->ArgNames({"solver", "ordering", "humans"});
+  b->ArgNames({"solver", "ordering", "humans", "hposes"});
   for (int humans : {0, 2, 8, 16}) {
     for (int solver = 0; solver < 3; ++solver) {
       for (int ordering = 0; ordering < 3; ++ordering) {
         if (ordering == 0 && humans > 2) continue;  // dense fill, see LinearSolveArgs
-        b->Args({solver, ordering, humans});
+        b->Args({solver, ordering, humans, kPoses});
       }
     }
   }
+  for (int humans : {2, 8, 16, 32}) b->Args({0, 2, humans, 17});  // default solver, 5 s humans
   b->Unit(benchmark::kMillisecond);
 }
 BENCHMARK(BM_SolveStandIn)->Apply(SolveArgs);

@@ -9,6 +9,7 @@
 // formula produced the values.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <random>
@@ -77,8 +78,14 @@ struct TebShapedProblem {
   // human_human_pairs: every pair of humans at every pose (what the issue asks for by
   // default; it makes every time slice a clique), or none (a provider that gates the
   // human-human terms by distance sees few pairs).
-  TebShapedProblem(int humans, int num_poses, bool human_human_pairs = true, unsigned seed = 42)
+  // human_poses: length of the human bands (the first human_poses grid poses; 0 = the whole
+  // grid). The issue's standard problem has human bands over a 5 s prediction: 17 poses at
+  // dt 0.3 s, against ~60 for the robot.
+  TebShapedProblem(int humans, int num_poses, bool human_human_pairs = true, int human_poses = 0,
+                   unsigned seed = 42)
       : agents(1 + humans), poses(num_poses) {
+    const int hp = human_poses > 0 ? std::min(human_poses, num_poses) : num_poses;
+    auto length = [&](int a) { return a == 0 ? poses : hp; };
     std::mt19937 rng(seed);
     pose_values.assign(static_cast<size_t>(agents) * poses * 3, 0.0);
     dt_values.assign(poses - 1, 0.3);
@@ -87,7 +94,7 @@ struct TebShapedProblem {
     for (int i = 0; i + 1 < poses; ++i) dt[i] = problem.AddTimeBlock(&dt_values[i], {-1, i}, 0.01);
     std::vector<std::vector<int>> pose(agents, std::vector<int>(poses));
     for (int a = 0; a < agents; ++a) {
-      for (int i = 0; i < poses; ++i) {
+      for (int i = 0; i < length(a); ++i) {
         pose[a][i] = problem.AddPoseBlock(&pose_values[(a * poses + i) * 3], {a, i});
       }
       problem.SetFixed(pose[a][0], true);  // measured start poses
@@ -99,21 +106,22 @@ struct TebShapedProblem {
       problem.AddTerm(terms.back().get(), weight, std::span<const int>(blocks));
     };
     for (int a = 0; a < agents; ++a) {
-      for (int i = 0; i < poses; ++i) {
+      const int m = length(a);
+      for (int i = 0; i < m; ++i) {
         add({pose[a][i]}, 2, 1.0);                  // via-point
         if (a == 0) add({pose[a][i]}, 1, 10.0);     // obstacle (a few per pose in reality)
-        if (i + 1 < poses) {
+        if (i + 1 < m) {
           add({pose[a][i], pose[a][i + 1], dt[i]}, 2, 1.0);  // velocity
           add({pose[a][i], pose[a][i + 1]}, 1, 100.0);       // kinematics
         }
-        if (i + 2 < poses) add({pose[a][i], pose[a][i + 1], pose[a][i + 2], dt[i], dt[i + 1]}, 2, 1.0);
+        if (i + 2 < m) add({pose[a][i], pose[a][i + 1], pose[a][i + 2], dt[i], dt[i + 1]}, 2, 1.0);
       }
     }
     for (int i = 0; i + 1 < poses; ++i) add({dt[i]}, 1, 1.0);  // time optimal
     for (int h = 1; h < agents; ++h) {
-      for (int i = 0; i < poses; ++i) {
+      for (int i = 0; i < hp; ++i) {
         add({pose[0][i], pose[h][i]}, 1, 20.0);  // human-robot safety
-        if (i + 1 < poses) {
+        if (i + 1 < hp) {
           add({pose[0][i], pose[0][i + 1], pose[h][i], pose[h][i + 1], dt[i]}, 2, 20.0);  // ttc, dir
         }
         if (!human_human_pairs) continue;

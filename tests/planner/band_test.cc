@@ -34,7 +34,8 @@ TEST(BandSetTest, HumanBandSamplesThePredictionAtTheSharedGridTimes) {
   // Walking at (-1, 0.5) m/s from (5, 0), predicted every 0.5 s for 5 s.
   std::vector<PredictedSample> path;
   for (int k = 1; k <= 10; ++k) path.push_back({0.5 * k, {5.0 - 0.5 * k, 0.25 * k}});
-  bands.InitializeHuman(1, {5.0, 0.0, M_PI}, path);
+  bands.InitializeHuman(1, {5.0, 0.0, M_PI}, path, 100.0);
+  ASSERT_EQ(bands.num_poses(1), bands.num_poses());  // horizon beyond the grid: whole grid
   double t = 0.0;
   for (int i = 0; i < bands.num_poses(); ++i) {
     const double tc = std::min(t, 5.0);  // held at the last sample
@@ -96,6 +97,41 @@ TEST(BandSetTest, PruneDropsTheElapsedPosesFromEveryBand) {
   EXPECT_FALSE(bands.PrunePassed(0.2, 3));
   EXPECT_TRUE(bands.PrunePassed(100.0, 3));  // never below min_poses
   EXPECT_EQ(bands.num_poses(), 3);
+}
+
+TEST(BandSetTest, HumanBandCoversOnlyItsHorizonAndFollowsTheGridThroughResizes) {
+  BandSet bands(2, 60);
+  bands.InitializeRobot({0.0, 0.0, 0.0}, {6.0, 0.0, 0.0}, 1.0, 0.3, 3);  // 21 poses, dt 0.3
+  bands.SetNumHumans(1);
+  const std::vector<PredictedSample> path = {{10.0, {-10.0, 5.0}}};  // (-1, 0.5) m/s from (0, 0)
+  bands.InitializeHuman(1, {0.0, 0.0, 0.0}, path, 1.5);
+  EXPECT_EQ(bands.num_poses(1), 6);  // t = 0, 0.3, ..., 1.5
+  EXPECT_NEAR(bands.pose(1, 5)[0], -1.5, 1e-9);
+  // A split inside the human band lengthens it; one after its end does not.
+  *bands.dt(1) = 0.9;
+  *bands.dt(15) = 0.9;
+  ASSERT_TRUE(bands.Resize(0.3, 0.1, 3));
+  EXPECT_EQ(bands.num_poses(), 23);
+  EXPECT_EQ(bands.num_poses(1), 7);
+  EXPECT_NEAR(bands.pose(1, 2)[0], -0.45, 1e-9);  // midpoint of -0.3 and -0.6
+  EXPECT_NEAR(bands.pose(1, 6)[0], -1.5, 1e-9);   // the old last pose, one index later
+  // Pruning 0.75 s (= 0.3 + 0.45) drops two poses from both bands; extending to a 2 s horizon
+  // re-grows the human band along the (new) prediction at the grid times.
+  ASSERT_TRUE(bands.PrunePassed(0.75, 3));
+  EXPECT_EQ(bands.num_poses(), 21);
+  EXPECT_EQ(bands.num_poses(1), 5);
+  const std::vector<PredictedSample> standing = {{10.0, {-1.0, 0.5}}};
+  EXPECT_TRUE(bands.ExtendHuman(1, standing, 2.0));
+  double t = 0.0;
+  int within = 1;
+  while (within < bands.num_poses() && t + bands.dt_value(within - 1) <= 2.0 + 1e-9) {
+    t += bands.dt_value(within - 1);
+    ++within;
+  }
+  EXPECT_EQ(within, 7);  // t = 0, 0.45, 0.75, 1.05, 1.35, 1.65, 1.95
+  EXPECT_EQ(bands.num_poses(1), within);
+  for (int i = 0; i < bands.num_poses(1); ++i) EXPECT_TRUE(std::isfinite(bands.pose(1, i)[0]));
+  EXPECT_FALSE(bands.ExtendHuman(1, standing, 2.0));
 }
 
 }  // namespace

@@ -152,21 +152,22 @@ class StandInProvider final : public BandTermProvider {
     for (int i = 0; i + 1 < n; ++i) Add(problem, std::make_unique<TimeStandIn>(&poisoned), 1.0, {graph.dt_block(i)});
     for (int a = 0; a < graph.num_agents(); ++a) {
       const double v = a == 0 ? robot_speed_mps : human_speed_mps;
-      for (int i = 0; i + 1 < n; ++i) {
+      const int m = graph.num_poses(a);
+      for (int i = 0; i + 1 < m; ++i) {
         Add(problem, std::make_unique<SpeedStandIn>(v), 10.0,
             {graph.pose_block(a, i), graph.pose_block(a, i + 1), graph.dt_block(i)});
         if (a == 0) {
           Add(problem, std::make_unique<LateralStandIn>(), 100.0,
               {graph.pose_block(a, i), graph.pose_block(a, i + 1)});
         }
-        if (i + 2 < n) {
+        if (i + 2 < m) {
           Add(problem, std::make_unique<SmoothStandIn>(), 1.0,
               {graph.pose_block(a, i), graph.pose_block(a, i + 1), graph.pose_block(a, i + 2)});
         }
       }
       if (a > 0 && separation_weight > 0.0) {
         // Same index = same time on the shared grid.
-        for (int i = 1; i < n; ++i) {
+        for (int i = 1; i < m; ++i) {
           Add(problem, std::make_unique<SeparationStandIn>(separation_m), separation_weight,
               {graph.pose_block(0, i), graph.pose_block(a, i)});
         }
