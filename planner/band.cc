@@ -158,7 +158,7 @@ void BandSet::RemovePose(int i) {
   assert(i > 0 && i < num_poses_ - 1);
   for (int a = 0; a < num_agents_; ++a) {
     const int m = num_poses(a);
-    if (m <= i) continue;      // the band ends before pose i
+    if (m <= i) continue;           // the band ends before pose i
     if (a > 0 && m == 2) continue;  // keep two poses: the last one just moves to the later time
     for (int k = i; k + 1 < m; ++k) std::copy(pose(a, k + 1), pose(a, k + 1) + 3, pose(a, k));
     if (a > 0) --agent_poses_[a];

@@ -41,7 +41,7 @@ class BandSet {
   int max_agents() const { return max_agents_; }
   int max_poses() const { return max_poses_; }
   int num_agents() const { return num_agents_; }  // 1 (robot) + humans in the band set
-  int num_poses() const { return num_poses_; }  // of the grid = of the robot band
+  int num_poses() const { return num_poses_; }    // of the grid = of the robot band
   int num_poses(int agent) const { return agent == 0 ? num_poses_ : agent_poses_[agent]; }
   bool empty() const { return num_poses_ == 0; }
 
@@ -94,21 +94,19 @@ class BandSet {
   void CopyAgentFrom(const BandSet& other, int from, int to);
 
  private:
-  size_t Index(int agent, int i) const {
-    return (static_cast<size_t>(agent) * max_poses_ + i) * 3;
-  }
+  size_t Index(int agent, int i) const { return (static_cast<size_t>(agent) * max_poses_ + i) * 3; }
   void InsertPose(int after);  // a pose between `after` and `after + 1` in every band
   // Poses of the grid with t_i <= horizon_s (at least 2, at most num_poses_).
   int PosesWithin(double horizon_s) const;
   void SetHumanHeadings(int agent, int from);
-  void RemovePose(int i);      // pose i from every band (0 < i < num_poses - 1)
+  void RemovePose(int i);  // pose i from every band (0 < i < num_poses - 1)
 
   int max_agents_;
   int max_poses_;
   int num_agents_ = 1;
   int num_poses_ = 0;
-  std::vector<double> poses_;  // [agent][pose][x, y, theta]
-  std::vector<double> dts_;    // max_poses - 1
+  std::vector<double> poses_;     // [agent][pose][x, y, theta]
+  std::vector<double> dts_;       // max_poses - 1
   std::vector<int> agent_poses_;  // band length per agent (entry 0 unused: the grid's)
 };
 

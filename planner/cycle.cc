@@ -73,9 +73,8 @@ int CyclePlanner::SelectHumans(const CycleInput& input,
   }
   // Slots in track-id order: a stable assignment, so a human keeps its band (and warm start)
   // while the set of the K nearest changes around it.
-  std::sort(out.begin(), out.begin() + count, [&](int a, int b) {
-    return input.humans[a].track_id < input.humans[b].track_id;
-  });
+  std::sort(out.begin(), out.begin() + count,
+            [&](int a, int b) { return input.humans[a].track_id < input.humans[b].track_id; });
   return count;
 }
 
@@ -140,9 +139,8 @@ CycleResult CyclePlanner::Plan(const CycleInput& input) {
 
   // Robot band: warm start (prune what the elapsed time has consumed, pose 0 := measured) or
   // fresh initialisation when there is no usable previous plan or the goal jumped.
-  const bool reinit =
-      !have_plan_ ||
-      (input.goal_in_map.Position() - last_goal_.Position()).Norm() > options_.reinit_goal_moved_m;
+  const bool reinit = !have_plan_ || (input.goal_in_map.Position() - last_goal_.Position()).Norm() >
+                                         options_.reinit_goal_moved_m;
   if (reinit) {
     bands_.InitializeRobot(input.robot_pose_in_map, input.goal_in_map, options_.cruise_speed_mps,
                            options_.dt_ref_s, options_.min_poses);
@@ -214,7 +212,8 @@ CycleResult CyclePlanner::Plan(const CycleInput& input) {
   // changed, then the inner LM iterations within what is left of the budget.
   bool timed_out = false;
   for (int outer = 0; outer < options_.outer_iterations; ++outer) {
-    if (outer > 0 && bands_.Resize(options_.dt_ref_s, options_.dt_hysteresis_s, options_.min_poses)) {
+    if (outer > 0 &&
+        bands_.Resize(options_.dt_ref_s, options_.dt_hysteresis_s, options_.min_poses)) {
       RebuildProblem();
       provider_->Update(input, Graph());
       ++result.structure_rebuilds;

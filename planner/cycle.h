@@ -30,39 +30,39 @@ struct HumanInput {
 };
 
 struct CycleInput {
-  Time stamp;                // when the inputs were valid; the grid's t = 0
+  Time stamp;  // when the inputs were valid; the grid's t = 0
   Pose2D robot_pose_in_map;
   bool has_goal = false;
-  Pose2D goal_in_map;        // the local goal (from the global plan)
+  Pose2D goal_in_map;  // the local goal (from the global plan)
   std::span<const HumanInput> humans;
 };
 
 struct VelocityCommand {
-  double linear_mps = 0.0;    // forward (+) / backward (-) along the robot's heading
-  double angular_rps = 0.0;   // counter-clockwise (+)
+  double linear_mps = 0.0;   // forward (+) / backward (-) along the robot's heading
+  double angular_rps = 0.0;  // counter-clockwise (+)
 };
 
 struct CycleOptions {
   static constexpr int kMaxHumansInBand = 32;  // capacity of the band set (storage is static)
 
-  int max_humans_in_band = 8;      // K nearest humans get bands (issue: no hard cap below this)
-  int max_poses = 100;             // per band
+  int max_humans_in_band = 8;  // K nearest humans get bands (issue: no hard cap below this)
+  int max_poses = 100;         // per band
   int min_poses = 3;
   double dt_ref_s = 0.3;
   double dt_hysteresis_s = 0.1;
-  double min_dt_s = 0.01;          // lower bound on every interval
+  double min_dt_s = 0.01;  // lower bound on every interval
   int outer_iterations = 4;
   int inner_iterations = 5;
   Duration budget = Duration::FromMilliseconds(50.0);
-  double cruise_speed_mps = 0.7;   // spacing of a freshly initialised robot band
+  double cruise_speed_mps = 0.7;  // spacing of a freshly initialised robot band
   double max_speed_mps = 0.7;
   double max_backward_speed_mps = 0.2;
   double max_angular_speed_rps = 1.2;
-  double reinit_goal_moved_m = 1.0;   // re-initialise the robot band when the goal jumps
-  double human_jump_m = 1.0;          // re-initialise a human band when its track jumps
-  double human_horizon_s = 5.0;       // human bands cover their prediction up to this time
-  int feasibility_check_poses = 3;    // poses of the robot band checked before commanding
-  SolverOptions solver;               // max_iterations is set from inner_iterations
+  double reinit_goal_moved_m = 1.0;  // re-initialise the robot band when the goal jumps
+  double human_jump_m = 1.0;         // re-initialise a human band when its track jumps
+  double human_horizon_s = 5.0;      // human bands cover their prediction up to this time
+  int feasibility_check_poses = 3;   // poses of the robot band checked before commanding
+  SolverOptions solver;              // max_iterations is set from inner_iterations
 };
 
 // What a term provider sees: the bands, which track each human slot holds, and where each
@@ -70,12 +70,13 @@ struct CycleOptions {
 class BandGraph {
  public:
   BandGraph(const BandSet& bands, std::span<const int64_t> human_track_ids,
-            std::span<const Problem::BlockId> pose_blocks, std::span<const Problem::BlockId> dt_blocks)
+            std::span<const Problem::BlockId> pose_blocks,
+            std::span<const Problem::BlockId> dt_blocks)
       : bands_(bands), ids_(human_track_ids), pose_blocks_(pose_blocks), dt_blocks_(dt_blocks) {}
   const BandSet& bands() const { return bands_; }
   int num_agents() const { return bands_.num_agents(); }
-  int num_poses() const { return bands_.num_poses(); }       // of the grid (robot band)
-  int num_poses(int agent) const { return bands_.num_poses(agent); }  // of one band
+  int num_poses() const { return bands_.num_poses(); }                 // of the grid (robot band)
+  int num_poses(int agent) const { return bands_.num_poses(agent); }   // of one band
   int64_t human_track_id(int agent) const { return ids_[agent - 1]; }  // agent >= 1
   Problem::BlockId pose_block(int agent, int i) const {
     return pose_blocks_[static_cast<size_t>(agent) * bands_.max_poses() + i];
@@ -104,13 +105,13 @@ class BandTermProvider {
 
 struct CycleResult {
   CycleStatus status = CycleStatus::kSolverFailure;
-  VelocityCommand command;       // zero unless IsUsable(status)
+  VelocityCommand command;  // zero unless IsUsable(status)
   int humans_in_band = 0;
   int num_poses = 0;
   int outer_iterations = 0;
   int lm_iterations = 0;
   int structure_rebuilds = 0;
-  bool reinitialized = false;    // the robot band was initialised afresh this cycle
+  bool reinitialized = false;  // the robot band was initialised afresh this cycle
   double final_cost = 0.0;
   Duration elapsed;
 };
@@ -126,7 +127,8 @@ class CyclePlanner {
   const Problem& problem() const { return problem_; }
 
  private:
-  int SelectHumans(const CycleInput& input, std::array<int, CycleOptions::kMaxHumansInBand>& out) const;
+  int SelectHumans(const CycleInput& input,
+                   std::array<int, CycleOptions::kMaxHumansInBand>& out) const;
   void RebuildProblem();
   BandGraph Graph() const;
   VelocityCommand CommandFromBand() const;
@@ -138,7 +140,7 @@ class CyclePlanner {
   BandSet previous_;  // scratch copy for re-slotting humans (allocated once)
   Problem problem_;
   LevenbergMarquardt solver_;
-  std::vector<int64_t> human_ids_;           // slot a-1 -> track id
+  std::vector<int64_t> human_ids_;             // slot a-1 -> track id
   std::vector<Problem::BlockId> pose_blocks_;  // [agent][pose]
   std::vector<Problem::BlockId> dt_blocks_;
   bool have_plan_ = false;

@@ -46,8 +46,8 @@ void BM_LinearSolve(benchmark::State& state) {
   const double mu = 1e-3;
   for (auto _ : state) {
     if (!reuse) solver->Analyze(equations.pattern());
-    const bool ok = solver->Factorize(equations.hessian_values(), mu) &&
-                    solver->Solve(rhs.data(), x.data());
+    const bool ok =
+        solver->Factorize(equations.hessian_values(), mu) && solver->Solve(rhs.data(), x.data());
     if (!ok) {
       state.SkipWithError("factorisation failed");
       break;
@@ -78,13 +78,15 @@ void LinearSolveArgs(benchmark::internal::Benchmark* b) {
   // Without human-human pairs (distance-gated in practice): symbolic reuse, all solvers.
   for (int humans : {2, 8, 16}) {
     for (int solver = 0; solver < 3; ++solver) {
-      for (int ordering = 1; ordering < 3; ++ordering) b->Args({solver, ordering, 1, humans, 0, kPoses});
+      for (int ordering = 1; ordering < 3; ++ordering)
+        b->Args({solver, ordering, 1, humans, 0, kPoses});
     }
   }
   // The standard problem: human bands over a 5 s prediction (17 poses at 0.3 s).
   for (int humans : {2, 8, 16, 32}) {
     for (int solver = 0; solver < 3; ++solver) {
-      for (int ordering = 1; ordering < 3; ++ordering) b->Args({solver, ordering, 1, humans, 1, 17});
+      for (int ordering = 1; ordering < 3; ++ordering)
+        b->Args({solver, ordering, 1, humans, 1, 17});
     }
   }
   b->Unit(benchmark::kMicrosecond);

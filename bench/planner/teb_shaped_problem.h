@@ -52,7 +52,8 @@ class SmoothStandInTerm final : public Term {
       col = 0;
       for (size_t b = 0; b < sizes_.size(); ++b) {
         for (int c = 0; c < sizes_[b]; ++c, ++col) {
-          if (j[b] != nullptr) j[b][k * sizes_[b] + c] = a_[k * total_ + col] + d * b_[k * total_ + col];
+          if (j[b] != nullptr)
+            j[b][k * sizes_[b] + c] = a_[k * total_ + col] + d * b_[k * total_ + col];
         }
       }
     }
@@ -108,8 +109,8 @@ struct TebShapedProblem {
     for (int a = 0; a < agents; ++a) {
       const int m = length(a);
       for (int i = 0; i < m; ++i) {
-        add({pose[a][i]}, 2, 1.0);                  // via-point
-        if (a == 0) add({pose[a][i]}, 1, 10.0);     // obstacle (a few per pose in reality)
+        add({pose[a][i]}, 2, 1.0);               // via-point
+        if (a == 0) add({pose[a][i]}, 1, 10.0);  // obstacle (a few per pose in reality)
         if (i + 1 < m) {
           add({pose[a][i], pose[a][i + 1], dt[i]}, 2, 1.0);  // velocity
           add({pose[a][i], pose[a][i + 1]}, 1, 100.0);       // kinematics
@@ -122,7 +123,8 @@ struct TebShapedProblem {
       for (int i = 0; i < hp; ++i) {
         add({pose[0][i], pose[h][i]}, 1, 20.0);  // human-robot safety
         if (i + 1 < hp) {
-          add({pose[0][i], pose[0][i + 1], pose[h][i], pose[h][i + 1], dt[i]}, 2, 20.0);  // ttc, dir
+          add({pose[0][i], pose[0][i + 1], pose[h][i], pose[h][i + 1], dt[i]}, 2,
+              20.0);  // ttc, dir
         }
         if (!human_human_pairs) continue;
         for (int k = h + 1; k < agents; ++k) add({pose[h][i], pose[k][i]}, 1, 20.0);  // h-h safety

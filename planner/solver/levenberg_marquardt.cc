@@ -10,10 +10,14 @@ namespace coopnav::planner {
 
 const char* ToString(SolverStatus status) {
   switch (status) {
-    case SolverStatus::kConverged: return "converged";
-    case SolverStatus::kMaxIterations: return "max_iterations";
-    case SolverStatus::kTimeout: return "timeout";
-    case SolverStatus::kNumericalFailure: return "numerical_failure";
+    case SolverStatus::kConverged:
+      return "converged";
+    case SolverStatus::kMaxIterations:
+      return "max_iterations";
+    case SolverStatus::kTimeout:
+      return "timeout";
+    case SolverStatus::kNumericalFailure:
+      return "numerical_failure";
   }
   return "unknown";
 }
@@ -61,8 +65,8 @@ void LevenbergMarquardt::ScatterStep(Problem& problem) const {
 void LevenbergMarquardt::Restore(Problem& problem) const {
   for (int b : free_blocks_) {
     const Problem::Block& block = problem.block(b);
-    std::copy(x_.data() + equations_.offset(b),
-              x_.data() + equations_.offset(b) + block.size, block.values);
+    std::copy(x_.data() + equations_.offset(b), x_.data() + equations_.offset(b) + block.size,
+              block.values);
   }
 }
 
@@ -95,8 +99,7 @@ SolverSummary LevenbergMarquardt::Solve(Problem& problem, const Clock& clock, Du
   const Time start = clock.Now();
   // Saturating: a huge budget (Duration::Max() minus something) must not wrap around.
   const int64_t max_ns = std::numeric_limits<int64_t>::max();
-  const Time deadline =
-      budget.ns >= max_ns - start.ns ? Time{max_ns} : start + budget;
+  const Time deadline = budget.ns >= max_ns - start.ns ? Time{max_ns} : start + budget;
   auto finish = [&](SolverStatus status, ConvergenceReason reason) {
     summary.status = status;
     summary.reason = reason;
@@ -130,7 +133,8 @@ SolverSummary LevenbergMarquardt::Solve(Problem& problem, const Clock& clock, Du
 
   double max_diagonal = 0.0;
   for (int i = 0; i < n; ++i) {
-    max_diagonal = std::max(max_diagonal, equations_.hessian_values()[equations_.diagonal_index(i)]);
+    max_diagonal =
+        std::max(max_diagonal, equations_.hessian_values()[equations_.diagonal_index(i)]);
   }
   double mu = options_.initial_damping_factor * (max_diagonal > 0.0 ? max_diagonal : 1.0);
   double nu = 2.0;

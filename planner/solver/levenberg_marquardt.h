@@ -65,7 +65,7 @@ struct SolverOptions {
 struct SolverSummary {
   SolverStatus status = SolverStatus::kNumericalFailure;
   ConvergenceReason reason = ConvergenceReason::kNone;
-  int iterations = 0;      // attempted steps
+  int iterations = 0;  // attempted steps
   int accepted_steps = 0;
   double initial_cost = 0.0;  // sum of weight * ||r||^2
   double final_cost = 0.0;

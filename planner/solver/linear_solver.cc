@@ -12,9 +12,12 @@ namespace coopnav::planner {
 
 const char* ToString(LinearSolverType type) {
   switch (type) {
-    case LinearSolverType::kEigenSimplicialLdlt: return "eigen_simplicial_ldlt";
-    case LinearSolverType::kCholmodSimplicial: return "cholmod_simplicial";
-    case LinearSolverType::kCholmodSupernodal: return "cholmod_supernodal";
+    case LinearSolverType::kEigenSimplicialLdlt:
+      return "eigen_simplicial_ldlt";
+    case LinearSolverType::kCholmodSimplicial:
+      return "cholmod_simplicial";
+    case LinearSolverType::kCholmodSupernodal:
+      return "cholmod_supernodal";
   }
   return "unknown";
 }
@@ -190,7 +193,7 @@ class CholmodSolver final : public LinearSolver {
       for (int k = lp[j] + 1; k < lp[j] + lnz[j]; ++k) x[li[k]] -= lx[k] * xj;
     }
     for (int j = 0; j < n_; ++j) x[j] /= lx[lp[j]];  // D z = y
-    for (int j = n_ - 1; j >= 0; --j) {  // L^T x = z
+    for (int j = n_ - 1; j >= 0; --j) {              // L^T x = z
       double xj = x[j];
       for (int k = lp[j] + 1; k < lp[j] + lnz[j]; ++k) xj -= lx[k] * x[li[k]];
       x[j] = xj;
@@ -214,7 +217,8 @@ class CholmodSolver final : public LinearSolver {
 
 std::unique_ptr<LinearSolver> MakeLinearSolver(LinearSolverType type, bool use_cholmod_amd) {
   switch (type) {
-    case LinearSolverType::kEigenSimplicialLdlt: return std::make_unique<EigenLdltSolver>();
+    case LinearSolverType::kEigenSimplicialLdlt:
+      return std::make_unique<EigenLdltSolver>();
     case LinearSolverType::kCholmodSimplicial:
       return std::make_unique<CholmodSolver>(false, use_cholmod_amd);
     case LinearSolverType::kCholmodSupernodal:

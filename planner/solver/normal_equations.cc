@@ -11,9 +11,12 @@ namespace coopnav::planner {
 
 const char* ToString(VariableOrdering ordering) {
   switch (ordering) {
-    case VariableOrdering::kAgentMajor: return "agent_major";
-    case VariableOrdering::kTimeMajor: return "time_major";
-    case VariableOrdering::kAmd: return "amd";
+    case VariableOrdering::kAgentMajor:
+      return "agent_major";
+    case VariableOrdering::kTimeMajor:
+      return "time_major";
+    case VariableOrdering::kAmd:
+      return "amd";
   }
   return "unknown";
 }
@@ -81,8 +84,7 @@ std::vector<int> AmdOrder(const Problem& problem, const std::vector<int>& blocks
 
 void NormalEquations::Build(const Problem& problem, VariableOrdering ordering) {
   const int num_blocks = problem.num_blocks();
-  std::vector<int> order =
-      SortedFreeBlocks(problem, ordering == VariableOrdering::kTimeMajor);
+  std::vector<int> order = SortedFreeBlocks(problem, ordering == VariableOrdering::kTimeMajor);
   std::vector<int> position(num_blocks, -1);
   for (size_t p = 0; p < order.size(); ++p) position[order[p]] = static_cast<int>(p);
   if (ordering == VariableOrdering::kAmd) {

@@ -7,8 +7,8 @@ namespace coopnav::planner {
 
 Problem::BlockId Problem::AddPoseBlock(double* values, BlockKey key) {
   assert(values != nullptr);
-  blocks_.push_back(Block{values, kPoseBlockSize, false, key,
-                          -std::numeric_limits<double>::infinity()});
+  blocks_.push_back(
+      Block{values, kPoseBlockSize, false, key, -std::numeric_limits<double>::infinity()});
   ++structure_version_;
   return static_cast<BlockId>(blocks_.size() - 1);
 }

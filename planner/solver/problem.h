@@ -91,8 +91,7 @@ class Problem {
   const Block& block(BlockId b) const { return blocks_[b]; }
   const TermEntry& term(TermId t) const { return terms_[t]; }
   std::span<const BlockId> term_blocks(TermId t) const {
-    return {term_blocks_.data() + terms_[t].first_block,
-            static_cast<size_t>(terms_[t].num_blocks)};
+    return {term_blocks_.data() + terms_[t].first_block, static_cast<size_t>(terms_[t].num_blocks)};
   }
   int max_residual_dim() const { return max_residual_dim_; }
 

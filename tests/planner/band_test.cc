@@ -82,7 +82,7 @@ TEST(BandSetTest, ResizeMergesShortIntervalsButKeepsFirstAndLastPose) {
   EXPECT_EQ(bands.pose(0, 0)[0], 0.0);
   EXPECT_NEAR(bands.pose(0, bands.num_poses() - 1)[0], 2.4, 1e-12);  // goal kept
   EXPECT_EQ(bands.pose(1, bands.num_poses() - 1)[1], 8.0);           // human end kept
-  EXPECT_FALSE(BandSet(bands).Resize(0.3, 10.0, 3));                  // inside hysteresis
+  EXPECT_FALSE(BandSet(bands).Resize(0.3, 10.0, 3));                 // inside hysteresis
 }
 
 TEST(BandSetTest, PruneDropsTheElapsedPosesFromEveryBand) {

@@ -87,8 +87,7 @@ class LateralStandIn final : public SizedTerm<1, kPoseBlockSize, kPoseBlockSize>
 };
 
 // r = p0 + p2 - 2 p1 (positions): an even spacing.
-class SmoothStandIn final
-    : public SizedTerm<2, kPoseBlockSize, kPoseBlockSize, kPoseBlockSize> {
+class SmoothStandIn final : public SizedTerm<2, kPoseBlockSize, kPoseBlockSize, kPoseBlockSize> {
  public:
   bool Evaluate(const double* const* p, double* r, double** j) const override {
     for (int k = 0; k < 2; ++k) r[k] = p[0][k] + p[2][k] - 2.0 * p[1][k];
@@ -149,7 +148,8 @@ class StandInProvider final : public BandTermProvider {
     ++add_calls;
     terms_.clear();
     const int n = graph.num_poses();
-    for (int i = 0; i + 1 < n; ++i) Add(problem, std::make_unique<TimeStandIn>(&poisoned), 1.0, {graph.dt_block(i)});
+    for (int i = 0; i + 1 < n; ++i)
+      Add(problem, std::make_unique<TimeStandIn>(&poisoned), 1.0, {graph.dt_block(i)});
     for (int a = 0; a < graph.num_agents(); ++a) {
       const double v = a == 0 ? robot_speed_mps : human_speed_mps;
       const int m = graph.num_poses(a);
@@ -298,8 +298,9 @@ TEST(CyclePlannerTest, SocialTermPairsRobotAndHumanPosesByTime) {
   ASSERT_EQ(control.Plan(input).status, CycleStatus::kOk);
   double min_distance = 1e9;
   for (int i = 0; i < control.bands().num_poses(); ++i) {
-    min_distance = std::min(min_distance, std::hypot(control.bands().pose(0, i)[0] - control.bands().pose(1, i)[0],
-                                                     control.bands().pose(0, i)[1] - control.bands().pose(1, i)[1]));
+    min_distance = std::min(
+        min_distance, std::hypot(control.bands().pose(0, i)[0] - control.bands().pose(1, i)[0],
+                                 control.bands().pose(0, i)[1] - control.bands().pose(1, i)[1]));
   }
   EXPECT_LT(min_distance, 0.5);
 }
@@ -404,7 +405,8 @@ TEST(CyclePlannerTest, SteadyStateWarmStartedCycleDoesNotAllocate) {
   CyclePlanner planner(options, &provider, &kClock);
   const std::vector<PredictedSample> path_a = {{5.0, {-2.0, 2.0}}};
   const std::vector<PredictedSample> path_b = {{5.0, {0.0, -3.0}}};
-  const std::vector<HumanInput> humans = {{1, {3.0, 2.0, M_PI}, path_a}, {2, {2.0, -1.0, 0.0}, path_b}};
+  const std::vector<HumanInput> humans = {{1, {3.0, 2.0, M_PI}, path_a},
+                                          {2, {2.0, -1.0, 0.0}, path_b}};
   CycleInput input = StraightInput();
   input.humans = humans;
   // Let the structure settle (initialisation, resizing) over a few cycles.

@@ -76,13 +76,15 @@ TEST_P(AllocationTest, SteadyStateSolveDoesNotAllocate) {
   const SteadyClock clock;
   // First solve builds the pattern and the symbolic factorisation: allocation is expected.
   SolverSummary first;
-  const Counts build = CountAllocations([&] { first = lm.Solve(band.problem, clock, Duration::Max()); });
+  const Counts build =
+      CountAllocations([&] { first = lm.Solve(band.problem, clock, Duration::Max()); });
   EXPECT_TRUE(first.structure_rebuilt);
   EXPECT_GT(build.news + build.mallocs, 0);  // the counter works
   // Steady state: same structure, new values (a warm-started next cycle).
   band.Reset();
   SolverSummary second;
-  const Counts steady = CountAllocations([&] { second = lm.Solve(band.problem, clock, Duration::Max()); });
+  const Counts steady =
+      CountAllocations([&] { second = lm.Solve(band.problem, clock, Duration::Max()); });
   EXPECT_FALSE(second.structure_rebuilt);
   EXPECT_GE(second.iterations, 2);
   EXPECT_LT(second.final_cost, second.initial_cost);

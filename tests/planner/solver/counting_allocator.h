@@ -57,7 +57,6 @@ void operator delete[](void* p) noexcept { __libc_free(p); }
 void operator delete(void* p, size_t) noexcept { __libc_free(p); }
 void operator delete[](void* p, size_t) noexcept { __libc_free(p); }
 
-
 namespace counting_allocator {
 
 struct Counts {

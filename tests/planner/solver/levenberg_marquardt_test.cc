@@ -230,8 +230,7 @@ TEST(LevenbergMarquardtTest, CholmodOwnAmdAgreesWithEigen) {
   LevenbergMarquardt lm_eigen(Options(50));
   LevenbergMarquardt lm_cholmod(cholmod_options);
   EXPECT_EQ(lm_eigen.Solve(p_eigen, kClock, Duration::Max()).status, SolverStatus::kConverged);
-  EXPECT_EQ(lm_cholmod.Solve(p_cholmod, kClock, Duration::Max()).status,
-            SolverStatus::kConverged);
+  EXPECT_EQ(lm_cholmod.Solve(p_cholmod, kClock, Duration::Max()).status, SolverStatus::kConverged);
   for (size_t b = 0; b < lp_eigen.values.size(); ++b) {
     for (size_t c = 0; c < lp_eigen.values[b].size(); ++c) {
       EXPECT_NEAR(lp_eigen.values[b][c], lp_cholmod.values[b][c], 1e-9);
@@ -369,9 +368,9 @@ TEST(LevenbergMarquardtTest, SingularSystemStillConverges) {
   // Only x - y is observed: H is singular (rank 1 of 2). The identity damping keeps every
   // factorisation positive definite; the solver must converge to a point on the minimiser
   // line, not fail. Checked for every linear solver.
-  for (const auto type : {LinearSolverType::kEigenSimplicialLdlt,
-                          LinearSolverType::kCholmodSimplicial,
-                          LinearSolverType::kCholmodSupernodal}) {
+  for (const auto type :
+       {LinearSolverType::kEigenSimplicialLdlt, LinearSolverType::kCholmodSimplicial,
+        LinearSolverType::kCholmodSupernodal}) {
     double x = 0.0;
     double y = 0.0;
     Problem problem;

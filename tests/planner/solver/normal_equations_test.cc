@@ -133,8 +133,7 @@ TEST_P(NormalEquationsTest, MatchesDenseJacobianProducts) {
 
 INSTANTIATE_TEST_SUITE_P(Orderings, NormalEquationsTest,
                          ::testing::Values(VariableOrdering::kAgentMajor,
-                                           VariableOrdering::kTimeMajor,
-                                           VariableOrdering::kAmd));
+                                           VariableOrdering::kTimeMajor, VariableOrdering::kAmd));
 
 TEST(NormalEquationsOrderingTest, TimeMajorInterleavesAgentsAgentMajorDoesNot) {
   // Two agents x 3 time steps of pose blocks, no terms needed for the layout.
@@ -142,7 +141,8 @@ TEST(NormalEquationsOrderingTest, TimeMajorInterleavesAgentsAgentMajorDoesNot) {
   Problem problem;
   std::vector<int> ids;
   for (int agent = 0; agent < 2; ++agent) {
-    for (int t = 0; t < 3; ++t) ids.push_back(problem.AddPoseBlock(poses[agent * 3 + t].data(), {agent, t}));
+    for (int t = 0; t < 3; ++t)
+      ids.push_back(problem.AddPoseBlock(poses[agent * 3 + t].data(), {agent, t}));
   }
   NormalEquations eq;
   eq.Build(problem, VariableOrdering::kAgentMajor);
