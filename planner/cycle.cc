@@ -79,7 +79,8 @@ int CyclePlanner::SelectHumans(const CycleInput& input,
 }
 
 BandGraph CyclePlanner::Graph() const {
-  return BandGraph(bands_, human_ids_, pose_blocks_, dt_blocks_);
+  return BandGraph(bands_, human_ids_, pose_blocks_, dt_blocks_,
+                   WeightScaleFor(options_.effort_sharing));
 }
 
 void CyclePlanner::RebuildProblem() {

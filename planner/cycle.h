@@ -22,6 +22,34 @@
 
 namespace coopnav::planner {
 
+// Effort sharing, the paper's "band tightness" (Fig. 6): the ratio of the robot's and the
+// humans' weights on their *own* kinodynamic and path terms. A tight band (large weight)
+// resists deformation, so the other side gives way. kRude (the human gives way) exists for
+// experiments only and must never be deployed.
+enum class EffortSharing : uint8_t {
+  kRobotTakesLoad = 0,  // default: the robot's band is loose, the humans' tight
+  kEqual = 1,
+  kRude = 2,
+};
+
+// Factors a term provider applies to the weights of the robot's own and the humans' own
+// kinodynamic and path terms (not to the social terms).
+struct BandWeightScale {
+  double robot = 1.0;
+  double human = 1.0;
+};
+constexpr BandWeightScale WeightScaleFor(EffortSharing preset) {
+  switch (preset) {
+    case EffortSharing::kRobotTakesLoad:
+      return {1.0, 5.0};
+    case EffortSharing::kEqual:
+      return {1.0, 1.0};
+    case EffortSharing::kRude:
+      return {5.0, 1.0};
+  }
+  return {1.0, 1.0};
+}
+
 // A tracked human and its predicted path (times relative to the cycle's stamp).
 struct HumanInput {
   int64_t track_id = 0;
@@ -61,8 +89,9 @@ struct CycleOptions {
   double reinit_goal_moved_m = 1.0;  // re-initialise the robot band when the goal jumps
   double human_jump_m = 1.0;         // re-initialise a human band when its track jumps
   double human_horizon_s = 5.0;      // human bands cover their prediction up to this time
-  int feasibility_check_poses = 3;   // poses of the robot band checked before commanding
-  SolverOptions solver;              // max_iterations is set from inner_iterations
+  EffortSharing effort_sharing = EffortSharing::kRobotTakesLoad;
+  int feasibility_check_poses = 3;  // poses of the robot band checked before commanding
+  SolverOptions solver;             // max_iterations is set from inner_iterations
 };
 
 // What a term provider sees: the bands, which track each human slot holds, and where each
@@ -71,8 +100,14 @@ class BandGraph {
  public:
   BandGraph(const BandSet& bands, std::span<const int64_t> human_track_ids,
             std::span<const Problem::BlockId> pose_blocks,
-            std::span<const Problem::BlockId> dt_blocks)
-      : bands_(bands), ids_(human_track_ids), pose_blocks_(pose_blocks), dt_blocks_(dt_blocks) {}
+            std::span<const Problem::BlockId> dt_blocks, BandWeightScale weight_scale)
+      : bands_(bands),
+        ids_(human_track_ids),
+        pose_blocks_(pose_blocks),
+        dt_blocks_(dt_blocks),
+        weight_scale_(weight_scale) {}
+  // Effort sharing: multiply the own-band terms' weights of the robot / the humans by these.
+  BandWeightScale weight_scale() const { return weight_scale_; }
   const BandSet& bands() const { return bands_; }
   int num_agents() const { return bands_.num_agents(); }
   int num_poses() const { return bands_.num_poses(); }                 // of the grid (robot band)
@@ -88,6 +123,7 @@ class BandGraph {
   std::span<const int64_t> ids_;
   std::span<const Problem::BlockId> pose_blocks_;
   std::span<const Problem::BlockId> dt_blocks_;
+  BandWeightScale weight_scale_;
 };
 
 class BandTermProvider {

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <memory>
+#include <utility>
 #include <vector>
 
 // This binary counts heap allocations (for the steady-state test at the end).
@@ -153,15 +154,16 @@ class StandInProvider final : public BandTermProvider {
     for (int a = 0; a < graph.num_agents(); ++a) {
       const double v = a == 0 ? robot_speed_mps : human_speed_mps;
       const int m = graph.num_poses(a);
+      const double scale = a == 0 ? graph.weight_scale().robot : graph.weight_scale().human;
       for (int i = 0; i + 1 < m; ++i) {
-        Add(problem, std::make_unique<SpeedStandIn>(v), 10.0,
+        Add(problem, std::make_unique<SpeedStandIn>(v), 10.0 * scale,
             {graph.pose_block(a, i), graph.pose_block(a, i + 1), graph.dt_block(i)});
         if (a == 0) {
           Add(problem, std::make_unique<LateralStandIn>(), 100.0,
               {graph.pose_block(a, i), graph.pose_block(a, i + 1)});
         }
         if (i + 2 < m) {
-          Add(problem, std::make_unique<SmoothStandIn>(), 1.0,
+          Add(problem, std::make_unique<SmoothStandIn>(), 1.0 * scale,
               {graph.pose_block(a, i), graph.pose_block(a, i + 1), graph.pose_block(a, i + 2)});
         }
       }
@@ -303,6 +305,47 @@ TEST(CyclePlannerTest, SocialTermPairsRobotAndHumanPosesByTime) {
                                  control.bands().pose(0, i)[1] - control.bands().pose(1, i)[1]));
   }
   EXPECT_LT(min_distance, 0.5);
+}
+
+// Robot deviation from its straight line and the human's from where it stands, after one
+// cycle with a human standing next to the path, for an effort-sharing preset.
+std::pair<double, double> Deviations(EffortSharing preset) {
+  StandInProvider provider;
+  provider.separation_weight = 200.0;
+  provider.separation_m = 0.8;
+  provider.human_speed_mps = 0.0;
+  CycleOptions options = Options();
+  options.outer_iterations = 6;
+  options.inner_iterations = 10;
+  options.effort_sharing = preset;
+  CyclePlanner planner(options, &provider, &kClock);
+  const std::vector<PredictedSample> standing = {{5.0, {1.5, 0.1}}};
+  const std::vector<HumanInput> humans = {{7, {1.5, 0.1, M_PI}, standing}};
+  CycleInput input = StraightInput();
+  input.humans = humans;
+  EXPECT_EQ(planner.Plan(input).status, CycleStatus::kOk);
+  const BandSet& bands = planner.bands();
+  double robot = 0.0;
+  double human = 0.0;
+  for (int i = 0; i < bands.num_poses(); ++i)
+    robot = std::max(robot, std::abs(bands.pose(0, i)[1]));
+  for (int i = 0; i < bands.num_poses(1); ++i) {
+    human = std::max(human, std::hypot(bands.pose(1, i)[0] - 1.5, bands.pose(1, i)[1] - 0.1));
+  }
+  return {robot, human};
+}
+
+TEST(CyclePlannerTest, EffortSharingPresetsShiftWhoGivesWay) {
+  const auto [robot_load, human_load] = Deviations(EffortSharing::kRobotTakesLoad);
+  const auto [robot_equal, human_equal] = Deviations(EffortSharing::kEqual);
+  const auto [robot_rude, human_rude] = Deviations(EffortSharing::kRude);
+  EXPECT_GT(robot_load, robot_equal);
+  EXPECT_GT(robot_equal, robot_rude);
+  EXPECT_LT(human_load, human_equal);
+  EXPECT_LT(human_equal, human_rude);
+  // Both bands together still make room for the 0.8 m separation in every preset.
+  EXPECT_GT(robot_load + human_load, 0.5);
+  EXPECT_GT(robot_rude + human_rude, 0.5);
 }
 
 TEST(CyclePlannerTest, WarmStartKeepsTheBandAndReinitialisesWhenTheGoalJumps) {
