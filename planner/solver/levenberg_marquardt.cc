@@ -185,10 +185,11 @@ SolverSummary LevenbergMarquardt::Solve(Problem& problem, const Clock& clock, Du
         applied_[offset + k] = block.values[k] - x_[offset + k];
       }
     }
-    // Costs are sum w r^2 = 2 F; the model reduction is in F.
+    // Costs are sum w r^2 = 2 F; the model reduction is in F. The candidate is linearised
+    // straight away into the second buffer set: kept if accepted, dropped otherwise.
     const double predicted = 2.0 * PredictedReduction();
     double new_cost = 0.0;
-    const bool evaluated = problem.EvaluateCost(&new_cost);
+    const bool evaluated = equations_.AssembleCandidate(problem, &new_cost);
     const double rho = evaluated && predicted > 0.0 ? (cost - new_cost) / predicted : -1.0;
     if (!(rho > 0.0)) {
       Restore(problem);
@@ -196,18 +197,15 @@ SolverSummary LevenbergMarquardt::Solve(Problem& problem, const Clock& clock, Du
       continue;
     }
 
-    // Accepted: normalise the headings, relinearise at the new point.
+    // Accepted. Headings are normalised after the linearisation; the terms are 2 pi periodic
+    // in theta, so H and g do not change.
+    equations_.AcceptCandidate();
     for (int b : free_blocks_) {
       const Problem::Block& block = problem.block(b);
       if (block.size == kPoseBlockSize) block.values[2] = NormalizeAngle(block.values[2]);
     }
     const double old_cost = cost;
-    if (!equations_.Assemble(problem, &cost)) {
-      // The residuals evaluated but the Jacobians did not: keep the last good point.
-      Restore(problem);
-      cost = old_cost;
-      return finish(SolverStatus::kNumericalFailure, ConvergenceReason::kNone);
-    }
+    cost = new_cost;
     Gather(problem, x_.data());
     ++summary.accepted_steps;
     summary.final_cost = cost;

@@ -141,8 +141,11 @@ void NormalEquations::Build(const Problem& problem, VariableOrdering ordering) {
       col_ptr_[column + 1] = static_cast<int>(row_idx_.size());
     }
   }
-  values_.assign(row_idx_.size(), 0.0);
-  gradient_.assign(n_, 0.0);
+  for (int set = 0; set < 2; ++set) {
+    values_[set].assign(row_idx_.size(), 0.0);
+    gradient_[set].assign(n_, 0.0);
+  }
+  current_ = 0;
 
   term_layout_.assign(problem.num_terms(), TermLayout{});
   pairs_.clear();
@@ -177,9 +180,19 @@ void NormalEquations::Build(const Problem& problem, VariableOrdering ordering) {
 }
 
 bool NormalEquations::Assemble(const Problem& problem, double* cost) {
+  return AssembleInto(problem, current_, cost);
+}
+
+bool NormalEquations::AssembleCandidate(const Problem& problem, double* cost) {
+  return AssembleInto(problem, 1 - current_, cost);
+}
+
+bool NormalEquations::AssembleInto(const Problem& problem, int set, double* cost) {
   assert(built_version_ == problem.structure_version());
-  std::fill(values_.begin(), values_.end(), 0.0);
-  std::fill(gradient_.begin(), gradient_.end(), 0.0);
+  std::vector<double>& values = values_[set];
+  std::vector<double>& gradient = gradient_[set];
+  std::fill(values.begin(), values.end(), 0.0);
+  std::fill(gradient.begin(), gradient.end(), 0.0);
   double total = 0.0;
   const double* params[Problem::kMaxBlocksPerTerm];
   double* jacobians[Problem::kMaxBlocksPerTerm];
@@ -222,7 +235,7 @@ bool NormalEquations::Assemble(const Problem& problem, double* cost) {
       if (jacobians[i] == nullptr) continue;
       const double* ji = jacobians[i];
       const int si = sizes[i];
-      double* g = gradient_.data() + offsets[i];
+      double* g = gradient.data() + offsets[i];
       for (int c = 0; c < si; ++c) {
         double sum = 0.0;
         for (int k = 0; k < nr; ++k) sum += ji[k * si + c] * r[k];
@@ -239,7 +252,7 @@ bool NormalEquations::Assemble(const Problem& problem, double* cost) {
       const int sb = sizes[pair.col_local];
       const bool diagonal = pair.row_local == pair.col_local;
       for (int cb = 0; cb < sb; ++cb) {
-        double* column = values_.data() + col_ptr_[offsets[pair.col_local] + cb] + pair.prefix;
+        double* column = values.data() + col_ptr_[offsets[pair.col_local] + cb] + pair.prefix;
         const int rows = diagonal ? cb + 1 : sa;
         for (int ra = 0; ra < rows; ++ra) {
           double sum = 0.0;
@@ -251,10 +264,10 @@ bool NormalEquations::Assemble(const Problem& problem, double* cost) {
   }
   if (!std::isfinite(total)) return false;
   for (int i = 0; i < n_; ++i) {
-    if (!std::isfinite(gradient_[i])) return false;
+    if (!std::isfinite(gradient[i])) return false;
   }
   for (int i = 0; i < n_; ++i) {
-    if (!std::isfinite(values_[diagonal_index(i)])) return false;
+    if (!std::isfinite(values[diagonal_index(i)])) return false;
   }
   *cost = total;
   return true;

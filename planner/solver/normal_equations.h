@@ -45,11 +45,17 @@ class NormalEquations {
   // sum w ||r||^2. Returns false if a term could not be evaluated or produced a non-finite
   // value. Allocation free.
   bool Assemble(const Problem& problem, double* cost);
+  // The same into a second set of buffers, leaving H and g of the current point intact: the
+  // optimiser linearises a candidate step once, and keeps or drops it (no separate
+  // residual-only pass per accepted step).
+  bool AssembleCandidate(const Problem& problem, double* cost);
+  // The candidate's H and g become the current ones.
+  void AcceptCandidate() { current_ = 1 - current_; }
 
   int num_variables() const { return n_; }
   SymmetricPattern pattern() const { return {n_, col_ptr_.data(), row_idx_.data()}; }
-  const double* hessian_values() const { return values_.data(); }
-  const double* gradient() const { return gradient_.data(); }
+  const double* hessian_values() const { return values_[current_].data(); }
+  const double* gradient() const { return gradient_[current_].data(); }
   // Position of each free block's first scalar in the system (-1 for a fixed block).
   int offset(Problem::BlockId block) const { return block_offset_[block]; }
   // Index of the diagonal entry of column c in the value array.
@@ -73,8 +79,12 @@ class NormalEquations {
   std::vector<int> block_offset_;
   std::vector<int> col_ptr_;
   std::vector<int> row_idx_;
-  std::vector<double> values_;
-  std::vector<double> gradient_;
+  bool AssembleInto(const Problem& problem, int set, double* cost);
+
+  // Two sets of H values and g (current point, candidate); current_ selects.
+  std::vector<double> values_[2];
+  std::vector<double> gradient_[2];
+  int current_ = 0;
   std::vector<TermLayout> term_layout_;
   std::vector<PairEntry> pairs_;
   std::vector<double> jacobian_scratch_;

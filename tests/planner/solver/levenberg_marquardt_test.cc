@@ -402,6 +402,26 @@ TEST(LevenbergMarquardtTest, UnconstrainedVariableDoesNotBreakTheSolve) {
   EXPECT_EQ(free_x, 0.7);
 }
 
+TEST(LevenbergMarquardtTest, StartingAtTheMinimumIsConvergenceNotFailure) {
+  // Two stiff conflicting priors: the minimum x = 0 has a large cost (2e6), so near it any
+  // cost reduction is below the cost's rounding; the solver must see that the model cannot
+  // improve meaningfully and stop as converged, not reject until the damping blows up.
+  for (const double start : {1e-12, 3e-12, 7e-12, -5e-12, 1e-11, 2.5e-11, -4e-11, 1e-10}) {
+    double x = start;
+    Problem problem;
+    const auto ix = problem.AddTimeBlock(&x, {0, 0});
+    ScalarPriorTerm left(-1.0);
+    ScalarPriorTerm right(1.0);
+    problem.AddTerm(&left, 1e6, {ix});
+    problem.AddTerm(&right, 1e6, {ix});
+    LevenbergMarquardt lm(Options(100));
+    const SolverSummary summary = lm.Solve(problem, kClock, Duration::Max());
+    EXPECT_EQ(summary.status, SolverStatus::kConverged) << ToString(summary.status) << " " << start;
+    EXPECT_NEAR(x, 0.0, 1e-9);
+    EXPECT_NEAR(summary.final_cost, 2e6, 1e-6);
+  }
+}
+
 TEST(LevenbergMarquardtTest, UnevaluableStartIsANumericalFailure) {
   double x = -1.0;  // FragileTerm cannot evaluate below 0.1
   Problem problem;
