@@ -2,8 +2,10 @@
 //   BM_LinearSolve/solver/ordering/reuse/humans: one factorisation + solve of the damped normal
 //     equations (reuse = 0 redoes the symbolic analysis every time, as a rebuild-per-iteration
 //     solver does). ordering 3 = agent-major input with CHOLMOD's own AMD (CHOLMOD only).
-//   BM_SolveStandIn/solver/ordering/humans: a full 5-iteration LM solve from the same start;
-//     counters report the time per LM iteration and the linear solver's share.
+//   BM_SolveStandIn/solver/ordering/humans/hposes: a full 5-iteration LM solve from the same
+//     start; counters report the time per LM iteration and the linear solver's share.
+//   BM_StructureRebuild/humans/hposes: pattern + block AMD + symbolic analysis after a
+//     structure change (default solver).
 #include <benchmark/benchmark.h>
 
 #include "bench/planner/teb_shaped_problem.h"
@@ -141,6 +143,33 @@ void SolveArgs(benchmark::internal::Benchmark* b) {
   b->Unit(benchmark::kMillisecond);
 }
 BENCHMARK(BM_SolveStandIn)->Apply(SolveArgs);
+
+// The price of a structure change (band resized or pruned, a human added or dropped): rebuild
+// the graph, the pattern, the block AMD order and the symbolic factorisation.
+void BM_StructureRebuild(benchmark::State& state) {
+  const int humans = static_cast<int>(state.range(0));
+  const int human_poses = static_cast<int>(state.range(1));
+  TebShapedProblem teb(humans, kPoses, true, human_poses);
+  NormalEquations equations;
+  auto solver = MakeLinearSolver(LinearSolverType::kEigenSimplicialLdlt);
+  for (auto _ : state) {
+    equations.Build(teb.problem, VariableOrdering::kAmd);
+    if (!solver->Analyze(equations.pattern())) {
+      state.SkipWithError("analysis failed");
+      break;
+    }
+    benchmark::DoNotOptimize(equations.pattern().col_ptr);
+  }
+  state.counters["n"] = equations.num_variables();
+}
+BENCHMARK(BM_StructureRebuild)
+    ->ArgNames({"humans", "hposes"})
+    ->Args({0, kPoses})
+    ->Args({2, 17})
+    ->Args({8, 17})
+    ->Args({16, 17})
+    ->Args({8, kPoses})
+    ->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace coopnav::planner::bench
