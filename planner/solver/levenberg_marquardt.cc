@@ -145,9 +145,22 @@ SolverSummary LevenbergMarquardt::Solve(Problem& problem, const Clock& clock, Du
     return mu <= options_.max_damping && std::isfinite(mu);
   };
 
+  // A step is not started when the previous one, repeated, would end past the deadline: the
+  // solve stays within its budget instead of overrunning it by up to one step.
+  Duration last_step = Duration::Zero();
   while (summary.iterations < options_.max_iterations) {
-    if (clock.Now() >= deadline) return finish(SolverStatus::kTimeout, ConvergenceReason::kNone);
+    const Time step_start = clock.Now();
+    if (step_start >= deadline || deadline - step_start < last_step) {
+      return finish(SolverStatus::kTimeout, ConvergenceReason::kNone);
+    }
     ++summary.iterations;
+    // Measured at the next loop head (every path through the body either continues or returns).
+    struct StepTimer {
+      const Clock& clock;
+      Time start;
+      Duration& out;
+      ~StepTimer() { out = clock.Now() - start; }
+    } step_timer{clock, step_start, last_step};
 
     // Solve (H + mu I) h = -g.
     const double* g = equations_.gradient();

@@ -12,7 +12,9 @@
 // ||h|| <= step_tolerance (||x|| + step_tolerance), or on an accepted step whose relative cost
 // reduction is <= relative_cost_tolerance; kMaxIterations after max_iterations attempted steps
 // (accepted or rejected: a bound on the work, hence on the time); kTimeout when the injected
-// clock passes the budget (checked before every step; the values are the best accepted so far);
+// clock passes the budget, or the time left is less than the last step took (checked before
+// every step, so a solve does not overrun its budget by a step; the values are the best
+// accepted so far);
 // kNumericalFailure when the start point cannot be evaluated, or the damped system cannot be
 // factorised even with a huge damping. Never throws.
 //

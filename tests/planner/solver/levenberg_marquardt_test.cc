@@ -341,12 +341,38 @@ TEST(LevenbergMarquardtTest, TimeoutStopsWithTheBestAcceptedPoint) {
   EXPECT_EQ(summary.status, SolverStatus::kTimeout);
   EXPECT_GE(summary.iterations, 1);
   EXPECT_LT(summary.iterations, 10);
-  EXPECT_GE(summary.elapsed, Duration::FromMilliseconds(10.0));
+  // Each step reads the clock three times (3 ms here): the solver does not start a step that
+  // would end past the budget, so it never overruns it.
+  EXPECT_LE(summary.elapsed, Duration::FromMilliseconds(10.0));
+  EXPECT_GE(summary.elapsed, Duration::FromMilliseconds(7.0));
   // The values are those of the last accepted step: their cost is the reported final cost.
   double cost = 0.0;
   ASSERT_TRUE(problem.EvaluateCost(&cost));
   EXPECT_DOUBLE_EQ(cost, summary.final_cost);
   EXPECT_LE(summary.final_cost, summary.initial_cost);
+}
+
+TEST(LevenbergMarquardtTest, AllBlocksFixedIsConvergedAndTouchesNothing) {
+  double a = 0.5;
+  double b = 2.0;
+  Problem problem;
+  const auto ia = problem.AddTimeBlock(&a, {0, 0});
+  const auto ib = problem.AddTimeBlock(&b, {0, 1});
+  problem.SetFixed(ia, true);
+  problem.SetFixed(ib, true);
+  RosenbrockTerm term;
+  problem.AddTerm(&term, 1.0, {ia, ib});
+  for (const auto type :
+       {LinearSolverType::kEigenSimplicialLdlt, LinearSolverType::kCholmodSimplicial,
+        LinearSolverType::kCholmodSupernodal}) {
+    LevenbergMarquardt lm(Options(10, type));
+    const SolverSummary summary = lm.Solve(problem, kClock, Duration::Max());
+    EXPECT_EQ(summary.status, SolverStatus::kConverged);
+    EXPECT_EQ(summary.iterations, 0);
+    EXPECT_DOUBLE_EQ(summary.final_cost, 0.25 + 100.0 * 1.75 * 1.75);
+    EXPECT_EQ(a, 0.5);
+    EXPECT_EQ(b, 2.0);
+  }
 }
 
 TEST(LevenbergMarquardtTest, MaxIterationsIsReportedAndBoundsTheWork) {
