@@ -73,14 +73,14 @@ int CyclePlanner::SelectHumans(const CycleInput& input,
   }
   // Slots in track-id order: a stable assignment, so a human keeps its band (and warm start)
   // while the set of the K nearest changes around it.
-  std::sort(out.begin(), out.begin() + count, [&](int a, int b) {
-    return input.humans[a].track_id < input.humans[b].track_id;
-  });
+  std::sort(out.begin(), out.begin() + count,
+            [&](int a, int b) { return input.humans[a].track_id < input.humans[b].track_id; });
   return count;
 }
 
 BandGraph CyclePlanner::Graph() const {
-  return BandGraph(bands_, human_ids_, pose_blocks_, dt_blocks_);
+  return BandGraph(bands_, human_ids_, pose_blocks_, dt_blocks_,
+                   WeightScaleFor(options_.effort_sharing));
 }
 
 void CyclePlanner::RebuildProblem() {
@@ -93,7 +93,7 @@ void CyclePlanner::RebuildProblem() {
     dt_blocks_.push_back(problem_.AddTimeBlock(bands_.dt(i), {-1, i}, options_.min_dt_s));
   }
   for (int a = 0; a < bands_.num_agents(); ++a) {
-    for (int i = 0; i < n; ++i) {
+    for (int i = 0; i < bands_.num_poses(a); ++i) {
       pose_blocks_[static_cast<size_t>(a) * bands_.max_poses() + i] =
           problem_.AddPoseBlock(bands_.pose(a, i), {a, i});
     }
@@ -140,9 +140,8 @@ CycleResult CyclePlanner::Plan(const CycleInput& input) {
 
   // Robot band: warm start (prune what the elapsed time has consumed, pose 0 := measured) or
   // fresh initialisation when there is no usable previous plan or the goal jumped.
-  const bool reinit =
-      !have_plan_ ||
-      (input.goal_in_map.Position() - last_goal_.Position()).Norm() > options_.reinit_goal_moved_m;
+  const bool reinit = !have_plan_ || (input.goal_in_map.Position() - last_goal_.Position()).Norm() >
+                                         options_.reinit_goal_moved_m;
   if (reinit) {
     bands_.InitializeRobot(input.robot_pose_in_map, input.goal_in_map, options_.cruise_speed_mps,
                            options_.dt_ref_s, options_.min_poses);
@@ -191,9 +190,16 @@ CycleResult CyclePlanner::Plan(const CycleInput& input) {
     const int agent = s + 1;
     const double jump = (human.pose_in_map.Position() - bands_.pose2d(agent, 0).Position()).Norm();
     if (reinit || fresh[s] || jump > options_.human_jump_m) {
-      bands_.InitializeHuman(agent, human.pose_in_map, human.predicted_path);
+      const int before = bands_.num_poses(agent);
+      bands_.InitializeHuman(agent, human.pose_in_map, human.predicted_path,
+                             options_.human_horizon_s);
+      if (bands_.num_poses(agent) != before) structure_dirty_ = true;
     } else {
       bands_.SetPose(agent, 0, human.pose_in_map);
+      // Pruning shortened the band: extend it along the new prediction to the horizon.
+      if (bands_.ExtendHuman(agent, human.predicted_path, options_.human_horizon_s)) {
+        structure_dirty_ = true;
+      }
     }
   }
 
@@ -207,7 +213,8 @@ CycleResult CyclePlanner::Plan(const CycleInput& input) {
   // changed, then the inner LM iterations within what is left of the budget.
   bool timed_out = false;
   for (int outer = 0; outer < options_.outer_iterations; ++outer) {
-    if (outer > 0 && bands_.Resize(options_.dt_ref_s, options_.dt_hysteresis_s, options_.min_poses)) {
+    if (outer > 0 &&
+        bands_.Resize(options_.dt_ref_s, options_.dt_hysteresis_s, options_.min_poses)) {
       RebuildProblem();
       provider_->Update(input, Graph());
       ++result.structure_rebuilds;
