@@ -2,8 +2,10 @@
 //   BM_LinearSolve/solver/ordering/reuse/humans: one factorisation + solve of the damped normal
 //     equations (reuse = 0 redoes the symbolic analysis every time, as a rebuild-per-iteration
 //     solver does). ordering 3 = agent-major input with CHOLMOD's own AMD (CHOLMOD only).
-//   BM_SolveStandIn/solver/ordering/humans: a full 5-iteration LM solve from the same start;
-//     counters report the time per LM iteration and the linear solver's share.
+//   BM_SolveStandIn/solver/ordering/humans/hposes: a full 5-iteration LM solve from the same
+//     start; counters report the time per LM iteration and the linear solver's share.
+//   BM_StructureRebuild/humans/hposes: pattern + block AMD + symbolic analysis after a
+//     structure change (default solver).
 #include <benchmark/benchmark.h>
 
 #include "bench/planner/teb_shaped_problem.h"
@@ -22,11 +24,12 @@ void BM_LinearSolve(benchmark::State& state) {
   const bool reuse = state.range(2) != 0;
   const int humans = static_cast<int>(state.range(3));
   const bool human_human = state.range(4) != 0;
+  const int human_poses = static_cast<int>(state.range(5));
   const bool cholmod_amd = ordering_arg == 3;
   const auto ordering =
       cholmod_amd ? VariableOrdering::kAgentMajor : static_cast<VariableOrdering>(ordering_arg);
 
-  TebShapedProblem teb(humans, kPoses, human_human);
+  TebShapedProblem teb(humans, kPoses, human_human, human_poses);
   NormalEquations equations;
   equations.Build(teb.problem, ordering);
   double cost = 0.0;
@@ -45,8 +48,8 @@ void BM_LinearSolve(benchmark::State& state) {
   const double mu = 1e-3;
   for (auto _ : state) {
     if (!reuse) solver->Analyze(equations.pattern());
-    const bool ok = solver->Factorize(equations.hessian_values(), mu) &&
-                    solver->Solve(rhs.data(), x.data());
+    const bool ok =
+        solver->Factorize(equations.hessian_values(), mu) && solver->Solve(rhs.data(), x.data());
     if (!ok) {
       state.SkipWithError("factorisation failed");
       break;
@@ -62,7 +65,7 @@ void BM_LinearSolve(benchmark::State& state) {
 }
 
 void LinearSolveArgs(benchmark::internal::Benchmark* b) {
-  b->ArgNames({"solver", "ordering", "reuse", "humans", "hh"});
+  b->ArgNames({"solver", "ordering", "reuse", "humans", "hh", "hposes"});
   for (int humans : {0, 2, 8, 16}) {
     for (int solver = 0; solver < 3; ++solver) {
       for (int ordering = 0; ordering < 4; ++ordering) {
@@ -70,14 +73,22 @@ void LinearSolveArgs(benchmark::internal::Benchmark* b) {
         // Agent-major fill is dense beyond a couple of humans (1.3 M factor entries at h = 8,
         // ~1 s per factorisation): measured up to h = 8, not beyond.
         if (ordering == 0 && humans > 8) continue;
-        for (int reuse : {1, 0}) b->Args({solver, ordering, reuse, humans, 1});
+        for (int reuse : {1, 0}) b->Args({solver, ordering, reuse, humans, 1, kPoses});
       }
     }
   }
   // Without human-human pairs (distance-gated in practice): symbolic reuse, all solvers.
   for (int humans : {2, 8, 16}) {
     for (int solver = 0; solver < 3; ++solver) {
-      for (int ordering = 1; ordering < 3; ++ordering) b->Args({solver, ordering, 1, humans, 0});
+      for (int ordering = 1; ordering < 3; ++ordering)
+        b->Args({solver, ordering, 1, humans, 0, kPoses});
+    }
+  }
+  // The standard problem: human bands over a 5 s prediction (17 poses at 0.3 s).
+  for (int humans : {2, 8, 16, 32}) {
+    for (int solver = 0; solver < 3; ++solver) {
+      for (int ordering = 1; ordering < 3; ++ordering)
+        b->Args({solver, ordering, 1, humans, 1, 17});
     }
   }
   b->Unit(benchmark::kMicrosecond);
@@ -93,7 +104,8 @@ void BM_SolveStandIn(benchmark::State& state) {
   options.step_tolerance = 0.0;
   options.gradient_tolerance = 0.0;
   const int humans = static_cast<int>(state.range(2));
-  TebShapedProblem teb(humans, kPoses);
+  const int human_poses = static_cast<int>(state.range(3));
+  TebShapedProblem teb(humans, kPoses, true, human_poses);
   LevenbergMarquardt lm(options);
   const SteadyClock clock;
   lm.Solve(teb.problem, clock, Duration::Max());  // builds pattern + symbolic analysis
@@ -118,18 +130,46 @@ void BM_SolveStandIn(benchmark::State& state) {
 }
 
 void SolveArgs(benchmark::internal::Benchmark* b) {
-  b->ArgNames({"solver", "ordering", "humans"});
+  b->ArgNames({"solver", "ordering", "humans", "hposes"});
   for (int humans : {0, 2, 8, 16}) {
     for (int solver = 0; solver < 3; ++solver) {
       for (int ordering = 0; ordering < 3; ++ordering) {
         if (ordering == 0 && humans > 2) continue;  // dense fill, see LinearSolveArgs
-        b->Args({solver, ordering, humans});
+        b->Args({solver, ordering, humans, kPoses});
       }
     }
   }
+  for (int humans : {2, 8, 16, 32}) b->Args({0, 2, humans, 17});  // default solver, 5 s humans
   b->Unit(benchmark::kMillisecond);
 }
 BENCHMARK(BM_SolveStandIn)->Apply(SolveArgs);
+
+// The price of a structure change (band resized or pruned, a human added or dropped): rebuild
+// the graph, the pattern, the block AMD order and the symbolic factorisation.
+void BM_StructureRebuild(benchmark::State& state) {
+  const int humans = static_cast<int>(state.range(0));
+  const int human_poses = static_cast<int>(state.range(1));
+  TebShapedProblem teb(humans, kPoses, true, human_poses);
+  NormalEquations equations;
+  auto solver = MakeLinearSolver(LinearSolverType::kEigenSimplicialLdlt);
+  for (auto _ : state) {
+    equations.Build(teb.problem, VariableOrdering::kAmd);
+    if (!solver->Analyze(equations.pattern())) {
+      state.SkipWithError("analysis failed");
+      break;
+    }
+    benchmark::DoNotOptimize(equations.pattern().col_ptr);
+  }
+  state.counters["n"] = equations.num_variables();
+}
+BENCHMARK(BM_StructureRebuild)
+    ->ArgNames({"humans", "hposes"})
+    ->Args({0, kPoses})
+    ->Args({2, 17})
+    ->Args({8, 17})
+    ->Args({16, 17})
+    ->Args({8, kPoses})
+    ->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace coopnav::planner::bench

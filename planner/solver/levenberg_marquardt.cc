@@ -10,10 +10,14 @@ namespace coopnav::planner {
 
 const char* ToString(SolverStatus status) {
   switch (status) {
-    case SolverStatus::kConverged: return "converged";
-    case SolverStatus::kMaxIterations: return "max_iterations";
-    case SolverStatus::kTimeout: return "timeout";
-    case SolverStatus::kNumericalFailure: return "numerical_failure";
+    case SolverStatus::kConverged:
+      return "converged";
+    case SolverStatus::kMaxIterations:
+      return "max_iterations";
+    case SolverStatus::kTimeout:
+      return "timeout";
+    case SolverStatus::kNumericalFailure:
+      return "numerical_failure";
   }
   return "unknown";
 }
@@ -61,8 +65,8 @@ void LevenbergMarquardt::ScatterStep(Problem& problem) const {
 void LevenbergMarquardt::Restore(Problem& problem) const {
   for (int b : free_blocks_) {
     const Problem::Block& block = problem.block(b);
-    std::copy(x_.data() + equations_.offset(b),
-              x_.data() + equations_.offset(b) + block.size, block.values);
+    std::copy(x_.data() + equations_.offset(b), x_.data() + equations_.offset(b) + block.size,
+              block.values);
   }
 }
 
@@ -95,8 +99,7 @@ SolverSummary LevenbergMarquardt::Solve(Problem& problem, const Clock& clock, Du
   const Time start = clock.Now();
   // Saturating: a huge budget (Duration::Max() minus something) must not wrap around.
   const int64_t max_ns = std::numeric_limits<int64_t>::max();
-  const Time deadline =
-      budget.ns >= max_ns - start.ns ? Time{max_ns} : start + budget;
+  const Time deadline = budget.ns >= max_ns - start.ns ? Time{max_ns} : start + budget;
   auto finish = [&](SolverStatus status, ConvergenceReason reason) {
     summary.status = status;
     summary.reason = reason;
@@ -130,7 +133,8 @@ SolverSummary LevenbergMarquardt::Solve(Problem& problem, const Clock& clock, Du
 
   double max_diagonal = 0.0;
   for (int i = 0; i < n; ++i) {
-    max_diagonal = std::max(max_diagonal, equations_.hessian_values()[equations_.diagonal_index(i)]);
+    max_diagonal =
+        std::max(max_diagonal, equations_.hessian_values()[equations_.diagonal_index(i)]);
   }
   double mu = options_.initial_damping_factor * (max_diagonal > 0.0 ? max_diagonal : 1.0);
   double nu = 2.0;
@@ -141,9 +145,22 @@ SolverSummary LevenbergMarquardt::Solve(Problem& problem, const Clock& clock, Du
     return mu <= options_.max_damping && std::isfinite(mu);
   };
 
+  // A step is not started when the previous one, repeated, would end past the deadline: the
+  // solve stays within its budget instead of overrunning it by up to one step.
+  Duration last_step = Duration::Zero();
   while (summary.iterations < options_.max_iterations) {
-    if (clock.Now() >= deadline) return finish(SolverStatus::kTimeout, ConvergenceReason::kNone);
+    const Time step_start = clock.Now();
+    if (step_start >= deadline || deadline - step_start < last_step) {
+      return finish(SolverStatus::kTimeout, ConvergenceReason::kNone);
+    }
     ++summary.iterations;
+    // Measured at the next loop head (every path through the body either continues or returns).
+    struct StepTimer {
+      const Clock& clock;
+      Time start;
+      Duration& out;
+      ~StepTimer() { out = clock.Now() - start; }
+    } step_timer{clock, step_start, last_step};
 
     // Solve (H + mu I) h = -g.
     const double* g = equations_.gradient();
@@ -181,10 +198,11 @@ SolverSummary LevenbergMarquardt::Solve(Problem& problem, const Clock& clock, Du
         applied_[offset + k] = block.values[k] - x_[offset + k];
       }
     }
-    // Costs are sum w r^2 = 2 F; the model reduction is in F.
+    // Costs are sum w r^2 = 2 F; the model reduction is in F. The candidate is linearised
+    // straight away into the second buffer set: kept if accepted, dropped otherwise.
     const double predicted = 2.0 * PredictedReduction();
     double new_cost = 0.0;
-    const bool evaluated = problem.EvaluateCost(&new_cost);
+    const bool evaluated = equations_.AssembleCandidate(problem, &new_cost);
     const double rho = evaluated && predicted > 0.0 ? (cost - new_cost) / predicted : -1.0;
     if (!(rho > 0.0)) {
       Restore(problem);
@@ -192,18 +210,15 @@ SolverSummary LevenbergMarquardt::Solve(Problem& problem, const Clock& clock, Du
       continue;
     }
 
-    // Accepted: normalise the headings, relinearise at the new point.
+    // Accepted. Headings are normalised after the linearisation; the terms are 2 pi periodic
+    // in theta, so H and g do not change.
+    equations_.AcceptCandidate();
     for (int b : free_blocks_) {
       const Problem::Block& block = problem.block(b);
       if (block.size == kPoseBlockSize) block.values[2] = NormalizeAngle(block.values[2]);
     }
     const double old_cost = cost;
-    if (!equations_.Assemble(problem, &cost)) {
-      // The residuals evaluated but the Jacobians did not: keep the last good point.
-      Restore(problem);
-      cost = old_cost;
-      return finish(SolverStatus::kNumericalFailure, ConvergenceReason::kNone);
-    }
+    cost = new_cost;
     Gather(problem, x_.data());
     ++summary.accepted_steps;
     summary.final_cost = cost;

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <memory>
+#include <utility>
 #include <vector>
 
 // This binary counts heap allocations (for the steady-state test at the end).
@@ -87,8 +88,7 @@ class LateralStandIn final : public SizedTerm<1, kPoseBlockSize, kPoseBlockSize>
 };
 
 // r = p0 + p2 - 2 p1 (positions): an even spacing.
-class SmoothStandIn final
-    : public SizedTerm<2, kPoseBlockSize, kPoseBlockSize, kPoseBlockSize> {
+class SmoothStandIn final : public SizedTerm<2, kPoseBlockSize, kPoseBlockSize, kPoseBlockSize> {
  public:
   bool Evaluate(const double* const* p, double* r, double** j) const override {
     for (int k = 0; k < 2; ++k) r[k] = p[0][k] + p[2][k] - 2.0 * p[1][k];
@@ -149,24 +149,27 @@ class StandInProvider final : public BandTermProvider {
     ++add_calls;
     terms_.clear();
     const int n = graph.num_poses();
-    for (int i = 0; i + 1 < n; ++i) Add(problem, std::make_unique<TimeStandIn>(&poisoned), 1.0, {graph.dt_block(i)});
+    for (int i = 0; i + 1 < n; ++i)
+      Add(problem, std::make_unique<TimeStandIn>(&poisoned), 1.0, {graph.dt_block(i)});
     for (int a = 0; a < graph.num_agents(); ++a) {
       const double v = a == 0 ? robot_speed_mps : human_speed_mps;
-      for (int i = 0; i + 1 < n; ++i) {
-        Add(problem, std::make_unique<SpeedStandIn>(v), 10.0,
+      const int m = graph.num_poses(a);
+      const double scale = a == 0 ? graph.weight_scale().robot : graph.weight_scale().human;
+      for (int i = 0; i + 1 < m; ++i) {
+        Add(problem, std::make_unique<SpeedStandIn>(v), 10.0 * scale,
             {graph.pose_block(a, i), graph.pose_block(a, i + 1), graph.dt_block(i)});
         if (a == 0) {
           Add(problem, std::make_unique<LateralStandIn>(), 100.0,
               {graph.pose_block(a, i), graph.pose_block(a, i + 1)});
         }
-        if (i + 2 < n) {
-          Add(problem, std::make_unique<SmoothStandIn>(), 1.0,
+        if (i + 2 < m) {
+          Add(problem, std::make_unique<SmoothStandIn>(), 1.0 * scale,
               {graph.pose_block(a, i), graph.pose_block(a, i + 1), graph.pose_block(a, i + 2)});
         }
       }
       if (a > 0 && separation_weight > 0.0) {
         // Same index = same time on the shared grid.
-        for (int i = 1; i < n; ++i) {
+        for (int i = 1; i < m; ++i) {
           Add(problem, std::make_unique<SeparationStandIn>(separation_m), separation_weight,
               {graph.pose_block(0, i), graph.pose_block(a, i)});
         }
@@ -297,10 +300,52 @@ TEST(CyclePlannerTest, SocialTermPairsRobotAndHumanPosesByTime) {
   ASSERT_EQ(control.Plan(input).status, CycleStatus::kOk);
   double min_distance = 1e9;
   for (int i = 0; i < control.bands().num_poses(); ++i) {
-    min_distance = std::min(min_distance, std::hypot(control.bands().pose(0, i)[0] - control.bands().pose(1, i)[0],
-                                                     control.bands().pose(0, i)[1] - control.bands().pose(1, i)[1]));
+    min_distance = std::min(
+        min_distance, std::hypot(control.bands().pose(0, i)[0] - control.bands().pose(1, i)[0],
+                                 control.bands().pose(0, i)[1] - control.bands().pose(1, i)[1]));
   }
   EXPECT_LT(min_distance, 0.5);
+}
+
+// Robot deviation from its straight line and the human's from where it stands, after one
+// cycle with a human standing next to the path, for an effort-sharing preset.
+std::pair<double, double> Deviations(EffortSharing preset) {
+  StandInProvider provider;
+  provider.separation_weight = 200.0;
+  provider.separation_m = 0.8;
+  provider.human_speed_mps = 0.0;
+  CycleOptions options = Options();
+  options.outer_iterations = 6;
+  options.inner_iterations = 10;
+  options.effort_sharing = preset;
+  CyclePlanner planner(options, &provider, &kClock);
+  const std::vector<PredictedSample> standing = {{5.0, {1.5, 0.1}}};
+  const std::vector<HumanInput> humans = {{7, {1.5, 0.1, M_PI}, standing}};
+  CycleInput input = StraightInput();
+  input.humans = humans;
+  EXPECT_EQ(planner.Plan(input).status, CycleStatus::kOk);
+  const BandSet& bands = planner.bands();
+  double robot = 0.0;
+  double human = 0.0;
+  for (int i = 0; i < bands.num_poses(); ++i)
+    robot = std::max(robot, std::abs(bands.pose(0, i)[1]));
+  for (int i = 0; i < bands.num_poses(1); ++i) {
+    human = std::max(human, std::hypot(bands.pose(1, i)[0] - 1.5, bands.pose(1, i)[1] - 0.1));
+  }
+  return {robot, human};
+}
+
+TEST(CyclePlannerTest, EffortSharingPresetsShiftWhoGivesWay) {
+  const auto [robot_load, human_load] = Deviations(EffortSharing::kRobotTakesLoad);
+  const auto [robot_equal, human_equal] = Deviations(EffortSharing::kEqual);
+  const auto [robot_rude, human_rude] = Deviations(EffortSharing::kRude);
+  EXPECT_GT(robot_load, robot_equal);
+  EXPECT_GT(robot_equal, robot_rude);
+  EXPECT_LT(human_load, human_equal);
+  EXPECT_LT(human_equal, human_rude);
+  // Both bands together still make room for the 0.8 m separation in every preset.
+  EXPECT_GT(robot_load + human_load, 0.5);
+  EXPECT_GT(robot_rude + human_rude, 0.5);
 }
 
 TEST(CyclePlannerTest, WarmStartKeepsTheBandAndReinitialisesWhenTheGoalJumps) {
@@ -403,7 +448,8 @@ TEST(CyclePlannerTest, SteadyStateWarmStartedCycleDoesNotAllocate) {
   CyclePlanner planner(options, &provider, &kClock);
   const std::vector<PredictedSample> path_a = {{5.0, {-2.0, 2.0}}};
   const std::vector<PredictedSample> path_b = {{5.0, {0.0, -3.0}}};
-  const std::vector<HumanInput> humans = {{1, {3.0, 2.0, M_PI}, path_a}, {2, {2.0, -1.0, 0.0}, path_b}};
+  const std::vector<HumanInput> humans = {{1, {3.0, 2.0, M_PI}, path_a},
+                                          {2, {2.0, -1.0, 0.0}, path_b}};
   CycleInput input = StraightInput();
   input.humans = humans;
   // Let the structure settle (initialisation, resizing) over a few cycles.

@@ -230,8 +230,7 @@ TEST(LevenbergMarquardtTest, CholmodOwnAmdAgreesWithEigen) {
   LevenbergMarquardt lm_eigen(Options(50));
   LevenbergMarquardt lm_cholmod(cholmod_options);
   EXPECT_EQ(lm_eigen.Solve(p_eigen, kClock, Duration::Max()).status, SolverStatus::kConverged);
-  EXPECT_EQ(lm_cholmod.Solve(p_cholmod, kClock, Duration::Max()).status,
-            SolverStatus::kConverged);
+  EXPECT_EQ(lm_cholmod.Solve(p_cholmod, kClock, Duration::Max()).status, SolverStatus::kConverged);
   for (size_t b = 0; b < lp_eigen.values.size(); ++b) {
     for (size_t c = 0; c < lp_eigen.values[b].size(); ++c) {
       EXPECT_NEAR(lp_eigen.values[b][c], lp_cholmod.values[b][c], 1e-9);
@@ -342,12 +341,38 @@ TEST(LevenbergMarquardtTest, TimeoutStopsWithTheBestAcceptedPoint) {
   EXPECT_EQ(summary.status, SolverStatus::kTimeout);
   EXPECT_GE(summary.iterations, 1);
   EXPECT_LT(summary.iterations, 10);
-  EXPECT_GE(summary.elapsed, Duration::FromMilliseconds(10.0));
+  // Each step reads the clock three times (3 ms here): the solver does not start a step that
+  // would end past the budget, so it never overruns it.
+  EXPECT_LE(summary.elapsed, Duration::FromMilliseconds(10.0));
+  EXPECT_GE(summary.elapsed, Duration::FromMilliseconds(7.0));
   // The values are those of the last accepted step: their cost is the reported final cost.
   double cost = 0.0;
   ASSERT_TRUE(problem.EvaluateCost(&cost));
   EXPECT_DOUBLE_EQ(cost, summary.final_cost);
   EXPECT_LE(summary.final_cost, summary.initial_cost);
+}
+
+TEST(LevenbergMarquardtTest, AllBlocksFixedIsConvergedAndTouchesNothing) {
+  double a = 0.5;
+  double b = 2.0;
+  Problem problem;
+  const auto ia = problem.AddTimeBlock(&a, {0, 0});
+  const auto ib = problem.AddTimeBlock(&b, {0, 1});
+  problem.SetFixed(ia, true);
+  problem.SetFixed(ib, true);
+  RosenbrockTerm term;
+  problem.AddTerm(&term, 1.0, {ia, ib});
+  for (const auto type :
+       {LinearSolverType::kEigenSimplicialLdlt, LinearSolverType::kCholmodSimplicial,
+        LinearSolverType::kCholmodSupernodal}) {
+    LevenbergMarquardt lm(Options(10, type));
+    const SolverSummary summary = lm.Solve(problem, kClock, Duration::Max());
+    EXPECT_EQ(summary.status, SolverStatus::kConverged);
+    EXPECT_EQ(summary.iterations, 0);
+    EXPECT_DOUBLE_EQ(summary.final_cost, 0.25 + 100.0 * 1.75 * 1.75);
+    EXPECT_EQ(a, 0.5);
+    EXPECT_EQ(b, 2.0);
+  }
 }
 
 TEST(LevenbergMarquardtTest, MaxIterationsIsReportedAndBoundsTheWork) {
@@ -369,9 +394,9 @@ TEST(LevenbergMarquardtTest, SingularSystemStillConverges) {
   // Only x - y is observed: H is singular (rank 1 of 2). The identity damping keeps every
   // factorisation positive definite; the solver must converge to a point on the minimiser
   // line, not fail. Checked for every linear solver.
-  for (const auto type : {LinearSolverType::kEigenSimplicialLdlt,
-                          LinearSolverType::kCholmodSimplicial,
-                          LinearSolverType::kCholmodSupernodal}) {
+  for (const auto type :
+       {LinearSolverType::kEigenSimplicialLdlt, LinearSolverType::kCholmodSimplicial,
+        LinearSolverType::kCholmodSupernodal}) {
     double x = 0.0;
     double y = 0.0;
     Problem problem;
@@ -401,6 +426,26 @@ TEST(LevenbergMarquardtTest, UnconstrainedVariableDoesNotBreakTheSolve) {
   EXPECT_EQ(summary.status, SolverStatus::kConverged);
   EXPECT_NEAR(x, 1.0, 1e-8);
   EXPECT_EQ(free_x, 0.7);
+}
+
+TEST(LevenbergMarquardtTest, StartingAtTheMinimumIsConvergenceNotFailure) {
+  // Two stiff conflicting priors: the minimum x = 0 has a large cost (2e6), so near it any
+  // cost reduction is below the cost's rounding; the solver must see that the model cannot
+  // improve meaningfully and stop as converged, not reject until the damping blows up.
+  for (const double start : {1e-12, 3e-12, 7e-12, -5e-12, 1e-11, 2.5e-11, -4e-11, 1e-10}) {
+    double x = start;
+    Problem problem;
+    const auto ix = problem.AddTimeBlock(&x, {0, 0});
+    ScalarPriorTerm left(-1.0);
+    ScalarPriorTerm right(1.0);
+    problem.AddTerm(&left, 1e6, {ix});
+    problem.AddTerm(&right, 1e6, {ix});
+    LevenbergMarquardt lm(Options(100));
+    const SolverSummary summary = lm.Solve(problem, kClock, Duration::Max());
+    EXPECT_EQ(summary.status, SolverStatus::kConverged) << ToString(summary.status) << " " << start;
+    EXPECT_NEAR(x, 0.0, 1e-9);
+    EXPECT_NEAR(summary.final_cost, 2e6, 1e-6);
+  }
 }
 
 TEST(LevenbergMarquardtTest, UnevaluableStartIsANumericalFailure) {
