@@ -45,6 +45,9 @@ perception:
     occupancy_threshold: 0.5      # octree cell is an obstacle at or above; clamp_min < it < clamp_max
     static_occupied_threshold: 65 # static map cells >= this (0..100) are obstacles
     static_unknown_is_obstacle: false  # static map cells -1
+    shadow_size_m: 60.0           # without a static map: side of the square around the first scan
+                                  # where insertion takes the fast path (a 2-D mirror of the laser
+                                  # layer, 4 bytes + 4 bytes per cell); with one: the map + range
 
   # Obstacle query for the optimiser: points and 2-D distance field around the robot.
   local_obstacles:

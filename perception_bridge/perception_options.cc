@@ -60,6 +60,7 @@ ObstacleMapOptions ReadObstacleMap(OptionsReader r) {
   o.occupancy_threshold = r.GetDouble("occupancy_threshold", 0.0001, 0.9999);
   o.static_occupied_threshold = static_cast<int>(r.GetInt("static_occupied_threshold", 1, 100));
   o.static_unknown_is_obstacle = r.GetBool("static_unknown_is_obstacle");
+  o.shadow_size_m = r.GetDouble("shadow_size_m", 1.0, 200.0);
   if (!(o.clamp_min < o.occupancy_threshold && o.occupancy_threshold < o.clamp_max)) {
     r.AddError("occupancy_threshold", "must lie strictly between clamp_min and clamp_max");
   }

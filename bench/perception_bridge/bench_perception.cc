@@ -3,11 +3,13 @@
 //
 //   BM_ScanUpdate/720        720-beam scan in a 20 x 20 m map at 0.05 m: people removed,
 //                            OctoMap insert, local 8 x 8 m obstacle field rebuilt (target <= 5 ms)
+//   BM_ScanUpdateFirstLap/720  the same while the map is new (every cell seen the first time)
 //   BM_ScanInsertOnly/720    the OctoMap part alone
 //   BM_LocalField_EDT2D      rasterise the 8 x 8 m window (octree + static map) + exact 2-D EDT
 //   BM_LocalField_DynamicEDT3D_Window   DynamicEDT3D built on the same window (octree only)
 //   BM_DynamicEDT3D_IncrementalWholeMap scan insert with change detection + DynamicEDT3D update
 //                            over the whole 20 x 20 m map (the alternative to rebuilding a window)
+//   BM_InsertPlus{EDT2D,DynamicEDT3D}_FirstLap  the two field choices while the map is new
 //   BM_TrackFilter50Humans   one 100 Hz tracker message with 50 people
 //   BM_ObstacleLookupPerPose nearest-obstacle distance and direction for one band pose
 #include <benchmark/benchmark.h>
@@ -15,6 +17,7 @@
 #include <dynamicEDT3D/dynamicEDTOctomap.h>
 
 #include <cmath>
+#include <memory>
 #include <numbers>
 #include <random>
 
@@ -85,7 +88,8 @@ void BM_ScanUpdate(benchmark::State& state) {
   bridge.OnStaticMap(sc.grid);
   for (size_t k = 0; k < sc.poses.size(); ++k) bridge.OnOdometry(Odom(sc.scans[k].header.stamp, sc.poses[k]));
   bridge.OnTrackedHumans(sc.humans);
-  for (int w = 0; w < 20; ++w) bridge.OnScan(sc.scans[static_cast<size_t>(w)]);  // warm the tree
+  // One lap first: the steady state of a robot in a known room (first sightings cost more).
+  for (const auto& scan : sc.scans) bridge.OnScan(scan);
   size_t k = 0;
   for (auto _ : state) {
     const ScanInsertResult r = bridge.OnScan(sc.scans[k++ % sc.scans.size()]);
@@ -97,13 +101,36 @@ void BM_ScanUpdate(benchmark::State& state) {
 BENCHMARK(BM_ScanUpdate)->Arg(720)->Unit(benchmark::kMillisecond)->Repetitions(5)
     ->ReportAggregatesOnly(true);
 
+// The same scans into a fresh map, lap after lap: every cell is seen for the first time once
+// per lap (a robot entering unknown space).
+void BM_ScanUpdateFirstLap(benchmark::State& state) {
+  Scenario sc(static_cast<int>(state.range(0)));
+  std::unique_ptr<PerceptionBridge> bridge;
+  size_t k = 0;
+  for (auto _ : state) {
+    if (k % sc.scans.size() == 0) {
+      state.PauseTiming();
+      bridge = std::make_unique<PerceptionBridge>(PerceptionOptions{});
+      bridge->OnStaticMap(sc.grid);
+      for (size_t i = 0; i < sc.poses.size(); ++i) {
+        bridge->OnOdometry(Odom(sc.scans[i].header.stamp, sc.poses[i]));
+      }
+      bridge->OnTrackedHumans(sc.humans);
+      state.ResumeTiming();
+    }
+    benchmark::DoNotOptimize(bridge->OnScan(sc.scans[k++ % sc.scans.size()]));
+  }
+}
+BENCHMARK(BM_ScanUpdateFirstLap)->Arg(720)->Unit(benchmark::kMillisecond)->Repetitions(5)
+    ->ReportAggregatesOnly(true);
+
 void BM_ScanInsertOnly(benchmark::State& state) {
   Scenario sc(static_cast<int>(state.range(0)));
   ObstacleMap map(ObstacleMapOptions{});
   map.SetStaticMap(sc.grid);
   TrackFilter filter(TrackFilterOptions{});
   filter.Update(sc.humans, std::nullopt);
-  for (int w = 0; w < 20; ++w) map.InsertScan(sc.scans[static_cast<size_t>(w)], sc.poses[static_cast<size_t>(w)], filter.tracks());
+  for (size_t w = 0; w < sc.scans.size(); ++w) map.InsertScan(sc.scans[w], sc.poses[w], filter.tracks());
   size_t k = 0;
   for (auto _ : state) {
     const size_t i = k++ % sc.scans.size();
@@ -166,6 +193,55 @@ void BM_DynamicEDT3D_IncrementalWholeMap(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_DynamicEDT3D_IncrementalWholeMap)->Unit(benchmark::kMillisecond)->Repetitions(5)
+    ->ReportAggregatesOnly(true);
+
+// Scan insert + 2-D window field vs scan insert (with change detection) + DynamicEDT3D
+// incremental update, both while the map is new (lap after lap into a fresh map).
+void BM_InsertPlusEDT2D_FirstLap(benchmark::State& state) {
+  Scenario sc(720);
+  std::unique_ptr<ObstacleMap> map;
+  LocalObstacles local;
+  size_t k = 0;
+  for (auto _ : state) {
+    const size_t i = k++ % sc.scans.size();
+    if (i == 0) {
+      state.PauseTiming();
+      map = std::make_unique<ObstacleMap>(ObstacleMapOptions{});
+      map->SetStaticMap(sc.grid);
+      state.ResumeTiming();
+    }
+    map->InsertScan(sc.scans[i], sc.poses[i], {});
+    local.Build(*map, sc.poses[i].Position(), 4.0, Time{});
+    benchmark::DoNotOptimize(local.points_in_map().data());
+  }
+}
+BENCHMARK(BM_InsertPlusEDT2D_FirstLap)->Unit(benchmark::kMillisecond)->Repetitions(5)
+    ->ReportAggregatesOnly(true);
+
+void BM_InsertPlusDynamicEDT3D_FirstLap(benchmark::State& state) {
+  Scenario sc(720);
+  std::unique_ptr<ObstacleMap> map;
+  std::unique_ptr<DynamicEDTOctomap> edt;
+  size_t k = 0;
+  for (auto _ : state) {
+    const size_t i = k++ % sc.scans.size();
+    const float z = 0.025f;
+    if (i == 0) {
+      state.PauseTiming();
+      edt.reset();
+      map = std::make_unique<ObstacleMap>(ObstacleMapOptions{});
+      map->SetStaticMap(sc.grid);
+      edt = std::make_unique<DynamicEDTOctomap>(2.0f, &map->mutable_octree(),
+                                                octomap::point3d(0.0f, 0.0f, z),
+                                                octomap::point3d(20.0f, 20.0f, z), false);
+      state.ResumeTiming();
+    }
+    map->InsertScan(sc.scans[i], sc.poses[i], {});
+    edt->update();
+    benchmark::DoNotOptimize(edt->getDistance(octomap::point3d(10.0f, 10.0f, z)));
+  }
+}
+BENCHMARK(BM_InsertPlusDynamicEDT3D_FirstLap)->Unit(benchmark::kMillisecond)->Repetitions(5)
     ->ReportAggregatesOnly(true);
 
 void BM_TrackFilter50Humans(benchmark::State& state) {
