@@ -137,8 +137,8 @@ bool GridSearch::FindPath(Vec2 start, Vec2 goal, std::vector<Vec2>& path) {
   heap_.push_back({h(start_cell), start_cell});
   static constexpr int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
   static constexpr int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
-  static constexpr float kCost[8] = {1, 1, 1, 1, 1.41421356f, 1.41421356f, 1.41421356f,
-                                     1.41421356f};
+  static constexpr float kCost[8] = {1,           1,           1,           1,
+                                     1.41421356f, 1.41421356f, 1.41421356f, 1.41421356f};
   size_t expansions = 0;
   bool found = false;
   while (!heap_.empty()) {

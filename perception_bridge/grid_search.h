@@ -43,7 +43,9 @@ class GridSearch {
  private:
   bool ToCell(Vec2 p, int& ix, int& iy) const;
   Vec2 CellCenter(int ix, int iy) const;
-  bool Blocked(int ix, int iy) const { return blocked_[static_cast<size_t>(iy) * width_ + ix] != 0; }
+  bool Blocked(int ix, int iy) const {
+    return blocked_[static_cast<size_t>(iy) * width_ + ix] != 0;
+  }
   bool LineFree(int x0, int y0, int x1, int y1) const;
 
   GridSearchOptions options_;

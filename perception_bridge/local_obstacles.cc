@@ -121,8 +121,8 @@ NearestObstacle LocalObstacles::Nearest(Vec2 p) const {
   }
   const double fx = std::floor((p.x - origin_.x) / res_);
   const double fy = std::floor((p.y - origin_.y) / res_);
-  r.inside_window = std::isfinite(fx) && std::isfinite(fy) && fx >= 0.0 && fy >= 0.0 && fx < nx_ &&
-                    fy < ny_;
+  r.inside_window =
+      std::isfinite(fx) && std::isfinite(fy) && fx >= 0.0 && fy >= 0.0 && fx < nx_ && fy < ny_;
   if (!std::isfinite(fx) || !std::isfinite(fy)) return r;
   const int ix = static_cast<int>(std::clamp(fx, 0.0, static_cast<double>(nx_ - 1)));
   const int iy = static_cast<int>(std::clamp(fy, 0.0, static_cast<double>(ny_ - 1)));

@@ -32,8 +32,8 @@ struct NearestObstacle {
   bool found = false;         // false: no obstacle in the window
   bool inside_window = true;  // false: the query point was outside; the answer is approximate
   double distance_m = std::numeric_limits<double>::infinity();
-  Vec2 direction;             // unit vector from the query point towards the obstacle
-  Vec2 obstacle_in_map;       // the nearest obstacle cell's centre
+  Vec2 direction;        // unit vector from the query point towards the obstacle
+  Vec2 obstacle_in_map;  // the nearest obstacle cell's centre
 };
 
 class LocalObstacles {

@@ -102,7 +102,8 @@ void ObstacleMap::EnsureShadow(Vec2 scan_origin) {
   double x0, y0, x1, y1;
   if (!static_.data.empty()) {
     // The static map's bounding box (it may be rotated), grown by the insert range.
-    const double w = static_.width * static_.resolution_m, h = static_.height * static_.resolution_m;
+    const double w = static_.width * static_.resolution_m,
+                 h = static_.height * static_.resolution_m;
     x0 = y0 = std::numeric_limits<double>::infinity();
     x1 = y1 = -x0;
     for (const Vec2 c : {Vec2{0, 0}, Vec2{w, 0}, Vec2{0, h}, Vec2{w, h}}) {
@@ -137,8 +138,10 @@ void ObstacleMap::EnsureShadow(Vec2 scan_origin) {
   fit(y0, y1, scan_origin.y);
   octomap::OcTreeKey k0, k1;
   const auto z = static_cast<float>(plane_z_m());
-  if (!tree_->coordToKeyChecked(octomap::point3d(static_cast<float>(x0), static_cast<float>(y0), z), k0) ||
-      !tree_->coordToKeyChecked(octomap::point3d(static_cast<float>(x1), static_cast<float>(y1), z), k1)) {
+  if (!tree_->coordToKeyChecked(octomap::point3d(static_cast<float>(x0), static_cast<float>(y0), z),
+                                k0) ||
+      !tree_->coordToKeyChecked(octomap::point3d(static_cast<float>(x1), static_cast<float>(y1), z),
+                                k1)) {
     return;  // beyond the octree's range: slow path only
   }
   AllocateShadow(k0[0], k0[1], k1[0] - k0[0] + 1, k1[1] - k0[1] + 1);
@@ -165,9 +168,9 @@ ScanInsertResult ObstacleMap::InsertScan(const LaserScanMsg& scan, const Pose2D&
                                          std::span<const FilteredTrack> humans) {
   ScanInsertResult result;
   const bool scan_ok = !scan.ranges_m.empty() && std::isfinite(scan.angle_min_rad) &&
-                       std::isfinite(scan.angle_increment_rad) &&
-                       std::isfinite(scan.range_max_m) && scan.range_max_m > 0.0f &&
-                       std::isfinite(scan.range_min_m) && IsFinite(robot_pose);
+                       std::isfinite(scan.angle_increment_rad) && std::isfinite(scan.range_max_m) &&
+                       scan.range_max_m > 0.0f && std::isfinite(scan.range_min_m) &&
+                       IsFinite(robot_pose);
   if (!scan_ok) {
     ++counters_.scans_rejected;
     result.status = CycleStatus::kInvalidInput;
@@ -188,9 +191,9 @@ ScanInsertResult ObstacleMap::InsertScan(const LaserScanMsg& scan, const Pose2D&
   human_r2_.clear();
   for (const FilteredTrack& h : humans) {
     if (h.state == TrackState::kLost) continue;
-    const double dt = std::clamp((scan.header.stamp - h.stamp).Seconds(),
-                                 -options_.max_human_extrapolation_s,
-                                 options_.max_human_extrapolation_s);
+    const double dt =
+        std::clamp((scan.header.stamp - h.stamp).Seconds(), -options_.max_human_extrapolation_s,
+                   options_.max_human_extrapolation_s);
     human_pos_.push_back(h.pose.Position() + dt * h.velocity_mps);
     const double r = h.radius_m + options_.human_margin_m;
     human_r2_.push_back(r * r);
@@ -205,8 +208,8 @@ ScanInsertResult ObstacleMap::InsertScan(const LaserScanMsg& scan, const Pose2D&
   const double clear_range = std::min(options_.max_insert_range_m, range_max);
   for (size_t i = 0; i < scan.ranges_m.size(); ++i) {
     const double r = scan.ranges_m[i];
-    const double a = laser.theta + scan.angle_min_rad +
-                     static_cast<double>(i) * scan.angle_increment_rad;
+    const double a =
+        laser.theta + scan.angle_min_rad + static_cast<double>(i) * scan.angle_increment_rad;
     const Vec2 dir{std::cos(a), std::sin(a)};
     bool hit = false;
     double ray_len = 0.0;
@@ -310,10 +313,10 @@ void ObstacleMap::RasterizeWindow(Vec2 origin, int nx, int ny,
   octomap::OcTreeKey k0;
   size_t i0 = 0, i1 = 0;
   if (!shadow_.empty() &&
-      tree_->coordToKeyChecked(octomap::point3d(static_cast<float>(origin.x + 0.5 * res),
-                                                static_cast<float>(origin.y + 0.5 * res),
-                                                static_cast<float>(z)),
-                               k0) &&
+      tree_->coordToKeyChecked(
+          octomap::point3d(static_cast<float>(origin.x + 0.5 * res),
+                           static_cast<float>(origin.y + 0.5 * res), static_cast<float>(z)),
+          k0) &&
       ShadowIndex(k0, i0) &&
       ShadowIndex(octomap::OcTreeKey(static_cast<uint16_t>(k0[0] + nx - 1),
                                      static_cast<uint16_t>(k0[1] + ny - 1), plane_kz_),
@@ -339,10 +342,14 @@ void ObstacleMap::RasterizeWindow(Vec2 origin, int nx, int ny,
     if (!tree_->isNodeOccupied(*it)) continue;
     // A pruned leaf can cover several cells.
     const double half = 0.5 * it.getSize();
-    const int x0 = std::max(0, static_cast<int>(std::floor((it.getX() - half - origin.x) / res + 0.5)));
-    const int y0 = std::max(0, static_cast<int>(std::floor((it.getY() - half - origin.y) / res + 0.5)));
-    const int x1 = std::min(nx, static_cast<int>(std::floor((it.getX() + half - origin.x) / res + 0.5)));
-    const int y1 = std::min(ny, static_cast<int>(std::floor((it.getY() + half - origin.y) / res + 0.5)));
+    const int x0 =
+        std::max(0, static_cast<int>(std::floor((it.getX() - half - origin.x) / res + 0.5)));
+    const int y0 =
+        std::max(0, static_cast<int>(std::floor((it.getY() - half - origin.y) / res + 0.5)));
+    const int x1 =
+        std::min(nx, static_cast<int>(std::floor((it.getX() + half - origin.x) / res + 0.5)));
+    const int y1 =
+        std::min(ny, static_cast<int>(std::floor((it.getY() + half - origin.y) / res + 0.5)));
     for (int iy = y0; iy < y1; ++iy) {
       for (int ix = x0; ix < x1; ++ix) occupied[static_cast<size_t>(iy) * nx + ix] = 1;
     }

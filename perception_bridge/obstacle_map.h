@@ -40,26 +40,26 @@ namespace coopnav::perception {
 struct ObstacleMapOptions {
   double resolution_m = 0.05;
   Pose2D laser_mount_in_base{0.0, 0.0, 0.0};  // laser pose in the robot's base frame
-  double max_insert_range_m = 10.0;   // hits farther away are only used for clearing
-  bool clear_on_no_return = true;     // beams without a return clear up to max_insert_range_m
-  double human_margin_m = 0.2;        // beams ending within radius + margin of a human: no hit
+  double max_insert_range_m = 10.0;           // hits farther away are only used for clearing
+  bool clear_on_no_return = true;          // beams without a return clear up to max_insert_range_m
+  double human_margin_m = 0.2;             // beams ending within radius + margin of a human: no hit
   double max_human_extrapolation_s = 0.5;  // track-to-scan time used for predicting humans
   double prob_hit = 0.7;
   double prob_miss = 0.4;
   double clamp_min = 0.12;
   double clamp_max = 0.97;
-  double occupancy_threshold = 0.5;   // octree: occupied at or above this probability
-  int static_occupied_threshold = 65; // static map: values >= this are obstacles (0..100)
+  double occupancy_threshold = 0.5;         // octree: occupied at or above this probability
+  int static_occupied_threshold = 65;       // static map: values >= this are obstacles (0..100)
   bool static_unknown_is_obstacle = false;  // static map value -1
-  double shadow_size_m = 60.0;        // fast-path area without a static map (square, metres)
+  double shadow_size_m = 60.0;              // fast-path area without a static map (square, metres)
 };
 
 struct ScanInsertResult {
   CycleStatus status = CycleStatus::kOk;
-  size_t beams_hit = 0;        // inserted as obstacles
-  size_t beams_human = 0;      // endpoint on a human: clearing only
-  size_t beams_clear_only = 0; // no return or beyond max_insert_range_m: clearing only
-  size_t beams_invalid = 0;    // NaN, negative, below range_min
+  size_t beams_hit = 0;         // inserted as obstacles
+  size_t beams_human = 0;       // endpoint on a human: clearing only
+  size_t beams_clear_only = 0;  // no return or beyond max_insert_range_m: clearing only
+  size_t beams_invalid = 0;     // NaN, negative, below range_min
 };
 
 struct ObstacleMapCounters {
@@ -126,8 +126,8 @@ class ObstacleMap {
   // Scratch, reused between scans.
   octomap::KeySet free_keys_;  // slow path (outside the shadow)
   octomap::KeySet hit_keys_;
-  std::vector<float> shadow_;      // log-odds of the laser layer; NaN = never observed
-  std::vector<uint32_t> stamp_;    // 2 * scan id: seen free this scan; 2 * scan id + 1: hit
+  std::vector<float> shadow_;    // log-odds of the laser layer; NaN = never observed
+  std::vector<uint32_t> stamp_;  // 2 * scan id: seen free this scan; 2 * scan id + 1: hit
   uint32_t scan_id_ = 0;
   int shadow_kx0_ = 0, shadow_ky0_ = 0, shadow_nx_ = 0, shadow_ny_ = 0;
   uint16_t plane_kz_ = 0;

@@ -1,5 +1,7 @@
 #include "perception_bridge/perception_bridge.h"
 
+#include <optional>
+
 namespace coopnav::perception {
 
 PerceptionBridge::PerceptionBridge(const PerceptionOptions& options)
@@ -10,7 +12,11 @@ PerceptionBridge::PerceptionBridge(const PerceptionOptions& options)
       predictor_(options.prediction) {}
 
 CycleStatus PerceptionBridge::OnTrackedHumans(const TrackedHumansMsg& msg) {
-  return filter_.Update(msg, odometry_.PoseAt(msg.header.stamp));
+  // Without a pose at the stamp (odometry lagging), the newest one: the inside-robot test has
+  // a whole robot radius of tolerance, and skipping it would let a bogus person through.
+  std::optional<Pose2D> robot = odometry_.PoseAt(msg.header.stamp);
+  if (!robot) robot = odometry_.Newest();
+  return filter_.Update(msg, robot);
 }
 
 CycleStatus PerceptionBridge::OnStaticMap(const OccupancyGridMsg& grid) {

@@ -85,11 +85,12 @@ GridSearchOptions ReadGrid(OptionsReader r) {
 
 PredictionOptions ReadPrediction(OptionsReader r) {
   PredictionOptions o;
-  o.mode = r.GetEnum<PredictionMode>("mode", {{"auto", PredictionMode::kAuto},
-                                              {"constant_velocity", PredictionMode::kConstantVelocity},
-                                              {"behind_robot", PredictionMode::kBehindRobot},
-                                              {"known_goals", PredictionMode::kKnownGoals},
-                                              {"external", PredictionMode::kExternal}});
+  o.mode =
+      r.GetEnum<PredictionMode>("mode", {{"auto", PredictionMode::kAuto},
+                                         {"constant_velocity", PredictionMode::kConstantVelocity},
+                                         {"behind_robot", PredictionMode::kBehindRobot},
+                                         {"known_goals", PredictionMode::kKnownGoals},
+                                         {"external", PredictionMode::kExternal}});
   o.horizon_s = r.GetDouble("horizon_s", 0.1, 60.0);
   o.dt_s = r.GetDouble("dt_s", 0.01, 5.0);
   o.static_speed_mps = r.GetDouble("static_speed_mps", 0.0, 2.0);

@@ -10,7 +10,9 @@ size_t PointCount(double horizon_s, double dt_s) {
   return static_cast<size_t>(std::floor(horizon_s / dt_s + 1e-9)) + 1;
 }
 
-Duration Step(size_t k, double dt_s) { return Duration{static_cast<int64_t>(k) * Duration::FromSeconds(dt_s).ns}; }
+Duration Step(size_t k, double dt_s) {
+  return Duration{static_cast<int64_t>(k) * Duration::FromSeconds(dt_s).ns};
+}
 
 Vec2 Unit(Vec2 v) {
   const double n = v.Norm();
@@ -31,17 +33,22 @@ void Forget(V& v, uint64_t uid) {
 
 std::string_view ToString(PredictionMode m) {
   switch (m) {
-    case PredictionMode::kAuto: return "auto";
-    case PredictionMode::kConstantVelocity: return "constant_velocity";
-    case PredictionMode::kBehindRobot: return "behind_robot";
-    case PredictionMode::kKnownGoals: return "known_goals";
-    case PredictionMode::kExternal: return "external";
+    case PredictionMode::kAuto:
+      return "auto";
+    case PredictionMode::kConstantVelocity:
+      return "constant_velocity";
+    case PredictionMode::kBehindRobot:
+      return "behind_robot";
+    case PredictionMode::kKnownGoals:
+      return "known_goals";
+    case PredictionMode::kExternal:
+      return "external";
   }
   return "unknown";
 }
 
-void SamplePolyline(std::span<const Vec2> polyline, double speed_mps, double dt_s,
-                    double horizon_s, double start_heading, HumanTrajectoryMsg& out) {
+void SamplePolyline(std::span<const Vec2> polyline, double speed_mps, double dt_s, double horizon_s,
+                    double start_heading, HumanTrajectoryMsg& out) {
   const size_t n = PointCount(horizon_s, dt_s);
   out.points.resize(n);
   size_t seg = 0;        // current segment [seg, seg + 1]
@@ -249,7 +256,9 @@ HumanPredictor::HumanPredictor(const PredictionOptions& options)
       goals_(options),
       external_(options) {}
 
-CycleStatus HumanPredictor::SetStaticMap(const OccupancyGridMsg& grid) { return grid_.SetMap(grid); }
+CycleStatus HumanPredictor::SetStaticMap(const OccupancyGridMsg& grid) {
+  return grid_.SetMap(grid);
+}
 
 bool HumanPredictor::IsConfined(Vec2 human, Vec2 robot) const {
   if (!grid_.has_map()) return false;
@@ -286,11 +295,15 @@ PredictionMode HumanPredictor::Select(const PredictionContext& ctx, const Filter
 
 PredictionStrategy* HumanPredictor::StrategyFor(PredictionMode m) {
   switch (m) {
-    case PredictionMode::kBehindRobot: return &behind_;
-    case PredictionMode::kKnownGoals: return &goals_;
-    case PredictionMode::kExternal: return &external_;
+    case PredictionMode::kBehindRobot:
+      return &behind_;
+    case PredictionMode::kKnownGoals:
+      return &goals_;
+    case PredictionMode::kExternal:
+      return &external_;
     case PredictionMode::kAuto:
-    case PredictionMode::kConstantVelocity: return &constant_;
+    case PredictionMode::kConstantVelocity:
+      return &constant_;
   }
   return &constant_;
 }

@@ -50,20 +50,20 @@ std::string_view ToString(PredictionMode m);
 struct PredictionOptions {
   PredictionMode mode = PredictionMode::kAuto;
   double horizon_s = 5.0;
-  double dt_s = 0.1;                    // spacing of predicted points
-  double static_speed_mps = 0.1;        // slower: the person stands still
-  double min_turn_rate_radps = 0.05;    // constant velocity: arc above, straight line below
-  double nominal_speed_mps = 1.0;       // walking speed when a strategy moves a standing person
+  double dt_s = 0.1;                  // spacing of predicted points
+  double static_speed_mps = 0.1;      // slower: the person stands still
+  double min_turn_rate_radps = 0.05;  // constant velocity: arc above, straight line below
+  double nominal_speed_mps = 1.0;     // walking speed when a strategy moves a standing person
   // behind_robot
-  double behind_distance_m = 3.0;       // goal this far behind the robot, away from the person
+  double behind_distance_m = 3.0;  // goal this far behind the robot, away from the person
   double interaction_range_m = 8.0;
-  double facing_angle_rad = 0.7854;     // 45 degrees
+  double facing_angle_rad = 0.7854;  // 45 degrees
   double confined_width_m = 3.0;
   // known_goals
-  std::vector<Vec2> known_goals;        // map frame
-  double goal_cone_rad = 1.0472;        // 60 degrees: a goal farther off the heading is unlikely
-  double progress_weight = 1.0;         // score = cos(angle to goal) + weight * progress
-  double goal_reached_m = 0.5;          // goals this close are not candidates
+  std::vector<Vec2> known_goals;  // map frame
+  double goal_cone_rad = 1.0472;  // 60 degrees: a goal farther off the heading is unlikely
+  double progress_weight = 1.0;   // score = cos(angle to goal) + weight * progress
+  double goal_reached_m = 0.5;    // goals this close are not candidates
   // external
   double external_timeout_s = 1.0;
   GridSearchOptions grid;
@@ -72,8 +72,8 @@ struct PredictionOptions {
 // What every strategy sees.
 struct PredictionContext {
   Time now;
-  Pose2D robot_pose;                   // map frame
-  GridSearch* grid = nullptr;          // static-map search; null when there is no map
+  Pose2D robot_pose;           // map frame
+  GridSearch* grid = nullptr;  // static-map search; null when there is no map
 };
 
 class PredictionStrategy {
@@ -89,8 +89,8 @@ class PredictionStrategy {
 };
 
 // Samples walking along a polyline at `speed` from its first point; stays at its end.
-void SamplePolyline(std::span<const Vec2> polyline, double speed_mps, double dt_s,
-                    double horizon_s, double start_heading, HumanTrajectoryMsg& out);
+void SamplePolyline(std::span<const Vec2> polyline, double speed_mps, double dt_s, double horizon_s,
+                    double start_heading, HumanTrajectoryMsg& out);
 
 class ConstantVelocityStrategy final : public PredictionStrategy {
  public:

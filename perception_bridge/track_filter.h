@@ -28,33 +28,33 @@
 namespace coopnav::perception {
 
 struct TrackFilterOptions {
-  double output_rate_hz = 10.0;          // resampled output rate (paper: 10 Hz)
-  double window_s = 0.5;                 // moving-average / velocity-fit window
-  size_t max_samples_per_track = 128;    // ring capacity; older samples fall out of the window
-  size_t min_samples_for_velocity = 3;   // fewer: velocity reported as zero
-  double min_velocity_span_s = 0.25;     // shorter history: velocity zero (noise would dominate)
-  double lost_timeout_s = 1.0;           // no sample for this long: the track is lost
-  size_t max_humans = 32;                // more in one message: the farthest from the robot dropped
-  double max_human_speed_mps = 3.0;      // faster apparent motion between samples is a jump
-  double jump_tolerance_m = 0.15;        // slack on the jump test (tracker noise, stamp jitter)
-  size_t jumps_before_reset = 5;         // consecutive jumps: the tracker re-assigned the id
-  double robot_radius_m = 0.35;          // a human centre closer than this to the robot is bogus
-  double static_speed_mps = 0.1;         // slower than this ...
-  double static_min_duration_s = 1.0;    // ... for this long: the human is static
-  double min_radius_m = 0.1;             // human radius clamped to [min, max]
+  double output_rate_hz = 10.0;         // resampled output rate (paper: 10 Hz)
+  double window_s = 0.5;                // moving-average / velocity-fit window
+  size_t max_samples_per_track = 128;   // ring capacity; older samples fall out of the window
+  size_t min_samples_for_velocity = 3;  // fewer: velocity reported as zero
+  double min_velocity_span_s = 0.25;    // shorter history: velocity zero (noise would dominate)
+  double lost_timeout_s = 1.0;          // no sample for this long: the track is lost
+  size_t max_humans = 32;               // more in one message: the farthest from the robot dropped
+  double max_human_speed_mps = 3.0;     // faster apparent motion between samples is a jump
+  double jump_tolerance_m = 0.15;       // slack on the jump test (tracker noise, stamp jitter)
+  size_t jumps_before_reset = 5;        // consecutive jumps: the tracker re-assigned the id
+  double robot_radius_m = 0.35;         // a human centre closer than this to the robot is bogus
+  double static_speed_mps = 0.1;        // slower than this ...
+  double static_min_duration_s = 1.0;   // ... for this long: the human is static
+  double min_radius_m = 0.1;            // human radius clamped to [min, max]
   double max_radius_m = 1.0;
-  double turn_rate_smoothing = 0.5;      // exponential smoothing factor of the turn rate (0..1]
+  double turn_rate_smoothing = 0.5;  // exponential smoothing factor of the turn rate (0..1]
 };
 
 enum class TrackState : uint8_t { kNew = 0, kUpdated = 1, kLost = 2 };
 
 struct FilteredTrack {
-  uint64_t id = 0;        // the tracker's id
-  uint64_t uid = 0;       // our person id: unique for the lifetime of the filter
+  uint64_t id = 0;   // the tracker's id
+  uint64_t uid = 0;  // our person id: unique for the lifetime of the filter
   TrackState state = TrackState::kNew;
-  Time stamp;             // newest sample used
-  Pose2D pose;            // map frame; theta = heading (direction of motion, or last known)
-  Vec2 velocity_mps;      // map frame
+  Time stamp;         // newest sample used
+  Pose2D pose;        // map frame; theta = heading (direction of motion, or last known)
+  Vec2 velocity_mps;  // map frame
   double speed_mps = 0.0;
   double turn_rate_radps = 0.0;
   double radius_m = 0.3;
@@ -64,15 +64,15 @@ struct FilteredTrack {
 struct TrackFilterCounters {
   uint64_t messages = 0;
   uint64_t samples_accepted = 0;
-  uint64_t non_finite = 0;         // NaN/Inf in a human's pose, velocity or radius
-  uint64_t out_of_order = 0;       // message stamp older than the previous one (message dropped)
-  uint64_t duplicate_stamp = 0;    // message stamp equal to the previous one (message dropped)
-  uint64_t duplicate_id = 0;       // the same id twice in one message (second dropped)
-  uint64_t inside_robot = 0;       // human centre inside the robot footprint
-  uint64_t impossible_jump = 0;    // displacement faster than max_human_speed_mps
-  uint64_t jump_resets = 0;        // tracks restarted after jumps_before_reset jumps
-  uint64_t over_capacity = 0;      // humans beyond max_humans
-  uint64_t radius_clamped = 0;     // radius outside [min_radius_m, max_radius_m]
+  uint64_t non_finite = 0;       // NaN/Inf in a human's pose, velocity or radius
+  uint64_t out_of_order = 0;     // message stamp older than the previous one (message dropped)
+  uint64_t duplicate_stamp = 0;  // message stamp equal to the previous one (message dropped)
+  uint64_t duplicate_id = 0;     // the same id twice in one message (second dropped)
+  uint64_t inside_robot = 0;     // human centre inside the robot footprint
+  uint64_t impossible_jump = 0;  // displacement faster than max_human_speed_mps
+  uint64_t jump_resets = 0;      // tracks restarted after jumps_before_reset jumps
+  uint64_t over_capacity = 0;    // humans beyond max_humans
+  uint64_t radius_clamped = 0;   // radius outside [min_radius_m, max_radius_m]
   uint64_t tracks_created = 0;
   uint64_t tracks_lost = 0;
   friend bool operator==(const TrackFilterCounters&, const TrackFilterCounters&) = default;
@@ -120,8 +120,8 @@ class TrackFilter {
     size_t ring_start = 0;
     size_t ring_size = 0;
     FilteredTrack out;
-    bool has_heading = false;   // prev_heading valid for a turn rate
-    bool ever_moved = false;    // prev_heading is the last heading of motion
+    bool has_heading = false;  // prev_heading valid for a turn rate
+    bool ever_moved = false;   // prev_heading is the last heading of motion
     double prev_heading = 0.0;
     Time prev_heading_stamp;
     Time slow_since;
@@ -139,8 +139,8 @@ class TrackFilter {
   Duration output_period_;
   std::vector<Slot> slots_;
   std::vector<FilteredTrack> output_;
-  std::vector<size_t> order_;   // scratch: candidate indices of one message
-  std::vector<double> dist2_;   // scratch: their squared distances to the robot
+  std::vector<size_t> order_;       // scratch: candidate indices of one message
+  std::vector<double> dist2_;       // scratch: their squared distances to the robot
   std::vector<uint64_t> seen_ids_;  // scratch: ids seen in one message
   std::vector<size_t> perm_;        // scratch: nearest-first permutation
   TrackFilterCounters counters_;

@@ -13,7 +13,6 @@
 //   BM_TrackFilter50Humans   one 100 Hz tracker message with 50 people
 //   BM_ObstacleLookupPerPose nearest-obstacle distance and direction for one band pose
 #include <benchmark/benchmark.h>
-
 #include <dynamicEDT3D/dynamicEDTOctomap.h>
 
 #include <cmath>
@@ -40,8 +39,8 @@ struct Scenario {
   explicit Scenario(int beams, int n_scans = 100) {
     const double L = 20.0;
     world.segments = {{{0, 0}, {L, 0}}, {{L, 0}, {L, L}}, {{L, L}, {0, L}}, {{0, L}, {0, 0}}};
-    world.AddBox(4, 4, 6, 5);     // mapped
-    world.AddBox(14, 12, 15, 16);  // mapped
+    world.AddBox(4, 4, 6, 5);        // mapped
+    world.AddBox(14, 12, 15, 16);    // mapped
     world.AddBox(9, 14, 9.5, 14.5);  // unmapped
     world.AddBox(12, 6, 12.6, 6.4);  // unmapped
     grid.resolution_m = 0.05f;
@@ -69,8 +68,8 @@ struct Scenario {
     for (int k = 0; k < n_scans; ++k) {
       const double a = 0.0125 * k * 2 * std::numbers::pi;
       poses.push_back({10 + 4 * std::cos(a), 10 + 4 * std::sin(a), a + std::numbers::pi / 2});
-      scans.push_back(testing::SimulateScan(poses.back(), world, beams,
-                                            Time::FromSeconds(1.0 + 0.1 * k)));
+      scans.push_back(
+          testing::SimulateScan(poses.back(), world, beams, Time::FromSeconds(1.0 + 0.1 * k)));
     }
   }
 };
@@ -86,7 +85,8 @@ void BM_ScanUpdate(benchmark::State& state) {
   Scenario sc(static_cast<int>(state.range(0)));
   PerceptionBridge bridge(PerceptionOptions{});
   bridge.OnStaticMap(sc.grid);
-  for (size_t k = 0; k < sc.poses.size(); ++k) bridge.OnOdometry(Odom(sc.scans[k].header.stamp, sc.poses[k]));
+  for (size_t k = 0; k < sc.poses.size(); ++k)
+    bridge.OnOdometry(Odom(sc.scans[k].header.stamp, sc.poses[k]));
   bridge.OnTrackedHumans(sc.humans);
   // One lap first: the steady state of a robot in a known room (first sightings cost more).
   for (const auto& scan : sc.scans) bridge.OnScan(scan);
@@ -98,7 +98,10 @@ void BM_ScanUpdate(benchmark::State& state) {
   state.counters["obstacle_points"] =
       static_cast<double>(bridge.local_obstacles().points_in_map().size());
 }
-BENCHMARK(BM_ScanUpdate)->Arg(720)->Unit(benchmark::kMillisecond)->Repetitions(5)
+BENCHMARK(BM_ScanUpdate)
+    ->Arg(720)
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(5)
     ->ReportAggregatesOnly(true);
 
 // The same scans into a fresh map, lap after lap: every cell is seen for the first time once
@@ -121,7 +124,10 @@ void BM_ScanUpdateFirstLap(benchmark::State& state) {
     benchmark::DoNotOptimize(bridge->OnScan(sc.scans[k++ % sc.scans.size()]));
   }
 }
-BENCHMARK(BM_ScanUpdateFirstLap)->Arg(720)->Unit(benchmark::kMillisecond)->Repetitions(5)
+BENCHMARK(BM_ScanUpdateFirstLap)
+    ->Arg(720)
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(5)
     ->ReportAggregatesOnly(true);
 
 void BM_ScanInsertOnly(benchmark::State& state) {
@@ -130,14 +136,18 @@ void BM_ScanInsertOnly(benchmark::State& state) {
   map.SetStaticMap(sc.grid);
   TrackFilter filter(TrackFilterOptions{});
   filter.Update(sc.humans, std::nullopt);
-  for (size_t w = 0; w < sc.scans.size(); ++w) map.InsertScan(sc.scans[w], sc.poses[w], filter.tracks());
+  for (size_t w = 0; w < sc.scans.size(); ++w)
+    map.InsertScan(sc.scans[w], sc.poses[w], filter.tracks());
   size_t k = 0;
   for (auto _ : state) {
     const size_t i = k++ % sc.scans.size();
     benchmark::DoNotOptimize(map.InsertScan(sc.scans[i], sc.poses[i], filter.tracks()));
   }
 }
-BENCHMARK(BM_ScanInsertOnly)->Arg(720)->Unit(benchmark::kMillisecond)->Repetitions(5)
+BENCHMARK(BM_ScanInsertOnly)
+    ->Arg(720)
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(5)
     ->ReportAggregatesOnly(true);
 
 struct FilledMap {
@@ -158,7 +168,9 @@ void BM_LocalField_EDT2D(benchmark::State& state) {
     benchmark::DoNotOptimize(local.points_in_map().data());
   }
 }
-BENCHMARK(BM_LocalField_EDT2D)->Unit(benchmark::kMillisecond)->Repetitions(5)
+BENCHMARK(BM_LocalField_EDT2D)
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(5)
     ->ReportAggregatesOnly(true);
 
 void BM_LocalField_DynamicEDT3D_Window(benchmark::State& state) {
@@ -168,14 +180,19 @@ void BM_LocalField_DynamicEDT3D_Window(benchmark::State& state) {
   for (auto _ : state) {
     const Vec2 c = f.sc.poses[k++ % f.sc.poses.size()].Position();
     DynamicEDTOctomap edt(2.0f, &f.map.mutable_octree(),
-                          octomap::point3d(static_cast<float>(c.x - 4), static_cast<float>(c.y - 4), static_cast<float>(z)),
-                          octomap::point3d(static_cast<float>(c.x + 4), static_cast<float>(c.y + 4), static_cast<float>(z)),
+                          octomap::point3d(static_cast<float>(c.x - 4), static_cast<float>(c.y - 4),
+                                           static_cast<float>(z)),
+                          octomap::point3d(static_cast<float>(c.x + 4), static_cast<float>(c.y + 4),
+                                           static_cast<float>(z)),
                           false);
     edt.update();
-    benchmark::DoNotOptimize(edt.getDistance(octomap::point3d(static_cast<float>(c.x), static_cast<float>(c.y), static_cast<float>(z))));
+    benchmark::DoNotOptimize(edt.getDistance(
+        octomap::point3d(static_cast<float>(c.x), static_cast<float>(c.y), static_cast<float>(z))));
   }
 }
-BENCHMARK(BM_LocalField_DynamicEDT3D_Window)->Unit(benchmark::kMillisecond)->Repetitions(5)
+BENCHMARK(BM_LocalField_DynamicEDT3D_Window)
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(5)
     ->ReportAggregatesOnly(true);
 
 void BM_DynamicEDT3D_IncrementalWholeMap(benchmark::State& state) {
@@ -192,7 +209,9 @@ void BM_DynamicEDT3D_IncrementalWholeMap(benchmark::State& state) {
     benchmark::DoNotOptimize(edt.getDistance(octomap::point3d(10.0f, 10.0f, z)));
   }
 }
-BENCHMARK(BM_DynamicEDT3D_IncrementalWholeMap)->Unit(benchmark::kMillisecond)->Repetitions(5)
+BENCHMARK(BM_DynamicEDT3D_IncrementalWholeMap)
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(5)
     ->ReportAggregatesOnly(true);
 
 // Scan insert + 2-D window field vs scan insert (with change detection) + DynamicEDT3D
@@ -215,7 +234,9 @@ void BM_InsertPlusEDT2D_FirstLap(benchmark::State& state) {
     benchmark::DoNotOptimize(local.points_in_map().data());
   }
 }
-BENCHMARK(BM_InsertPlusEDT2D_FirstLap)->Unit(benchmark::kMillisecond)->Repetitions(5)
+BENCHMARK(BM_InsertPlusEDT2D_FirstLap)
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(5)
     ->ReportAggregatesOnly(true);
 
 void BM_InsertPlusDynamicEDT3D_FirstLap(benchmark::State& state) {
@@ -241,7 +262,9 @@ void BM_InsertPlusDynamicEDT3D_FirstLap(benchmark::State& state) {
     benchmark::DoNotOptimize(edt->getDistance(octomap::point3d(10.0f, 10.0f, z)));
   }
 }
-BENCHMARK(BM_InsertPlusDynamicEDT3D_FirstLap)->Unit(benchmark::kMillisecond)->Repetitions(5)
+BENCHMARK(BM_InsertPlusDynamicEDT3D_FirstLap)
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(5)
     ->ReportAggregatesOnly(true);
 
 void BM_TrackFilter50Humans(benchmark::State& state) {
@@ -269,7 +292,9 @@ void BM_TrackFilter50Humans(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations() * 50);
 }
-BENCHMARK(BM_TrackFilter50Humans)->Unit(benchmark::kMicrosecond)->Repetitions(5)
+BENCHMARK(BM_TrackFilter50Humans)
+    ->Unit(benchmark::kMicrosecond)
+    ->Repetitions(5)
     ->ReportAggregatesOnly(true);
 
 void BM_ObstacleLookupPerPose(benchmark::State& state) {
@@ -285,7 +310,9 @@ void BM_ObstacleLookupPerPose(benchmark::State& state) {
     benchmark::DoNotOptimize(local.Nearest(poses[k++ & 4095]));
   }
 }
-BENCHMARK(BM_ObstacleLookupPerPose)->Unit(benchmark::kNanosecond)->Repetitions(5)
+BENCHMARK(BM_ObstacleLookupPerPose)
+    ->Unit(benchmark::kNanosecond)
+    ->Repetitions(5)
     ->ReportAggregatesOnly(true);
 
 }  // namespace

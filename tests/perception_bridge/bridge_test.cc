@@ -1,7 +1,6 @@
-#include "perception_bridge/perception_bridge.h"
-
 #include <gtest/gtest.h>
 
+#include "perception_bridge/perception_bridge.h"
 #include "tests/perception_bridge/scan_sim.h"
 
 namespace coopnav::perception {
@@ -57,7 +56,7 @@ TEST(PerceptionBridge, WalkingPersonTrackedAt100HzLeavesNoTrail) {
   wall.segments.push_back({{6.0, -6.0}, {6.0, 6.0}});
   const Pose2D robot{0.0, 0.0, 0.0};
   auto person_at = [](double t) { return Vec2{3.0, -2.5 + 1.0 * (t - 1.0)}; };  // 1 m/s, +y
-  for (int i = 0; i <= 500; ++i) {  // 5 s
+  for (int i = 0; i <= 500; ++i) {                                              // 5 s
     const double t = 1.0 + 0.01 * i;
     if (i % 2 == 0) b.OnOdometry(Odom(Time::FromSeconds(t), robot));
     TrackedHumansMsg m;
@@ -92,6 +91,32 @@ TEST(PerceptionBridge, WalkingPersonTrackedAt100HzLeavesNoTrail) {
   ASSERT_EQ(pred.size(), 1u);
   EXPECT_EQ(pred[0].used, PredictionMode::kConstantVelocity);  // no map: nothing is confined
   EXPECT_NEAR(pred[0].trajectory.points.back().pose.y, person_at(6.0).y + 5.0, 0.1);
+}
+
+// The inside-robot test uses the robot pose at the tracker's stamp (interpolated), and the
+// newest pose when odometry lags behind the tracker.
+TEST(PerceptionBridge, HumanInsideTheRobotIsDroppedUsingOdometry) {
+  PerceptionBridge b(PerceptionOptions{});  // robot radius 0.35 m
+  b.OnOdometry(Odom(Time::FromSeconds(1.0), {0.0, 0.0, 0.0}));
+  b.OnOdometry(Odom(Time::FromSeconds(1.1), {1.0, 0.0, 0.0}));
+  TrackedHumansMsg m;
+  m.header.stamp = Time::FromSeconds(1.05);  // robot at (0.5, 0)
+  HumanTrack inside, outside;
+  inside.id = 1;
+  inside.pose = {0.6, 0.1, 0.0};
+  outside.id = 2;
+  outside.pose = {0.0, 0.0, 0.0};  // where the robot was, 0.5 m away now
+  m.humans = {inside, outside};
+  ASSERT_EQ(b.OnTrackedHumans(m), CycleStatus::kOk);
+  EXPECT_EQ(b.counters().tracks.inside_robot, 1u);
+  ASSERT_EQ(b.tracks().size(), 1u);
+  EXPECT_EQ(b.tracks()[0].id, 2u);
+  m.header.stamp = Time::FromSeconds(2.0);  // odometry 0.9 s behind: newest pose (1, 0)
+  m.humans = {outside};
+  m.humans[0].pose = {1.1, 0.0, 0.0};
+  m.humans[0].id = 3;
+  ASSERT_EQ(b.OnTrackedHumans(m), CycleStatus::kOk);
+  EXPECT_EQ(b.counters().tracks.inside_robot, 2u);
 }
 
 }  // namespace

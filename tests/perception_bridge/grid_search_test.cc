@@ -56,7 +56,8 @@ TEST(GridSearch, StartNextToWallIsAllowedBlockedGoalMovesUnreachableFails) {
   ASSERT_EQ(g.SetMap(testing::StraightCorridor()), CycleStatus::kOk);
   std::vector<Vec2> path;
   ASSERT_TRUE(g.FindPath({3.0, 4.1}, {10.0, 5.0}, path));  // start 0.1 m from the wall
-  // A goal inside the wall (0.5 m off the corridor) moves to the nearest free cell: y = 4.3 (0.3 m inflation).
+  // A goal inside the wall (0.5 m off the corridor) moves to the nearest free cell: y = 4.3 (0.3 m
+  // inflation).
   ASSERT_TRUE(g.FindPath({3.0, 5.0}, {10.0, 3.5}, path));
   EXPECT_NEAR(path.back().y, 4.3, 0.03);
   EXPECT_FALSE(g.FindPath({3.0, 5.0}, {10.0, 1.0}, path));  // 3 m into the wall

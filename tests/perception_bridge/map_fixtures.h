@@ -32,9 +32,8 @@ inline OccupancyGridMsg StraightCorridor() {
 
 // 20 x 20 m of open floor with a border wall.
 inline OccupancyGridMsg OpenSpace() {
-  return MakeGrid(20.0, 20.0, 0.05, [](double x, double y) {
-    return x < 0.1 || y < 0.1 || x > 19.9 || y > 19.9;
-  });
+  return MakeGrid(20.0, 20.0, 0.05,
+                  [](double x, double y) { return x < 0.1 || y < 0.1 || x > 19.9 || y > 19.9; });
 }
 
 // An L: corridor y in [4, 6] for x in [0, 12], then up x in [10, 12] for y in [4, 10].

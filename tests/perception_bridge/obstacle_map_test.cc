@@ -65,14 +65,14 @@ TEST(ObstacleMap, StandingHumanIsNotInTheMapButWallAndBoxAre) {
   EXPECT_EQ(OccupiedNear(map, s.human, 0.4), 0);
   // The wall behind them (outside their shadow) and the box next to them are obstacles.
   for (double y = -3.0; y <= 3.0; y += 0.25) {
-    if (std::abs(y) < 0.6) continue;          // the person's shadow on the wall
-    if (y > 1.0 && y < 2.3) continue;         // the box's shadow
+    if (std::abs(y) < 0.6) continue;   // the person's shadow on the wall
+    if (y > 1.0 && y < 2.3) continue;  // the box's shadow
     EXPECT_TRUE(map.IsOccupied({5.025, y + 0.01})) << "wall at y = " << y;
   }
   // Faces on cell boundaries land on either side of them: look within one cell.
-  EXPECT_GT(OccupiedNear(map, {2.3, 0.8}, 0.06), 0);   // box front face
-  EXPECT_GT(OccupiedNear(map, {2.5, 0.6}, 0.06), 0);   // box bottom face
-  EXPECT_FALSE(map.IsOccupied({1.5, 0.0}));    // free in front of the person
+  EXPECT_GT(OccupiedNear(map, {2.3, 0.8}, 0.06), 0);  // box front face
+  EXPECT_GT(OccupiedNear(map, {2.5, 0.6}, 0.06), 0);  // box bottom face
+  EXPECT_FALSE(map.IsOccupied({1.5, 0.0}));           // free in front of the person
 
   LocalObstacles local;
   local.Build(map, robot.Position(), 4.0, Time::FromSeconds(1.4));
@@ -88,8 +88,8 @@ TEST(ObstacleMap, WithoutTracksThePersonWouldBeAnObstacle) {
   Scene s;
   ObstacleMap map(ObstacleMapOptions{});
   const Pose2D robot{0.0, 0.0, 0.0};
-  const auto r = map.InsertScan(testing::SimulateScan(robot, s.world, 720, Time::FromSeconds(1)),
-                                robot, {});
+  const auto r =
+      map.InsertScan(testing::SimulateScan(robot, s.world, 720, Time::FromSeconds(1)), robot, {});
   EXPECT_EQ(r.beams_human, 0u);
   EXPECT_GT(OccupiedNear(map, s.human, 0.4), 5);
 }
@@ -145,8 +145,9 @@ TEST(ObstacleMap, LaserMountPoseIsApplied) {
   const Pose2D robot{1.0, 0.0, 0.0};
   const Pose2D laser = Compose(robot, o.laser_mount_in_base);
   // 90 degree field of view: only the wall is seen, straight ahead of the laser.
-  map.InsertScan(testing::SimulateScan(laser, world, 181, Time::FromSeconds(1), std::numbers::pi / 2),
-                 robot, {});
+  map.InsertScan(
+      testing::SimulateScan(laser, world, 181, Time::FromSeconds(1), std::numbers::pi / 2), robot,
+      {});
   EXPECT_TRUE(map.IsOccupied({1.525, 3.025}));
   EXPECT_TRUE(map.IsOccupied({0.525, 3.025}));
   EXPECT_FALSE(map.IsOccupied({1.525, 1.5}));

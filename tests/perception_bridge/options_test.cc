@@ -1,6 +1,6 @@
-#include "perception_bridge/perception_options.h"
-
 #include <gtest/gtest.h>
+
+#include "perception_bridge/perception_options.h"
 
 namespace coopnav::perception {
 namespace {
@@ -105,8 +105,8 @@ std::string ErrorsOf(const std::string& yaml_edit_from, const std::string& yaml_
 }
 
 TEST(PerceptionOptions, ErrorsNameTheKey) {
-  EXPECT_NE(ErrorsOf("output_rate_hz: 10", "output_rate_hz: 0").find(
-                "perception.track_filter.output_rate_hz"),
+  EXPECT_NE(ErrorsOf("output_rate_hz: 10", "output_rate_hz: 0")
+                .find("perception.track_filter.output_rate_hz"),
             std::string::npos);
   EXPECT_NE(ErrorsOf("mode: auto", "mode: psychic").find("perception.prediction.mode"),
             std::string::npos);

@@ -79,7 +79,7 @@ TEST(BehindRobot, GoalBehindTheRobotFixedAtFirstPrediction) {
   ASSERT_TRUE(s.GoalOf(h.uid));
   EXPECT_NEAR(s.GoalOf(h.uid)->x, 8.0, 1e-12);
   EXPECT_NEAR(s.GoalOf(h.uid)->y, 0.0, 1e-12);
-  EXPECT_NEAR(At(out, 2.5).pose.x, 2.0, 1e-9);  // at their own 0.8 m/s
+  EXPECT_NEAR(At(out, 2.5).pose.x, 2.0, 1e-9);    // at their own 0.8 m/s
   ctx.robot_pose = {4.0, 1.0, std::numbers::pi};  // the robot moves: the goal does not
   ASSERT_TRUE(s.Predict(ctx, h, out));
   EXPECT_NEAR(s.GoalOf(h.uid)->x, 8.0, 1e-12);
@@ -178,7 +178,7 @@ struct PolicyFixture : ::testing::Test {
 TEST_F(PolicyFixture, FacingEachOtherInACorridorIsBehindRobot) {
   HumanPredictor p(o);
   ASSERT_EQ(p.SetStaticMap(testing::StraightCorridor()), CycleStatus::kOk);
-  const Pose2D robot{9.0, 5.0, std::numbers::pi};            // facing -x
+  const Pose2D robot{9.0, 5.0, std::numbers::pi};              // facing -x
   const FilteredTrack h = Walking(1, {4.0, 5.2}, {1.0, 0.0});  // facing +x, 5 m apart
   EXPECT_EQ(p.Select(Ctx(robot), h), PredictionMode::kBehindRobot);
   std::vector<HumanPrediction> out;

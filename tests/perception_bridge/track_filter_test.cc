@@ -84,8 +84,7 @@ TEST(TrackFilter, TurningHumanHasTurnRate) {
   const double w = 0.5, r = 2.0;  // 1 m/s on a 2 m circle: 0.5 rad/s
   for (int i = 0; i < 500; ++i) {
     const double t = 0.01 * i;
-    f.Update(Msg(1.0 + t, {Human(3, r * std::sin(w * t), r - r * std::cos(w * t))}),
-             std::nullopt);
+    f.Update(Msg(1.0 + t, {Human(3, r * std::sin(w * t), r - r * std::cos(w * t))}), std::nullopt);
   }
   const FilteredTrack* tr = Find(f, 3);
   ASSERT_NE(tr, nullptr);
@@ -165,9 +164,9 @@ TEST(TrackFilter, NonFiniteHumansAreDroppedAndCounted) {
   bad_vel.velocity.vx = nan;
   HumanTrack bad_radius = Human(4, 3.0, 0.0);
   bad_radius.radius_m = -inf;
-  EXPECT_EQ(f.Update(Msg(1.0, {bad_x, bad_yaw, bad_vel, bad_radius, Human(5, 4.0, 0.0)}),
-                     std::nullopt),
-            CycleStatus::kOk);
+  EXPECT_EQ(
+      f.Update(Msg(1.0, {bad_x, bad_yaw, bad_vel, bad_radius, Human(5, 4.0, 0.0)}), std::nullopt),
+      CycleStatus::kOk);
   EXPECT_EQ(f.counters().non_finite, 4u);
   ASSERT_EQ(f.tracks().size(), 1u);
   EXPECT_EQ(f.tracks()[0].id, 5u);
