@@ -5,7 +5,15 @@
 #include <cmath>
 #include <limits>
 
+#include "perception_bridge/ray_trace.h"
+
 namespace coopnav::perception {
+namespace {
+
+// OctoMap's key of cell index 0 (tree_max_val for the default depth of 16).
+constexpr int64_t kKeyOffset = 32768;
+
+}  // namespace
 
 ObstacleMap::ObstacleMap(const ObstacleMapOptions& options)
     : options_(options), tree_(std::make_unique<octomap::OcTree>(options.resolution_m)) {
@@ -177,9 +185,14 @@ ScanInsertResult ObstacleMap::InsertScan(const LaserScanMsg& scan, const Pose2D&
     return result;
   }
   const Pose2D laser = Compose(robot_pose, options_.laser_mount_in_base);
-  const double z = plane_z_m();
-  const octomap::point3d origin(static_cast<float>(laser.x), static_cast<float>(laser.y),
-                                static_cast<float>(z));
+  // The octree's keys span +-32768 cells; a pose whose rays could leave that range is bogus.
+  const double reach = 32000.0 * options_.resolution_m - options_.max_insert_range_m;
+  if (!(std::abs(laser.x) < reach && std::abs(laser.y) < reach)) {
+    ++counters_.scans_rejected;
+    result.status = CycleStatus::kInvalidInput;
+    return result;
+  }
+  const double inv_res = 1.0 / options_.resolution_m;
   EnsureShadow(laser.Position());
   if (++scan_id_ >= (1u << 31)) {  // stamps hold 2 * id + 1
     std::fill(stamp_.begin(), stamp_.end(), 0);
@@ -242,35 +255,40 @@ ScanInsertResult ObstacleMap::InsertScan(const LaserScanMsg& scan, const Pose2D&
       }
     }
     const Vec2 end = laser.Position() + ray_len * dir;
-    const octomap::point3d end3(static_cast<float>(end.x), static_cast<float>(end.y),
-                                static_cast<float>(z));
-    // The end voxel is not part of the ray: a human beam leaves it untouched, so a wall right
-    // behind a person is neither confirmed nor erased by that beam.
-    if (tree_->computeRayKeys(origin, end3, ray_)) {
-      for (const octomap::OcTreeKey& k : ray_) {
-        size_t idx;
-        if (ShadowIndex(k, idx)) {
-          if (stamp_[idx] < seen_free) {
-            stamp_[idx] = seen_free;
-            free_cells_.push_back(static_cast<uint32_t>(idx));
-          }
-        } else {
-          free_keys_.insert(k);
+    // 2-D DDA over the single voxel layer (cheaper than the 3-D computeRayKeys, same cells up to
+    // ties at exact corners). The end voxel is not part of the ray: a human beam leaves it
+    // untouched, so a wall right behind a person is neither confirmed nor erased by that beam.
+    const double gx1 = end.x * inv_res, gy1 = end.y * inv_res;
+    TraceRayCells(laser.x * inv_res, laser.y * inv_res, gx1, gy1, [&](int64_t cx, int64_t cy) {
+      const int64_t kx = cx + kKeyOffset, ky = cy + kKeyOffset;
+      const int64_t ix = kx - shadow_kx0_, iy = ky - shadow_ky0_;
+      if (ix >= 0 && iy >= 0 && ix < shadow_nx_ && iy < shadow_ny_) {
+        const size_t idx =
+            static_cast<size_t>(iy) * static_cast<size_t>(shadow_nx_) + static_cast<size_t>(ix);
+        if (stamp_[idx] < seen_free) {
+          stamp_[idx] = seen_free;
+          free_cells_.push_back(static_cast<uint32_t>(idx));
         }
+      } else if (kx >= 0 && ky >= 0 && kx <= 0xFFFF && ky <= 0xFFFF) {
+        free_keys_.insert(
+            octomap::OcTreeKey(static_cast<uint16_t>(kx), static_cast<uint16_t>(ky), plane_kz_));
       }
-    }
+    });
+    const int64_t ex = static_cast<int64_t>(std::floor(gx1));
+    const int64_t ey = static_cast<int64_t>(std::floor(gy1));
     if (hit) {
-      octomap::OcTreeKey key;
-      if (tree_->coordToKeyChecked(end3, key)) {
-        size_t idx;
-        if (ShadowIndex(key, idx)) {
-          if (stamp_[idx] != seen_hit) {
-            stamp_[idx] = seen_hit;
-            hit_cells_.push_back(static_cast<uint32_t>(idx));
-          }
-        } else {
-          hit_keys_.insert(key);
+      const int64_t kx = ex + kKeyOffset, ky = ey + kKeyOffset;
+      const int64_t ix = kx - shadow_kx0_, iy = ky - shadow_ky0_;
+      if (ix >= 0 && iy >= 0 && ix < shadow_nx_ && iy < shadow_ny_) {
+        const size_t idx =
+            static_cast<size_t>(iy) * static_cast<size_t>(shadow_nx_) + static_cast<size_t>(ix);
+        if (stamp_[idx] != seen_hit) {
+          stamp_[idx] = seen_hit;
+          hit_cells_.push_back(static_cast<uint32_t>(idx));
         }
+      } else if (kx >= 0 && ky >= 0 && kx <= 0xFFFF && ky <= 0xFFFF) {
+        hit_keys_.insert(
+            octomap::OcTreeKey(static_cast<uint16_t>(kx), static_cast<uint16_t>(ky), plane_kz_));
       }
     }
   }

@@ -133,7 +133,6 @@ class ObstacleMap {
   uint16_t plane_kz_ = 0;
   std::vector<uint32_t> free_cells_;
   std::vector<uint32_t> hit_cells_;
-  octomap::KeyRay ray_;
   std::vector<Vec2> human_pos_;
   std::vector<double> human_r2_;
 };

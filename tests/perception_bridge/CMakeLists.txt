@@ -12,3 +12,4 @@ coopnav_add_test(NAME perception_prediction_test SOURCES prediction_test.cc
                  LIBS coopnav_perception)
 coopnav_add_test(NAME perception_options_test SOURCES options_test.cc LIBS coopnav_perception)
 coopnav_add_test(NAME perception_bridge_test SOURCES bridge_test.cc LIBS coopnav_perception)
+coopnav_add_test(NAME perception_ray_trace_test SOURCES ray_trace_test.cc LIBS coopnav_perception)

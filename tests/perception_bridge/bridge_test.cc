@@ -53,7 +53,7 @@ TEST(PerceptionBridge, ScanIsPlacedWithThePoseAtItsStamp) {
 TEST(PerceptionBridge, WalkingPersonTrackedAt100HzLeavesNoTrail) {
   PerceptionBridge b(PerceptionOptions{});
   World wall;
-  wall.segments.push_back({{6.0, -6.0}, {6.0, 6.0}});
+  wall.segments.push_back({{6.01, -6.0}, {6.01, 6.0}});
   const Pose2D robot{0.0, 0.0, 0.0};
   auto person_at = [](double t) { return Vec2{3.0, -2.5 + 1.0 * (t - 1.0)}; };  // 1 m/s, +y
   for (int i = 0; i <= 500; ++i) {                                              // 5 s

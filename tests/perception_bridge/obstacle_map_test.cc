@@ -36,12 +36,13 @@ int OccupiedNear(const ObstacleMap& m, Vec2 c, double r) {
   return n;
 }
 
-// Robot at the origin facing +x, a wall at x = 5, a person at (2.5, 0), a box beside them.
+// Robot at the origin facing +x, a wall at x = 5.01 (walls are put off cell boundaries so the
+// cell they fall in is unambiguous), a person at (2.5, 0), a box beside them.
 struct Scene {
   World world;
   Vec2 human{2.5, 0.0};
   Scene() {
-    world.segments.push_back({{5.0, -5.0}, {5.0, 5.0}});
+    world.segments.push_back({{5.01, -5.0}, {5.01, 5.0}});
     world.AddBox(2.3, 0.6, 2.7, 1.0);  // 0.6 m from the person's centre: outside 0.3 + 0.2
     world.circles.push_back({human, 0.3});
   }
@@ -96,7 +97,7 @@ TEST(ObstacleMap, WithoutTracksThePersonWouldBeAnObstacle) {
 
 TEST(ObstacleMap, WalkingHumanLeavesNoTrail) {
   World world;
-  world.segments.push_back({{5.0, -5.0}, {5.0, 5.0}});
+  world.segments.push_back({{5.01, -5.0}, {5.01, 5.0}});
   ObstacleMap map(ObstacleMapOptions{});
   const Pose2D robot{0.0, 0.0, 0.0};
   // 1 m/s from (2.5, -2) to (2.5, 2); scans at 10 Hz; the track is 30 ms older than each scan
@@ -117,7 +118,7 @@ TEST(ObstacleMap, WalkingHumanLeavesNoTrail) {
 
 TEST(ObstacleMap, UntrackedObstacleThatMovesAwayIsClearedByClamping) {
   World world;
-  world.segments.push_back({{5.0, -5.0}, {5.0, 5.0}});
+  world.segments.push_back({{5.01, -5.0}, {5.01, 5.0}});
   world.AddBox(2.0, -0.2, 2.4, 0.2);
   ObstacleMap map(ObstacleMapOptions{});  // hit 0.7, miss 0.4, clamp 0.97
   const Pose2D robot{0.0, 0.0, 0.0};
@@ -138,7 +139,7 @@ TEST(ObstacleMap, UntrackedObstacleThatMovesAwayIsClearedByClamping) {
 
 TEST(ObstacleMap, LaserMountPoseIsApplied) {
   World world;
-  world.segments.push_back({{-5.0, 3.0}, {5.0, 3.0}});  // a wall at y = 3 only
+  world.segments.push_back({{-5.0, 3.01}, {5.0, 3.01}});  // a wall at y = 3.01 only
   ObstacleMapOptions o;
   o.laser_mount_in_base = {0.5, 0.0, std::numbers::pi / 2};  // looking left, 0.5 m ahead
   ObstacleMap map(o);
@@ -244,11 +245,12 @@ TEST(ObstacleMap, BadScansAreRejectedOrBeamsSkipped) {
   s.range_max_m = 20.0f;
   EXPECT_EQ(map.InsertScan(s, Pose2D{std::nan(""), 0.0, 0.0}, {}).status,
             CycleStatus::kInvalidInput);
+  EXPECT_EQ(map.InsertScan(s, Pose2D{1e12, 0.0, 0.0}, {}).status, CycleStatus::kInvalidInput);
   const auto r = map.InsertScan(s, robot, {});
   EXPECT_EQ(r.status, CycleStatus::kOk);
   EXPECT_EQ(r.beams_hit, 2u);
   EXPECT_EQ(r.beams_invalid, 3u);
-  EXPECT_EQ(map.counters().scans_rejected, 3u);
+  EXPECT_EQ(map.counters().scans_rejected, 4u);
 }
 
 }  // namespace
