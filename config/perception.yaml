@@ -48,6 +48,8 @@ perception:
     shadow_size_m: 60.0           # without a static map: side of the square around the first scan
                                   # where insertion takes the fast path (a 2-D mirror of the laser
                                   # layer, 4 bytes + 4 bytes per cell); with one: the map + range
+    deskew_beams: true            # each beam with the robot pose at its own time (stamp +
+                                  # i * time_increment_s); false: the whole scan at its stamp
 
   # Obstacle query for the optimiser: points and 2-D distance field around the robot.
   local_obstacles:

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "perception_bridge/odometry_history.h"
 #include "perception_bridge/ray_trace.h"
 
 namespace coopnav::perception {
@@ -173,7 +174,8 @@ void ObstacleMap::ApplyShadowed(size_t idx, bool hit) {
 }
 
 ScanInsertResult ObstacleMap::InsertScan(const LaserScanMsg& scan, const Pose2D& robot_pose,
-                                         std::span<const FilteredTrack> humans) {
+                                         std::span<const FilteredTrack> humans,
+                                         const Pose2D* robot_pose_at_last_beam) {
   ScanInsertResult result;
   const bool scan_ok = !scan.ranges_m.empty() && std::isfinite(scan.angle_min_rad) &&
                        std::isfinite(scan.angle_increment_rad) && std::isfinite(scan.range_max_m) &&
@@ -185,9 +187,14 @@ ScanInsertResult ObstacleMap::InsertScan(const LaserScanMsg& scan, const Pose2D&
     return result;
   }
   const Pose2D laser = Compose(robot_pose, options_.laser_mount_in_base);
+  const bool deskew = robot_pose_at_last_beam != nullptr && IsFinite(*robot_pose_at_last_beam) &&
+                      scan.ranges_m.size() > 1;
+  const Pose2D laser_last =
+      deskew ? Compose(*robot_pose_at_last_beam, options_.laser_mount_in_base) : laser;
   // The octree's keys span +-32768 cells; a pose whose rays could leave that range is bogus.
   const double reach = 32000.0 * options_.resolution_m - options_.max_insert_range_m;
-  if (!(std::abs(laser.x) < reach && std::abs(laser.y) < reach)) {
+  if (!(std::abs(laser.x) < reach && std::abs(laser.y) < reach && std::abs(laser_last.x) < reach &&
+        std::abs(laser_last.y) < reach)) {
     ++counters_.scans_rejected;
     result.status = CycleStatus::kInvalidInput;
     return result;
@@ -221,8 +228,13 @@ ScanInsertResult ObstacleMap::InsertScan(const LaserScanMsg& scan, const Pose2D&
   const double clear_range = std::min(options_.max_insert_range_m, range_max);
   for (size_t i = 0; i < scan.ranges_m.size(); ++i) {
     const double r = scan.ranges_m[i];
+    const Pose2D beam_laser =
+        deskew ? InterpolatePose(
+                     laser, laser_last,
+                     static_cast<double>(i) / static_cast<double>(scan.ranges_m.size() - 1))
+               : laser;
     const double a =
-        laser.theta + scan.angle_min_rad + static_cast<double>(i) * scan.angle_increment_rad;
+        beam_laser.theta + scan.angle_min_rad + static_cast<double>(i) * scan.angle_increment_rad;
     const Vec2 dir{std::cos(a), std::sin(a)};
     bool hit = false;
     double ray_len = 0.0;
@@ -239,7 +251,7 @@ ScanInsertResult ObstacleMap::InsertScan(const LaserScanMsg& scan, const Pose2D&
       ++result.beams_clear_only;
     } else {
       ray_len = r;
-      const Vec2 end = laser.Position() + r * dir;
+      const Vec2 end = beam_laser.Position() + r * dir;
       bool on_human = false;
       for (size_t k = 0; k < human_pos_.size(); ++k) {
         if ((end - human_pos_[k]).SquaredNorm() <= human_r2_[k]) {
@@ -254,26 +266,27 @@ ScanInsertResult ObstacleMap::InsertScan(const LaserScanMsg& scan, const Pose2D&
         ++result.beams_hit;
       }
     }
-    const Vec2 end = laser.Position() + ray_len * dir;
+    const Vec2 end = beam_laser.Position() + ray_len * dir;
     // 2-D DDA over the single voxel layer (cheaper than the 3-D computeRayKeys, same cells up to
     // ties at exact corners). The end voxel is not part of the ray: a human beam leaves it
     // untouched, so a wall right behind a person is neither confirmed nor erased by that beam.
     const double gx1 = end.x * inv_res, gy1 = end.y * inv_res;
-    TraceRayCells(laser.x * inv_res, laser.y * inv_res, gx1, gy1, [&](int64_t cx, int64_t cy) {
-      const int64_t kx = cx + kKeyOffset, ky = cy + kKeyOffset;
-      const int64_t ix = kx - shadow_kx0_, iy = ky - shadow_ky0_;
-      if (ix >= 0 && iy >= 0 && ix < shadow_nx_ && iy < shadow_ny_) {
-        const size_t idx =
-            static_cast<size_t>(iy) * static_cast<size_t>(shadow_nx_) + static_cast<size_t>(ix);
-        if (stamp_[idx] < seen_free) {
-          stamp_[idx] = seen_free;
-          free_cells_.push_back(static_cast<uint32_t>(idx));
-        }
-      } else if (kx >= 0 && ky >= 0 && kx <= 0xFFFF && ky <= 0xFFFF) {
-        free_keys_.insert(
-            octomap::OcTreeKey(static_cast<uint16_t>(kx), static_cast<uint16_t>(ky), plane_kz_));
-      }
-    });
+    TraceRayCells(
+        beam_laser.x * inv_res, beam_laser.y * inv_res, gx1, gy1, [&](int64_t cx, int64_t cy) {
+          const int64_t kx = cx + kKeyOffset, ky = cy + kKeyOffset;
+          const int64_t ix = kx - shadow_kx0_, iy = ky - shadow_ky0_;
+          if (ix >= 0 && iy >= 0 && ix < shadow_nx_ && iy < shadow_ny_) {
+            const size_t idx =
+                static_cast<size_t>(iy) * static_cast<size_t>(shadow_nx_) + static_cast<size_t>(ix);
+            if (stamp_[idx] < seen_free) {
+              stamp_[idx] = seen_free;
+              free_cells_.push_back(static_cast<uint32_t>(idx));
+            }
+          } else if (kx >= 0 && ky >= 0 && kx <= 0xFFFF && ky <= 0xFFFF) {
+            free_keys_.insert(octomap::OcTreeKey(static_cast<uint16_t>(kx),
+                                                 static_cast<uint16_t>(ky), plane_kz_));
+          }
+        });
     const int64_t ex = static_cast<int64_t>(std::floor(gx1));
     const int64_t ey = static_cast<int64_t>(std::floor(gy1));
     if (hit) {

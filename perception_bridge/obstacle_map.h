@@ -52,6 +52,7 @@ struct ObstacleMapOptions {
   int static_occupied_threshold = 65;       // static map: values >= this are obstacles (0..100)
   bool static_unknown_is_obstacle = false;  // static map value -1
   double shadow_size_m = 60.0;              // fast-path area without a static map (square, metres)
+  bool deskew_beams = true;  // per-beam robot pose from time_increment_s (see InsertScan)
 };
 
 struct ScanInsertResult {
@@ -79,8 +80,13 @@ class ObstacleMap {
 
   // Inserts a scan taken with the robot at `robot_pose_at_scan` (map frame, at the scan stamp).
   // `humans` are the filtered tracks (lost ones are ignored).
+  // `robot_pose_at_last_beam` (optional, map frame): the pose when the last beam was taken
+  // (stamp + (n - 1) * time_increment_s); beams in between then use poses interpolated between
+  // the two (deskew: a 10 Hz scanner on a robot turning at 1 rad/s otherwise bends a wall 5 m
+  // away by up to 50 cm).
   ScanInsertResult InsertScan(const LaserScanMsg& scan, const Pose2D& robot_pose_at_scan,
-                              std::span<const FilteredTrack> humans);
+                              std::span<const FilteredTrack> humans,
+                              const Pose2D* robot_pose_at_last_beam = nullptr);
 
   // Merged occupancy at a point (map frame).
   bool IsOccupied(Vec2 p) const;

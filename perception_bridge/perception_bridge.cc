@@ -1,5 +1,6 @@
 #include "perception_bridge/perception_bridge.h"
 
+#include <cmath>
 #include <optional>
 
 namespace coopnav::perception {
@@ -33,7 +34,15 @@ ScanInsertResult PerceptionBridge::OnScan(const LaserScanMsg& scan) {
     r.status = CycleStatus::kStaleInput;
     return r;
   }
-  ScanInsertResult r = map_.InsertScan(scan, *pose, filter_.tracks());
+  std::optional<Pose2D> last;
+  const size_t n = scan.ranges_m.size();
+  if (options_.obstacle_map.deskew_beams && n > 1 && std::isfinite(scan.time_increment_s) &&
+      scan.time_increment_s > 0.0f && scan.time_increment_s * static_cast<float>(n) < 1.0f) {
+    last = odometry_.PoseAt(scan.header.stamp +
+                            Duration::FromSeconds(static_cast<double>(scan.time_increment_s) *
+                                                  static_cast<double>(n - 1)));
+  }
+  ScanInsertResult r = map_.InsertScan(scan, *pose, filter_.tracks(), last ? &*last : nullptr);
   if (r.status == CycleStatus::kOk) {
     local_.Build(map_, pose->Position(), options_.local_obstacles.window_half_size_m,
                  scan.header.stamp);

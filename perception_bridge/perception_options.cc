@@ -61,6 +61,7 @@ ObstacleMapOptions ReadObstacleMap(OptionsReader r) {
   o.static_occupied_threshold = static_cast<int>(r.GetInt("static_occupied_threshold", 1, 100));
   o.static_unknown_is_obstacle = r.GetBool("static_unknown_is_obstacle");
   o.shadow_size_m = r.GetDouble("shadow_size_m", 1.0, 200.0);
+  o.deskew_beams = r.GetBool("deskew_beams");
   if (!(o.clamp_min < o.occupancy_threshold && o.occupancy_threshold < o.clamp_max)) {
     r.AddError("occupancy_threshold", "must lie strictly between clamp_min and clamp_max");
   }

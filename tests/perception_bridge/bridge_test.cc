@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <utility>
+
 #include "perception_bridge/perception_bridge.h"
 #include "tests/perception_bridge/scan_sim.h"
 
@@ -117,6 +119,47 @@ TEST(PerceptionBridge, HumanInsideTheRobotIsDroppedUsingOdometry) {
   m.humans[0].id = 3;
   ASSERT_EQ(b.OnTrackedHumans(m), CycleStatus::kOk);
   EXPECT_EQ(b.counters().tracks.inside_robot, 2u);
+}
+
+// A scanner sweeping its 720 beams over 0.1 s while the robot turns at 2 rad/s: each beam taken
+// from its own pose. With deskew the wall 3.5 m ahead is straight; without, it is bent by the
+// 0.2 rad the robot turned during the sweep.
+std::pair<size_t, size_t> WallPointsOnOff(bool deskew) {
+  PerceptionOptions o;
+  o.obstacle_map.deskew_beams = deskew;
+  PerceptionBridge b(o);
+  World world;
+  world.segments.push_back({{4.51, -6.0}, {4.51, 6.0}});
+  auto pose_at = [](double t) { return Pose2D{1.0, 0.0, NormalizeAngle(2.0 * (t - 10.0))}; };
+  for (int i = 0; i <= 40; ++i) {
+    const double t = 10.0 + 0.01 * i;
+    b.OnOdometry(Odom(Time::FromSeconds(t), pose_at(t)));
+  }
+  const double t0 = 10.2, dt = 0.1 / 719;
+  LaserScanMsg scan = testing::SimulateScan(pose_at(t0), world, 720, Time::FromSeconds(t0));
+  scan.time_increment_s = static_cast<float>(dt);
+  for (size_t i = 0; i < 720; ++i) {  // re-shoot every beam from the pose at its own time
+    const Pose2D p = pose_at(t0 + dt * static_cast<double>(i));
+    const double a =
+        p.theta + scan.angle_min_rad + static_cast<double>(i) * scan.angle_increment_rad;
+    const double r = testing::RayHit(p.Position(), {std::cos(a), std::sin(a)}, world);
+    scan.ranges_m[i] = r > 20.0 ? std::numeric_limits<float>::infinity() : static_cast<float>(r);
+  }
+  EXPECT_EQ(b.OnScan(scan).status, CycleStatus::kOk);
+  size_t off = 0, on = 0;
+  for (const Vec2& p : b.local_obstacles().points_in_map()) {
+    (std::abs(p.x - 4.525) <= 0.03 ? on : off) += 1;
+  }
+  return {on, off};
+}
+
+TEST(PerceptionBridge, BeamsAreDeskewedWithTheirOwnPose) {
+  const auto [on, off] = WallPointsOnOff(true);
+  EXPECT_GT(on, 100u);
+  EXPECT_EQ(off, 0u);
+  const auto [on_skewed, off_skewed] = WallPointsOnOff(false);
+  EXPECT_GT(off_skewed, 20u);
+  EXPECT_LT(on_skewed, on / 2);
 }
 
 }  // namespace

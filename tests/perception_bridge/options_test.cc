@@ -58,6 +58,7 @@ TEST(PerceptionOptions, ShippedYamlEqualsStructDefaults) {
   EXPECT_EQ(m.static_occupied_threshold, md.static_occupied_threshold);
   EXPECT_EQ(m.static_unknown_is_obstacle, md.static_unknown_is_obstacle);
   EXPECT_DOUBLE_EQ(m.shadow_size_m, md.shadow_size_m);
+  EXPECT_EQ(m.deskew_beams, md.deskew_beams);
 
   EXPECT_DOUBLE_EQ(o.local_obstacles.window_half_size_m, d.local_obstacles.window_half_size_m);
 
