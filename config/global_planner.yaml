@@ -31,13 +31,20 @@ global_planner:
     # Full field-of-view angle in degrees.
     field_of_view_deg: 120.0
   planner:
-    # OMPL planner: informed_rrt_star, rrt_star, bit_star, prm_star or rrt_connect (first
-    # solution only). Planners that abort on Debian's OMPL build (KPIECE family, SBL, ...) are
+    # OMPL planner: prm_star, informed_rrt_star, rrt_star, bit_star or rrt_connect (first
+    # solution only). prm_star is the default: on a 50 x 50 m office only it found paths within
+    # 10 % of optimal in ~60 ms (bench_global). Planners that abort on Debian's OMPL build (KPIECE family, SBL, ...) are
     # not offered.
-    type: informed_rrt_star
+    type: prm_star
     # Wall-clock budget of OMPL's solve(), s. Optimising planners use all of it unless
     # stop_at_first_solution is true.
     time_budget_s: 0.06
+    # Also stop after this many evaluations (state and motion collision
+    # checks plus edge-cost evaluations); 0 = no limit. A work budget instead of a
+    # time budget makes seeded runs independent of machine load (tests, replays).
+    max_evaluations: 0
+    # PRM* only: keep the roadmap between plans while the costmap (map + humans) is unchanged.
+    reuse_roadmap: true
     # Stop at the first exact solution (infinite cost threshold); then simplify/smooth.
     stop_at_first_solution: false
     # Maximum tree edge length, m; 0 = OMPL's default (20 % of the map's diagonal extent).

@@ -1,5 +1,6 @@
 #include "global/global_planner.h"
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <deque>
@@ -79,25 +80,34 @@ Vec2 ToVec2(const ob::State* s) {
   return {r->values[0], r->values[1]};
 }
 
+// Work done (collision checks of states and motions, edge-cost evaluations), for the work budget. Atomic: PRM* calls OMPL from
+// a helper thread too.
+using CheckCounter = std::atomic<uint64_t>;
+
 class CostmapValidityChecker final : public ob::StateValidityChecker {
  public:
-  CostmapValidityChecker(const ob::SpaceInformationPtr& si, const Costmap* costmap)
-      : ob::StateValidityChecker(si), costmap_(costmap) {}
+  CostmapValidityChecker(const ob::SpaceInformationPtr& si, const Costmap* costmap,
+                         CheckCounter* checks)
+      : ob::StateValidityChecker(si), costmap_(costmap), checks_(checks) {}
   bool isValid(const ob::State* state) const override {
+    checks_->fetch_add(1, std::memory_order_relaxed);
     return costmap_->IsTraversable(ToVec2(state));
   }
 
  private:
   const Costmap* costmap_;
+  CheckCounter* checks_;
 };
 
 // Exact per-cell segment check instead of OMPL's sampled DiscreteMotionValidator: no thin wall is
 // ever jumped, and no resolution fraction to tune per map size.
 class CostmapMotionValidator final : public ob::MotionValidator {
  public:
-  CostmapMotionValidator(const ob::SpaceInformationPtr& si, const Costmap* costmap)
-      : ob::MotionValidator(si), costmap_(costmap) {}
+  CostmapMotionValidator(const ob::SpaceInformationPtr& si, const Costmap* costmap,
+                         CheckCounter* checks)
+      : ob::MotionValidator(si), costmap_(costmap), checks_(checks) {}
   bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
+    checks_->fetch_add(1, std::memory_order_relaxed);
     const bool ok = costmap_->SegmentTraversable(ToVec2(s1), ToVec2(s2));
     if (ok) {
       ++valid_;
@@ -108,6 +118,7 @@ class CostmapMotionValidator final : public ob::MotionValidator {
   }
   bool checkMotion(const ob::State* s1, const ob::State* s2,
                    std::pair<ob::State*, double>& last_valid) const override {
+    checks_->fetch_add(1, std::memory_order_relaxed);
     double fraction = 1.0;
     const bool ok = costmap_->SegmentTraversable(ToVec2(s1), ToVec2(s2), &fraction);
     if (!ok) {
@@ -124,18 +135,24 @@ class CostmapMotionValidator final : public ob::MotionValidator {
 
  private:
   const Costmap* costmap_;
+  CheckCounter* checks_;
 };
 
 class CostmapObjective final : public ob::OptimizationObjective {
  public:
-  CostmapObjective(const ob::SpaceInformationPtr& si, const Costmap* costmap, double cost_weight)
-      : ob::OptimizationObjective(si), costmap_(costmap), cost_weight_(cost_weight) {
+  CostmapObjective(const ob::SpaceInformationPtr& si, const Costmap* costmap, double cost_weight,
+                   CheckCounter* evaluations)
+      : ob::OptimizationObjective(si),
+        costmap_(costmap),
+        cost_weight_(cost_weight),
+        evaluations_(evaluations) {
     description_ = "length + weighted costmap integral";
     setCostToGoHeuristic(&ob::goalRegionCostToGo);
   }
   // Costs live on motions only (a state has no length).
   ob::Cost stateCost(const ob::State*) const override { return identityCost(); }
   ob::Cost motionCost(const ob::State* s1, const ob::State* s2) const override {
+    evaluations_->fetch_add(1, std::memory_order_relaxed);
     const Vec2 a = ToVec2(s1);
     const Vec2 b = ToVec2(s2);
     double cost = (b - a).Norm();
@@ -156,6 +173,7 @@ class CostmapObjective final : public ob::OptimizationObjective {
  private:
   const Costmap* costmap_;
   double cost_weight_;
+  CheckCounter* evaluations_;
 };
 
 double SecondsSince(std::chrono::steady_clock::time_point t0) {
@@ -167,7 +185,21 @@ double SecondsSince(std::chrono::steady_clock::time_point t0) {
 struct GlobalPlanner::Ompl {
   std::shared_ptr<ob::RealVectorStateSpace> space;
   ob::SpaceInformationPtr si;
+  CheckCounter checks{0};
+  // The PRM* planner and objective kept between plans (reuse_roadmap), and the costmap version
+  // their roadmap was built on.
+  ob::PlannerPtr kept_planner;
+  std::shared_ptr<ob::OptimizationObjective> kept_objective;
+  uint64_t kept_version = 0;
 };
+
+void GlobalPlanner::set_planner_options(const OmplPlannerOptions& options) {
+  planner_options_ = options;
+  if (ompl_) {
+    ompl_->kept_planner.reset();
+    ompl_->kept_objective.reset();
+  }
+}
 
 GlobalPlanner::GlobalPlanner(const CostmapOptions& costmap_options,
                              const HumanCostOptions& human_options,
@@ -204,8 +236,9 @@ std::string GlobalPlanner::SetMap(const OccupancyGridMsg& map) {
   ompl_->space->setBounds(bounds);
   ompl_->si = std::make_shared<ob::SpaceInformation>(ompl_->space);
   ompl_->si->setStateValidityChecker(
-      std::make_shared<CostmapValidityChecker>(ompl_->si, &costmap_));
-  ompl_->si->setMotionValidator(std::make_shared<CostmapMotionValidator>(ompl_->si, &costmap_));
+      std::make_shared<CostmapValidityChecker>(ompl_->si, &costmap_, &ompl_->checks));
+  ompl_->si->setMotionValidator(
+      std::make_shared<CostmapMotionValidator>(ompl_->si, &costmap_, &ompl_->checks));
   ompl_->si->setup();
   return {};
 }
@@ -286,12 +319,16 @@ GlobalPlanResult GlobalPlanner::Plan(const Pose2D& start, const Pose2D& goal) {
 
   const OmplPlannerOptions& o = planner_options_;
   const ob::SpaceInformationPtr& si = ompl_->si;
-  auto objective = std::make_shared<CostmapObjective>(si, &costmap_, o.cost_weight);
-  if (o.stop_at_first_solution) {
-    // Optimising planners ignore an exact-solution termination condition: an infinite cost
-    // threshold makes the first solution "good enough".
-    objective->setCostThreshold(ob::Cost(std::numeric_limits<double>::infinity()));
-  }
+  const bool reuse = o.planner == PlannerType::kPrmStar && o.reuse_roadmap;
+  const bool have_kept = reuse && ompl_->kept_planner && ompl_->kept_version == costmap_.version();
+  std::shared_ptr<ob::OptimizationObjective> objective =
+      have_kept ? ompl_->kept_objective
+                : std::make_shared<CostmapObjective>(si, &costmap_, o.cost_weight, &ompl_->checks);
+  // Optimising planners ignore an exact-solution termination condition: an infinite cost
+  // threshold makes the first solution "good enough". (0, the default, is never reached.)
+  objective->setCostThreshold(ob::Cost(o.stop_at_first_solution
+                                           ? std::numeric_limits<double>::infinity()
+                                           : 0.0));
   auto problem = std::make_shared<ob::ProblemDefinition>(si);
   ob::ScopedState<ob::RealVectorStateSpace> start_state(ompl_->space);
   ob::ScopedState<ob::RealVectorStateSpace> goal_state(ompl_->space);
@@ -303,38 +340,59 @@ GlobalPlanResult GlobalPlanner::Plan(const Pose2D& start, const Pose2D& goal) {
   problem->setOptimizationObjective(objective);
 
   ob::PlannerPtr planner;
-  switch (o.planner) {
-    case PlannerType::kRrtConnect: {
-      auto p = std::make_shared<og::RRTConnect>(si);
-      if (o.range_m > 0.0) p->setRange(o.range_m);
-      planner = p;
-      break;
+  if (have_kept) {
+    planner = ompl_->kept_planner;  // setProblemDefinition clears only PRM's query, not its roadmap
+  } else {
+    switch (o.planner) {
+      case PlannerType::kRrtConnect: {
+        auto p = std::make_shared<og::RRTConnect>(si);
+        if (o.range_m > 0.0) p->setRange(o.range_m);
+        planner = p;
+        break;
+      }
+      case PlannerType::kRrtStar: {
+        auto p = std::make_shared<og::RRTstar>(si);
+        if (o.range_m > 0.0) p->setRange(o.range_m);
+        planner = p;
+        break;
+      }
+      case PlannerType::kInformedRrtStar: {
+        auto p = std::make_shared<og::InformedRRTstar>(si);
+        if (o.range_m > 0.0) p->setRange(o.range_m);
+        planner = p;
+        break;
+      }
+      case PlannerType::kBitStar:
+        planner = std::make_shared<og::BITstar>(si, "BITstar");
+        break;
+      case PlannerType::kPrmStar:
+        planner = std::make_shared<og::PRMstar>(si);
+        break;
     }
-    case PlannerType::kRrtStar: {
-      auto p = std::make_shared<og::RRTstar>(si);
-      if (o.range_m > 0.0) p->setRange(o.range_m);
-      planner = p;
-      break;
-    }
-    case PlannerType::kInformedRrtStar: {
-      auto p = std::make_shared<og::InformedRRTstar>(si);
-      if (o.range_m > 0.0) p->setRange(o.range_m);
-      planner = p;
-      break;
-    }
-    case PlannerType::kBitStar:
-      planner = std::make_shared<og::BITstar>(si, "BITstar");
-      break;
-    case PlannerType::kPrmStar:
-      planner = std::make_shared<og::PRMstar>(si);
-      break;
   }
   planner->setProblemDefinition(problem);
-  planner->setup();
+  if (!have_kept) planner->setup();
+  if (reuse && !have_kept) {
+    ompl_->kept_planner = planner;
+    ompl_->kept_objective = objective;
+    ompl_->kept_version = costmap_.version();
+  } else if (!reuse) {
+    ompl_->kept_planner.reset();
+    ompl_->kept_objective.reset();
+  }
 
   const auto t_solve = std::chrono::steady_clock::now();
-  const ob::PlannerStatus status = planner->solve(ob::timedPlannerTerminationCondition(o.time_budget_s));
+  const uint64_t checks_before = ompl_->checks.load();
+  ob::PlannerTerminationCondition ptc = ob::timedPlannerTerminationCondition(o.time_budget_s);
+  if (o.max_evaluations > 0) {
+    const CheckCounter* checks = &ompl_->checks;
+    const uint64_t limit = checks->load() + o.max_evaluations;
+    ptc = ob::plannerOrTerminationCondition(
+        ptc, ob::PlannerTerminationCondition([checks, limit] { return checks->load() >= limit; }));
+  }
+  const ob::PlannerStatus status = planner->solve(ptc);
   result.solve_time_s = SecondsSince(t_solve);
+  result.evaluations = ompl_->checks.load() - checks_before;
   if (status == ob::PlannerStatus::INVALID_START || status == ob::PlannerStatus::INVALID_GOAL ||
       status == ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE || status == ob::PlannerStatus::CRASH ||
       status == ob::PlannerStatus::ABORT) {
@@ -343,8 +401,9 @@ GlobalPlanResult GlobalPlanner::Plan(const Pose2D& start, const Pose2D& goal) {
   }
   if (!problem->hasExactSolution()) {
     return fail(GlobalPlanStatus::kNoSolutionInTime,
-                std::string(ToString(o.planner)) + " found no exact solution in " +
-                    std::to_string(o.time_budget_s) + " s (goal is reachable)");
+                std::string(ToString(o.planner)) + " found no exact solution within its budget (" +
+                    std::to_string(result.solve_time_s) + " s, " +
+                    std::to_string(result.evaluations) + " evaluations); the goal is reachable");
   }
   auto* solution = problem->getSolutionPath()->as<og::PathGeometric>();
   og::PathGeometric path(*solution);
@@ -375,7 +434,8 @@ GlobalPlanResult GlobalPlanner::Plan(const Pose2D& start, const Pose2D& goal) {
   result.waypoints = std::move(points);
   result.length_m = PolylineLength(std::span<const Vec2>(result.waypoints));
   result.objective = PathObjective(costmap_, result.waypoints, o.cost_weight);
-  result.via_points = ResamplePath(result.waypoints, o.via_point_spacing_m, goal.theta);
+  result.via_points =
+      ResamplePath(result.waypoints, o.via_point_spacing_m, goal.theta, &costmap_);
   result.status = GlobalPlanStatus::kOk;
   result.total_time_s = SecondsSince(t0);
   return result;

@@ -48,15 +48,26 @@ enum class PlannerType : uint8_t {
 std::string_view ToString(PlannerType type);
 
 struct OmplPlannerOptions {
-  PlannerType planner = PlannerType::kInformedRrtStar;
+  // PRM* by default: on office-like maps it is the only one of these that reliably finds the
+  // right door within ~60 ms (bench_global), and it reuses its roadmap between queries.
+  PlannerType planner = PlannerType::kPrmStar;
   // Wall-clock budget for OMPL's solve() (simplification has its own below).
   double time_budget_s = 0.06;
+  // Also stop solve() after this many evaluations: state and motion collision
+  // checks plus edge-cost evaluations (0 = no limit). A budget in work
+  // rather than time: with a fixed random_seed the result no longer depends on machine load
+  // (tests, replays). The time budget still applies.
+  uint64_t max_evaluations = 0;
   // Stop optimising planners at their first solution (the cost-threshold trick).
   bool stop_at_first_solution = false;
   // Maximum edge length of tree planners, m; 0 = OMPL's default (20 % of the map's extent).
   double range_m = 0.0;
   // Objective J = integral (1 + cost_weight * cost/252) ds; 0 plans for length only.
   double cost_weight = 1.0;
+  // PRM* only: keep the roadmap between plans while the costmap (map, humans) and these options
+  // are unchanged, so later queries on the same static map start from a grown roadmap (PRM is a
+  // multi-query planner). Any costmap change discards it (edge validity and costs would be stale).
+  bool reuse_roadmap = true;
   // Shortcut / reduce vertices (OMPL PathSimplifier, objective-aware) for up to simplify_time_s.
   bool simplify = true;
   double simplify_time_s = 0.02;
@@ -93,6 +104,7 @@ struct GlobalPlanResult {
   double length_m = 0.0;
   double objective = 0.0;           // J of `waypoints`
   double solve_time_s = 0.0;        // OMPL solve()
+  uint64_t evaluations = 0;    // collision checks + edge costs in solve()
   double total_time_s = 0.0;        // everything in Plan()
   bool ok() const { return status == GlobalPlanStatus::kOk; }
 };
@@ -116,7 +128,7 @@ class GlobalPlanner {
   bool has_map() const { return has_map_; }
   const Costmap& costmap() const { return costmap_; }
   const OmplPlannerOptions& options() const { return planner_options_; }
-  void set_planner_options(const OmplPlannerOptions& options) { planner_options_ = options; }
+  void set_planner_options(const OmplPlannerOptions& options);
 
  private:
   struct Ompl;  // OMPL objects, kept out of this header

@@ -39,7 +39,9 @@ GlobalPlannerOptions ReadGlobalPlannerOptions(OptionsReader& reader) {
                                                 {"prm_star", PlannerType::kPrmStar},
                                                 {"rrt_connect", PlannerType::kRrtConnect}});
     p.time_budget_s = r.GetDouble("time_budget_s", 0.001, 60.0);
+    p.max_evaluations = static_cast<uint64_t>(r.GetInt("max_evaluations", 0, 1000000000000LL));
     p.stop_at_first_solution = r.GetBool("stop_at_first_solution");
+    p.reuse_roadmap = r.GetBool("reuse_roadmap");
     p.range_m = r.GetDouble("range_m", 0.0, 1000.0);
     p.cost_weight = r.GetDouble("cost_weight", 0.0, 1000.0);
     p.simplify = r.GetBool("simplify");

@@ -33,11 +33,12 @@ double PathObjective(const Costmap& costmap, std::span<const Vec2> points, doubl
 }
 
 std::vector<Pose2D> ResamplePath(std::span<const Vec2> points, double spacing_m,
-                                 double final_heading) {
+                                 double final_heading, const Costmap* costmap) {
   std::vector<Pose2D> out;
   if (points.empty()) return out;
-  std::vector<Vec2> samples;
-  samples.push_back(points.front());
+  // Samples with the index of the polyline segment [k, k+1] each lies on.
+  std::vector<Vec2> samples{points.front()};
+  std::vector<size_t> segment{0};
   double carried = 0.0;  // arc length since the last emitted sample
   for (size_t i = 1; i < points.size(); ++i) {
     const Vec2 a = points[i - 1];
@@ -47,21 +48,35 @@ std::vector<Pose2D> ResamplePath(std::span<const Vec2> points, double spacing_m,
     double s = spacing_m - carried;  // position along this segment of the next sample
     while (s < seg - 1e-9) {
       samples.push_back(a + (s / seg) * (b - a));
+      segment.push_back(i - 1);
       s += spacing_m;
     }
     carried = seg - (s - spacing_m);
   }
   if (points.size() > 1 && (samples.back() - points.back()).Norm() > 1e-9) {
     samples.push_back(points.back());
+    segment.push_back(points.size() - 1);
   }
-  out.reserve(samples.size());
-  for (size_t i = 0; i < samples.size(); ++i) {
+  std::vector<Vec2> kept{samples.front()};
+  for (size_t i = 1; i < samples.size(); ++i) {
+    if (costmap != nullptr && segment[i] > segment[i - 1] &&
+        !costmap->SegmentTraversable(samples[i - 1], samples[i])) {
+      for (size_t k = segment[i - 1] + 1; k <= segment[i] && k < points.size(); ++k) {
+        if ((points[k] - kept.back()).Norm() > 1e-9) kept.push_back(points[k]);
+      }
+    }
+    if ((samples[i] - kept.back()).Norm() > 1e-9 || i + 1 == samples.size()) {
+      kept.push_back(samples[i]);
+    }
+  }
+  out.reserve(kept.size());
+  for (size_t i = 0; i < kept.size(); ++i) {
     double heading = final_heading;
-    if (i + 1 < samples.size()) {
-      const Vec2 d = samples[i + 1] - samples[i];
+    if (i + 1 < kept.size()) {
+      const Vec2 d = kept[i + 1] - kept[i];
       heading = std::atan2(d.y, d.x);
     }
-    out.push_back({samples[i].x, samples[i].y, NormalizeAngle(heading)});
+    out.push_back({kept[i].x, kept[i].y, NormalizeAngle(heading)});
   }
   return out;
 }

@@ -21,8 +21,11 @@ double PathObjective(const Costmap& costmap, std::span<const Vec2> points, doubl
 // Points every `spacing_m` of arc length from the first point, plus the last point (the final
 // gap is in (0, spacing]). Headings follow the path's tangent; the last pose takes
 // `final_heading` (the goal's). An input of one point gives one pose.
+// With a costmap, a chord between two samples that cuts a corner of the polyline into a cell the
+// robot cannot be in gets the polyline's vertices in between re-inserted, so the resampled path
+// is exactly as collision free as the input (spacing is then shorter there).
 std::vector<Pose2D> ResamplePath(std::span<const Vec2> points, double spacing_m,
-                                 double final_heading);
+                                 double final_heading, const Costmap* costmap = nullptr);
 
 // Shortest distance from p to the polyline through the poses' positions (inf when empty).
 double DistanceToPath(Vec2 p, std::span<const Pose2D> path);

@@ -32,7 +32,9 @@ TEST(GlobalPlannerOptionsTest, ShippedConfigEqualsStructDefaults) {
   EXPECT_NEAR(o.humans.field_of_view_rad, d.humans.field_of_view_rad, 1e-12);
   EXPECT_EQ(o.planner.planner, d.planner.planner);
   EXPECT_DOUBLE_EQ(o.planner.time_budget_s, d.planner.time_budget_s);
+  EXPECT_EQ(o.planner.max_evaluations, d.planner.max_evaluations);
   EXPECT_EQ(o.planner.stop_at_first_solution, d.planner.stop_at_first_solution);
+  EXPECT_EQ(o.planner.reuse_roadmap, d.planner.reuse_roadmap);
   EXPECT_DOUBLE_EQ(o.planner.range_m, d.planner.range_m);
   EXPECT_DOUBLE_EQ(o.planner.cost_weight, d.planner.cost_weight);
   EXPECT_EQ(o.planner.simplify, d.planner.simplify);
@@ -69,7 +71,7 @@ std::string ErrorsOf(const std::string& text) {
 }
 
 TEST(GlobalPlannerOptionsTest, ErrorsNameTheKey) {
-  EXPECT_NE(ErrorsOf(ConfigWith("type: informed_rrt_star", "type: kpiece")).find(
+  EXPECT_NE(ErrorsOf(ConfigWith("type: prm_star", "type: kpiece")).find(
                 "global_planner.planner.type"),
             std::string::npos);
   EXPECT_NE(ErrorsOf(ConfigWith("unknown_cells: lethal", "unknown_cells: maybe")).find(

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -19,10 +20,21 @@ namespace {
 
 using testing::GridAStar;
 
-OmplPlannerOptions TestPlannerOptions(PlannerType type = PlannerType::kInformedRrtStar) {
+constexpr uint64_t kEvaluations = 200000;
+
+OmplPlannerOptions TestPlannerOptions(PlannerType type = PlannerType::kPrmStar) {
   OmplPlannerOptions o;
   o.planner = type;
-  o.time_budget_s = 0.5;
+  // A work budget, not a time budget, so that the seeded result does not depend on machine load;
+  // the time budget is only a backstop.
+  o.time_budget_s = 20.0;
+  // Informed RRT* spends its evaluations on rewiring: it needs more to get through the maze.
+  o.max_evaluations = type == PlannerType::kInformedRrtStar ? 20 * kEvaluations : kEvaluations;
+  if (type == PlannerType::kBitStar) {
+    // BIT*'s work is mostly graph bookkeeping, not evaluations: give it time instead.
+    o.max_evaluations = 0;
+    o.time_budget_s = 1.0;
+  }
   o.simplify_time_s = 0.1;
   o.random_seed = 42;
   return o;
@@ -41,6 +53,7 @@ struct Case {
   OccupancyGridMsg (*map)();
   Pose2D start;
   Pose2D goal;
+  friend void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
 };
 
 OccupancyGridMsg Corridor() { return testing::CorridorWithDoors(); }
@@ -77,8 +90,9 @@ TEST_P(OracleTest, WithinTenPercentOfGridAStar) {
 const Case kCases[] = {
     {"corridor", &Corridor, {1.0, 1.0, 0.0}, {19.0, 1.0, 0.0}},
     {"corridor_back", &Corridor, {18.5, 5.0, 0.0}, {2.0, 3.0, 1.0}},
-    {"office", &SmallOffice, {2.0, 2.0, 0.0}, {20.0, 17.0, 0.0}},       // room to room
-    {"office_rooms", &SmallOffice, {5.0, 6.0, 0.0}, {18.0, 19.0, 0.0}},
+    {"office", &SmallOffice, {5.9, 4.9, 0.0}, {18.09, 19.06, 0.0}},  // room to room
+    {"office_rooms", &SmallOffice, {7.84, 8.8, 0.0}, {14.2, 4.9, 0.0}},
+    {"office_corridor", &SmallOffice, {1.75, 1.75, 0.0}, {12.0, 22.25, 0.0}},
     {"maze", &Maze, {1.0, 1.0, 0.0}, {15.0, 15.0, 0.0}},
     {"maze_cross", &Maze, {15.0, 1.0, 0.0}, {1.0, 15.0, 0.0}},
 };
@@ -86,7 +100,8 @@ const Case kCases[] = {
 INSTANTIATE_TEST_SUITE_P(
     Maps, OracleTest,
     ::testing::Combine(::testing::ValuesIn(kCases),
-                       ::testing::Values(PlannerType::kInformedRrtStar, PlannerType::kBitStar),
+                       ::testing::Values(PlannerType::kPrmStar, PlannerType::kInformedRrtStar,
+                                         PlannerType::kBitStar),
                        ::testing::Values(0.0, 1.0)),
     [](const auto& info) {
       return std::get<0>(info.param).name + "_" +
@@ -124,6 +139,7 @@ TEST(GlobalPlannerTest, UnreachableGoalReportedWithoutSampling) {
   EXPECT_EQ(r.solve_time_s, 0.0);  // OMPL never ran: not a timeout
   EXPECT_EQ(ToCycleStatus(r.status), CycleStatus::kNoPath);
   EXPECT_FALSE(GridAStar(planner.costmap(), {2.0, 4.0}, {10.0, 4.0}, 0.0).found);
+  planner.set_planner_options(TestPlannerOptions());
   // Same room: fine.
   EXPECT_EQ(planner.Plan({2.0, 4.0, 0.0}, {6.0, 2.0, 0.0}).status, GlobalPlanStatus::kOk);
 }
@@ -165,6 +181,7 @@ TEST(GlobalPlannerTest, BadStartAndGoalReportedClearly) {
 TEST(GlobalPlannerTest, StopAtFirstSolutionDoesNotUseTheWholeBudget) {
   OmplPlannerOptions o = TestPlannerOptions(PlannerType::kRrtStar);
   o.time_budget_s = 10.0;
+  o.max_evaluations = 0;
   o.stop_at_first_solution = true;
   GlobalPlanner planner(CostmapOptions{}, HumanCostOptions{}, o);
   ASSERT_EQ(planner.SetMap(testing::CorridorWithDoors()), "");
@@ -180,11 +197,13 @@ TEST(GlobalPlannerTest, ViaPointsAtFixedSpacing) {
   ASSERT_EQ(planner.SetMap(testing::CorridorWithDoors()), "");
   const GlobalPlanResult r = planner.Plan({1.0, 1.0, 0.0}, {19.0, 1.0, 0.5});
   ASSERT_TRUE(r.ok()) << r.message;
+  size_t regular = 0;
   for (size_t i = 1; i < r.via_points.size(); ++i) {
     const double d = (r.via_points[i].Position() - r.via_points[i - 1].Position()).Norm();
     EXPECT_LE(d, 0.4 + 1e-9);
-    if (i + 1 < r.via_points.size()) EXPECT_GT(d, 0.3);  // chords of 0.4 m arcs
+    if (d > 0.3) ++regular;  // chords of 0.4 m arcs; shorter only where a corner was kept
   }
+  EXPECT_GE(regular, 0.8 * (r.via_points.size() - 1));
   EXPECT_NEAR(PolylineLength(std::span<const Pose2D>(r.via_points)), r.length_m, 0.05 * r.length_m);
 }
 
@@ -201,7 +220,7 @@ TEST(GlobalPlannerTest, OmplLogIsRoutedToOurCallback) {
   InstallOmplLogCallback(nullptr, OmplLogLevel::kError);
   ASSERT_FALSE(messages.empty());
   const bool mentions_planner = std::any_of(messages.begin(), messages.end(), [](const auto& m) {
-    return m.find("InformedRRTstar") != std::string::npos;
+    return m.find("PRMstar") != std::string::npos;
   });
   EXPECT_TRUE(mentions_planner) << messages.front();
 }
@@ -218,9 +237,7 @@ HallwayPass PassPerson(double facing, bool human_costs, double hallway_width = 4
                        double person_y_offset = 0.0) {
   HumanCostOptions h;
   h.enabled = human_costs;
-  OmplPlannerOptions o = TestPlannerOptions();
-  o.time_budget_s = 1.0;
-  GlobalPlanner planner(CostmapOptions{}, h, o);
+  GlobalPlanner planner(CostmapOptions{}, h, TestPlannerOptions());
   EXPECT_EQ(planner.SetMap(testing::Hallway(hallway_width)), "");
   const double mid_y = 0.2 + hallway_width / 2;
   PlanningHuman person;
