@@ -45,6 +45,9 @@ global_planner:
     max_evaluations: 0
     # PRM* only: keep the roadmap between plans while the costmap (map + humans) is unchanged.
     reuse_roadmap: true
+    # A kept roadmap stops growing at this many vertices (queries then stop at the first,
+    # shortest-in-roadmap, solution): bounds memory and query time on a long-running robot.
+    roadmap_max_vertices: 20000
     # Stop at the first exact solution (infinite cost threshold); then simplify/smooth.
     stop_at_first_solution: false
     # Maximum tree edge length, m; 0 = OMPL's default (20 % of the map's diagonal extent).

@@ -193,6 +193,11 @@ struct GlobalPlanner::Ompl {
   uint64_t kept_version = 0;
 };
 
+size_t GlobalPlanner::roadmap_vertices() const {
+  if (!ompl_ || !ompl_->kept_planner) return 0;
+  return ompl_->kept_planner->as<og::PRM>()->milestoneCount();
+}
+
 void GlobalPlanner::set_planner_options(const OmplPlannerOptions& options) {
   planner_options_ = options;
   if (ompl_) {
@@ -326,7 +331,9 @@ GlobalPlanResult GlobalPlanner::Plan(const Pose2D& start, const Pose2D& goal) {
                 : std::make_shared<CostmapObjective>(si, &costmap_, o.cost_weight, &ompl_->checks);
   // Optimising planners ignore an exact-solution termination condition: an infinite cost
   // threshold makes the first solution "good enough". (0, the default, is never reached.)
-  objective->setCostThreshold(ob::Cost(o.stop_at_first_solution
+  const bool roadmap_full =
+      have_kept && ompl_->kept_planner->as<og::PRM>()->milestoneCount() >= o.roadmap_max_vertices;
+  objective->setCostThreshold(ob::Cost(o.stop_at_first_solution || roadmap_full
                                            ? std::numeric_limits<double>::infinity()
                                            : 0.0));
   auto problem = std::make_shared<ob::ProblemDefinition>(si);

@@ -68,6 +68,9 @@ struct OmplPlannerOptions {
   // are unchanged, so later queries on the same static map start from a grown roadmap (PRM is a
   // multi-query planner). Any costmap change discards it (edge validity and costs would be stale).
   bool reuse_roadmap = true;
+  // Once a kept roadmap has this many vertices it stops growing: queries then stop at the first
+  // (shortest-in-roadmap) solution, which bounds memory and query time on a long-running robot.
+  uint32_t roadmap_max_vertices = 20000;
   // Shortcut / reduce vertices (OMPL PathSimplifier, objective-aware) for up to simplify_time_s.
   bool simplify = true;
   double simplify_time_s = 0.02;
@@ -128,6 +131,8 @@ class GlobalPlanner {
   bool has_map() const { return has_map_; }
   const Costmap& costmap() const { return costmap_; }
   const OmplPlannerOptions& options() const { return planner_options_; }
+  // Vertices of the kept PRM* roadmap (0 when none is kept).
+  size_t roadmap_vertices() const;
   void set_planner_options(const OmplPlannerOptions& options);
 
  private:

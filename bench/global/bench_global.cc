@@ -4,6 +4,7 @@
 //   within_10pct                 fraction of plans whose objective is <= 1.10 x grid A*'s
 //   worst_ratio / median_ratio   objective / A* objective
 //   failures                     plans that did not return a path
+//   roadmap_vertices             PRM* roadmap kept at the end (reuse only)
 // Target (issue 5): median <= 100 ms to a path within 10 % of grid-optimal.
 #include <benchmark/benchmark.h>
 
@@ -109,6 +110,7 @@ void BM_PlanOffice(benchmark::State& state) {
   state.counters["median_ratio"] = Percentile(ratios, 0.5);
   state.counters["worst_ratio"] = Percentile(ratios, 1.0);
   state.counters["failures"] = failures;
+  state.counters["roadmap_vertices"] = static_cast<double>(planner.roadmap_vertices());
   state.SetLabel(std::string(ToString(o.planner)));
 }
 

@@ -190,6 +190,36 @@ TEST(GlobalPlannerTest, StopAtFirstSolutionDoesNotUseTheWholeBudget) {
   EXPECT_LT(r.solve_time_s, 2.0);  // a 10 s budget would otherwise be used in full
 }
 
+TEST(GlobalPlannerTest, PrmRoadmapKeptOnUnchangedMapAndDroppedWhenHumansChange) {
+  OmplPlannerOptions o = TestPlannerOptions(PlannerType::kPrmStar);
+  o.roadmap_max_vertices = 1000000;
+  GlobalPlanner planner(CostmapOptions{}, HumanCostOptions{}, o);
+  ASSERT_EQ(planner.SetMap(testing::Hallway(4.0)), "");
+  ASSERT_TRUE(planner.Plan({1.0, 2.2, 0.0}, {15.0, 2.2, 0.0}).ok());
+  const size_t first = planner.roadmap_vertices();
+  EXPECT_GT(first, 0u);
+  ASSERT_TRUE(planner.Plan({15.0, 1.0, 0.0}, {1.0, 3.0, 0.0}).ok());
+  const size_t grown = planner.roadmap_vertices();
+  EXPECT_GT(grown, first + first / 2);  // grown, not rebuilt
+  // A person in the way: the old roadmap's edges through them would be stale.
+  PlanningHuman person;
+  person.track.pose = {8.0, 2.2, 0.0};
+  const std::vector<PlanningHuman> humans{person};
+  planner.SetHumans(humans);
+  const GlobalPlanResult r = planner.Plan({1.0, 2.2, 0.0}, {15.0, 2.2, 0.0});
+  ASSERT_TRUE(r.ok()) << r.message;
+  EXPECT_GT(DistanceToPath({8.0, 2.2}, r.via_points), 0.64);
+  EXPECT_LT(planner.roadmap_vertices(), grown);  // rebuilt from scratch
+  // A full roadmap stops growing: queries take the first solution.
+  o.roadmap_max_vertices = 1;
+  planner.set_planner_options(o);
+  ASSERT_TRUE(planner.Plan({1.0, 2.2, 0.0}, {15.0, 2.2, 0.0}).ok());
+  const size_t full = planner.roadmap_vertices();
+  const GlobalPlanResult again = planner.Plan({1.0, 1.0, 0.0}, {15.0, 3.0, 0.0});
+  ASSERT_TRUE(again.ok()) << again.message;
+  EXPECT_LT(planner.roadmap_vertices(), full + full / 10);  // a first query added `full`
+}
+
 TEST(GlobalPlannerTest, ViaPointsAtFixedSpacing) {
   OmplPlannerOptions o = TestPlannerOptions();
   o.via_point_spacing_m = 0.4;
