@@ -48,6 +48,9 @@ global_planner:
     # A kept roadmap stops growing at this many vertices (queries then stop at the first,
     # shortest-in-roadmap, solution): bounds memory and query time on a long-running robot.
     roadmap_max_vertices: 20000
+    # When a map is set, grow the PRM* roadmap for this long (s) so the first query is not cold;
+    # 0 disables. Start-up time, before the service reports ready.
+    warmup_time_s: 1.0
     # Stop at the first exact solution (infinite cost threshold); then simplify/smooth.
     stop_at_first_solution: false
     # Maximum tree edge length, m; 0 = OMPL's default (20 % of the map's diagonal extent).

@@ -245,6 +245,7 @@ std::string GlobalPlanner::SetMap(const OccupancyGridMsg& map) {
   ompl_->si->setMotionValidator(
       std::make_shared<CostmapMotionValidator>(ompl_->si, &costmap_, &ompl_->checks));
   ompl_->si->setup();
+  WarmUp(planner_options_.warmup_time_s);
   return {};
 }
 
@@ -281,6 +282,26 @@ void GlobalPlanner::UpdateComponents() {
     ++label;
   }
   component_version_ = costmap_.version();
+}
+
+void GlobalPlanner::WarmUp(double seconds) {
+  const OmplPlannerOptions& o = planner_options_;
+  if (!has_map_ || o.planner != PlannerType::kPrmStar || !o.reuse_roadmap || seconds <= 0.0) return;
+  if (!(ompl_->kept_planner && ompl_->kept_version == costmap_.version())) {
+    auto objective =
+        std::make_shared<CostmapObjective>(ompl_->si, &costmap_, o.cost_weight, &ompl_->checks);
+    // PRM takes its objective from the problem at setup(); a problem without start and goal is
+    // enough for that, the query comes with Plan().
+    auto problem = std::make_shared<ob::ProblemDefinition>(ompl_->si);
+    problem->setOptimizationObjective(objective);
+    auto planner = std::make_shared<og::PRMstar>(ompl_->si);
+    planner->setProblemDefinition(problem);
+    planner->setup();
+    ompl_->kept_planner = planner;
+    ompl_->kept_objective = objective;
+    ompl_->kept_version = costmap_.version();
+  }
+  ompl_->kept_planner->as<og::PRM>()->growRoadmap(seconds);
 }
 
 GlobalPlanResult GlobalPlanner::Plan(const Pose2D& start, const Pose2D& goal) {

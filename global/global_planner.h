@@ -71,6 +71,8 @@ struct OmplPlannerOptions {
   // Once a kept roadmap has this many vertices it stops growing: queries then stop at the first
   // (shortest-in-roadmap) solution, which bounds memory and query time on a long-running robot.
   uint32_t roadmap_max_vertices = 20000;
+  // SetMap() grows a kept PRM* roadmap for this long (WarmUp), s; 0 = the first query is cold.
+  double warmup_time_s = 1.0;
   // Shortcut / reduce vertices (OMPL PathSimplifier, objective-aware) for up to simplify_time_s.
   bool simplify = true;
   double simplify_time_s = 0.02;
@@ -120,13 +122,18 @@ class GlobalPlanner {
   GlobalPlanner(const GlobalPlanner&) = delete;
   GlobalPlanner& operator=(const GlobalPlanner&) = delete;
 
-  // Start-up or map change: rebuilds the static costmap layer. Returns an error message (empty on
-  // success) for an unusable grid. Humans set before are painted again.
+  // Start-up or map change: rebuilds the static costmap layer, then WarmUp(warmup_time_s).
+  // Returns an error message (empty on success) for an unusable grid. Humans set before are
+  // painted again.
   std::string SetMap(const OccupancyGridMsg& map);
   // The humans known at planning time; only those flagged static add costs.
   void SetHumans(std::span<const PlanningHuman> humans);
 
   GlobalPlanResult Plan(const Pose2D& start_in_map, const Pose2D& goal_in_map);
+
+  // PRM* with reuse_roadmap only (otherwise a no-op): grows the roadmap for `seconds` so that the
+  // first query after start-up or a map change is not a cold one. Start-up code.
+  void WarmUp(double seconds);
 
   bool has_map() const { return has_map_; }
   const Costmap& costmap() const { return costmap_; }

@@ -70,8 +70,8 @@ double Percentile(std::vector<double> v, double q) {
   return v[std::min(v.size() - 1, static_cast<size_t>(q * (v.size() - 1) + 0.5))];
 }
 
-// Arg 0: planner type; arg 1: time budget in ms; arg 2: cost weight x 10; arg 3: PRM* keeps its
-// roadmap between the (sequential) queries on the unchanged map (1) or starts cold each time (0).
+// Arg 0: planner type; arg 1: time budget in ms; arg 2: cost weight x 10; arg 3: PRM* roadmap
+// handling (see below).
 void BM_PlanOffice(benchmark::State& state) {
   InstallOmplLogCallback(nullptr, OmplLogLevel::kError);
   OmplPlannerOptions o;  // the shipped defaults, except what the arguments say
@@ -80,6 +80,9 @@ void BM_PlanOffice(benchmark::State& state) {
   o.cost_weight = state.range(2) * 0.1;
   o.random_seed = 1;
   o.reuse_roadmap = state.range(3) != 0;
+  // reuse 2: the shipped warm-up when the map is set (not timed); 1: no warm-up, the roadmap only
+  // grows with the queries; 0: every query cold.
+  o.warmup_time_s = state.range(3) == 2 ? o.warmup_time_s : 0.0;
   const Office& office = GetOffice(o.cost_weight);
   GlobalPlanner planner(CostmapOptions{}, HumanCostOptions{}, o);
   if (!planner.SetMap(office.map).empty()) {
@@ -123,8 +126,9 @@ constexpr int kConnect = static_cast<int>(PlannerType::kRrtConnect);
 // 40 plans = every pair twice. Default configuration first.
 BENCHMARK(BM_PlanOffice)
     ->ArgNames({"planner", "budget_ms", "weight_x10", "reuse"})
-    ->Args({kPrm, 60, 10, 1})  // the shipped defaults
-    ->Args({kPrm, 60, 0, 1})
+    ->Args({kPrm, 60, 10, 2})  // the shipped defaults
+    ->Args({kPrm, 60, 10, 1})
+    ->Args({kPrm, 60, 0, 2})
     ->Args({kPrm, 60, 10, 0})
     ->Args({kPrm, 80, 10, 0})
     ->Args({kInformed, 60, 10, 0})

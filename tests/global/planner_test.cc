@@ -36,6 +36,7 @@ OmplPlannerOptions TestPlannerOptions(PlannerType type = PlannerType::kPrmStar) 
     o.time_budget_s = 1.0;
   }
   o.simplify_time_s = 0.1;
+  o.warmup_time_s = 0.0;  // tests call WarmUp themselves
   o.random_seed = 42;
   return o;
 }
@@ -218,6 +219,28 @@ TEST(GlobalPlannerTest, PrmRoadmapKeptOnUnchangedMapAndDroppedWhenHumansChange) 
   const GlobalPlanResult again = planner.Plan({1.0, 1.0, 0.0}, {15.0, 3.0, 0.0});
   ASSERT_TRUE(again.ok()) << again.message;
   EXPECT_LT(planner.roadmap_vertices(), full + full / 10);  // a first query added `full`
+}
+
+TEST(GlobalPlannerTest, WarmUpGrowsTheRoadmapUsedByTheFirstQuery) {
+  OmplPlannerOptions o = TestPlannerOptions(PlannerType::kPrmStar);
+  o.stop_at_first_solution = true;  // the query itself adds (almost) nothing
+  GlobalPlanner planner(CostmapOptions{}, HumanCostOptions{}, o);
+  ASSERT_EQ(planner.SetMap(testing::CorridorWithDoors()), "");
+  planner.WarmUp(0.3);
+  const size_t warm = planner.roadmap_vertices();
+  EXPECT_GT(warm, 300u);
+  const GlobalPlanResult r = planner.Plan({1.0, 1.0, 0.0}, {19.0, 1.0, 0.0});
+  ASSERT_TRUE(r.ok()) << r.message;
+  EXPECT_GE(planner.roadmap_vertices(), warm);
+  EXPECT_LT(planner.roadmap_vertices(), warm + warm / 2);
+  const auto oracle = GridAStar(planner.costmap(), {1.0, 1.0}, {19.0, 1.0}, o.cost_weight);
+  ASSERT_TRUE(oracle.found);
+  EXPECT_LE(r.objective, 1.10 * PathObjective(planner.costmap(), oracle.path, o.cost_weight));
+  // Not PRM*: nothing to warm up.
+  GlobalPlanner tree(CostmapOptions{}, HumanCostOptions{}, TestPlannerOptions(PlannerType::kRrtStar));
+  ASSERT_EQ(tree.SetMap(testing::CorridorWithDoors()), "");
+  tree.WarmUp(0.1);
+  EXPECT_EQ(tree.roadmap_vertices(), 0u);
 }
 
 TEST(GlobalPlannerTest, ViaPointsAtFixedSpacing) {
