@@ -458,7 +458,12 @@ GlobalPlanResult GlobalPlanner::Plan(const Pose2D& start, const Pose2D& goal) {
   if (!std::isfinite(PathObjective(costmap_, points, o.cost_weight))) {
     return fail(GlobalPlanStatus::kPlannerError, "OMPL returned a path through an obstacle");
   }
-  // The OMPL path starts and ends exactly at the start and goal states.
+  // An exact solution starts and ends at this query's start and goal; anything else (e.g. a
+  // kept roadmap answering an old query) is a bug, reported rather than published.
+  if (points.size() < 2 || (points.front() - start.Position()).Norm() > 1e-6 ||
+      (points.back() - goal.Position()).Norm() > 1e-6) {
+    return fail(GlobalPlanStatus::kPlannerError, "OMPL's path does not join start and goal");
+  }
   result.waypoints = std::move(points);
   result.length_m = PolylineLength(std::span<const Vec2>(result.waypoints));
   result.objective = PathObjective(costmap_, result.waypoints, o.cost_weight);
