@@ -301,7 +301,12 @@ void GlobalPlanner::WarmUp(double seconds) {
     ompl_->kept_objective = objective;
     ompl_->kept_version = costmap_.version();
   }
-  ompl_->kept_planner->as<og::PRM>()->growRoadmap(seconds);
+  // Up to the vertex cap: a full roadmap stops growing (see roadmap_max_vertices).
+  const og::PRM* prm = ompl_->kept_planner->as<og::PRM>();
+  const unsigned long cap = o.roadmap_max_vertices;
+  ompl_->kept_planner->as<og::PRM>()->growRoadmap(ob::plannerOrTerminationCondition(
+      ob::timedPlannerTerminationCondition(seconds),
+      ob::PlannerTerminationCondition([prm, cap] { return prm->milestoneCount() >= cap; })));
 }
 
 GlobalPlanResult GlobalPlanner::Plan(const Pose2D& start, const Pose2D& goal) {

@@ -70,7 +70,7 @@ struct OmplPlannerOptions {
   bool reuse_roadmap = true;
   // Once a kept roadmap has this many vertices it stops growing: queries then stop at the first
   // (shortest-in-roadmap) solution, which bounds memory and query time on a long-running robot.
-  uint32_t roadmap_max_vertices = 20000;
+  uint32_t roadmap_max_vertices = 10000;
   // SetMap() grows a kept PRM* roadmap for this long (WarmUp), s; 0 = the first query is cold.
   double warmup_time_s = 1.0;
   // Shortcut / reduce vertices (OMPL PathSimplifier, objective-aware) for up to simplify_time_s.

@@ -1,6 +1,7 @@
 // Global planner benchmark. BM_PlanOffice plans on a 50 x 50 m office (0.05 m cells, 1000 x 1000)
 // between 20 fixed start/goal pairs (room to room, seeded), cycling through them; counters:
 //   median_ms / p90_ms / max_ms  plan time (everything in GlobalPlanner::Plan)
+//   median_solve_ms              of which OMPL's solve()
 //   within_10pct                 fraction of plans whose objective is <= 1.10 x grid A*'s
 //   worst_ratio / median_ratio   objective / A* objective
 //   failures                     plans that did not return a path
@@ -89,7 +90,7 @@ void BM_PlanOffice(benchmark::State& state) {
     state.SkipWithError("bad map");
     return;
   }
-  std::vector<double> times_ms, ratios;
+  std::vector<double> times_ms, solve_ms, ratios;
   int failures = 0;
   size_t i = 0;
   for (auto _ : state) {
@@ -97,6 +98,7 @@ void BM_PlanOffice(benchmark::State& state) {
     const GlobalPlanResult r = planner.Plan(p.start, p.goal);
     benchmark::DoNotOptimize(r.via_points.data());
     times_ms.push_back(r.total_time_s * 1e3);
+    solve_ms.push_back(r.solve_time_s * 1e3);
     if (!r.ok()) {
       ++failures;
       ratios.push_back(1e9);
@@ -108,6 +110,7 @@ void BM_PlanOffice(benchmark::State& state) {
   for (double r : ratios) within += r <= 1.10;
   state.counters["median_ms"] = Percentile(times_ms, 0.5);
   state.counters["p90_ms"] = Percentile(times_ms, 0.9);
+  state.counters["median_solve_ms"] = Percentile(solve_ms, 0.5);
   state.counters["max_ms"] = Percentile(times_ms, 1.0);
   state.counters["within_10pct"] = static_cast<double>(within) / ratios.size();
   state.counters["median_ratio"] = Percentile(ratios, 0.5);
