@@ -5,7 +5,16 @@
 #include <cmath>
 #include <limits>
 
+#include "perception_bridge/odometry_history.h"
+#include "perception_bridge/ray_trace.h"
+
 namespace coopnav::perception {
+namespace {
+
+// OctoMap's key of cell index 0 (tree_max_val for the default depth of 16).
+constexpr int64_t kKeyOffset = 32768;
+
+}  // namespace
 
 ObstacleMap::ObstacleMap(const ObstacleMapOptions& options)
     : options_(options), tree_(std::make_unique<octomap::OcTree>(options.resolution_m)) {
@@ -102,7 +111,8 @@ void ObstacleMap::EnsureShadow(Vec2 scan_origin) {
   double x0, y0, x1, y1;
   if (!static_.data.empty()) {
     // The static map's bounding box (it may be rotated), grown by the insert range.
-    const double w = static_.width * static_.resolution_m, h = static_.height * static_.resolution_m;
+    const double w = static_.width * static_.resolution_m,
+                 h = static_.height * static_.resolution_m;
     x0 = y0 = std::numeric_limits<double>::infinity();
     x1 = y1 = -x0;
     for (const Vec2 c : {Vec2{0, 0}, Vec2{w, 0}, Vec2{0, h}, Vec2{w, h}}) {
@@ -137,8 +147,10 @@ void ObstacleMap::EnsureShadow(Vec2 scan_origin) {
   fit(y0, y1, scan_origin.y);
   octomap::OcTreeKey k0, k1;
   const auto z = static_cast<float>(plane_z_m());
-  if (!tree_->coordToKeyChecked(octomap::point3d(static_cast<float>(x0), static_cast<float>(y0), z), k0) ||
-      !tree_->coordToKeyChecked(octomap::point3d(static_cast<float>(x1), static_cast<float>(y1), z), k1)) {
+  if (!tree_->coordToKeyChecked(octomap::point3d(static_cast<float>(x0), static_cast<float>(y0), z),
+                                k0) ||
+      !tree_->coordToKeyChecked(octomap::point3d(static_cast<float>(x1), static_cast<float>(y1), z),
+                                k1)) {
     return;  // beyond the octree's range: slow path only
   }
   AllocateShadow(k0[0], k0[1], k1[0] - k0[0] + 1, k1[1] - k0[1] + 1);
@@ -162,21 +174,32 @@ void ObstacleMap::ApplyShadowed(size_t idx, bool hit) {
 }
 
 ScanInsertResult ObstacleMap::InsertScan(const LaserScanMsg& scan, const Pose2D& robot_pose,
-                                         std::span<const FilteredTrack> humans) {
+                                         std::span<const FilteredTrack> humans,
+                                         const Pose2D* robot_pose_at_last_beam) {
   ScanInsertResult result;
   const bool scan_ok = !scan.ranges_m.empty() && std::isfinite(scan.angle_min_rad) &&
-                       std::isfinite(scan.angle_increment_rad) &&
-                       std::isfinite(scan.range_max_m) && scan.range_max_m > 0.0f &&
-                       std::isfinite(scan.range_min_m) && IsFinite(robot_pose);
+                       std::isfinite(scan.angle_increment_rad) && std::isfinite(scan.range_max_m) &&
+                       scan.range_max_m > 0.0f && std::isfinite(scan.range_min_m) &&
+                       IsFinite(robot_pose);
   if (!scan_ok) {
     ++counters_.scans_rejected;
     result.status = CycleStatus::kInvalidInput;
     return result;
   }
   const Pose2D laser = Compose(robot_pose, options_.laser_mount_in_base);
-  const double z = plane_z_m();
-  const octomap::point3d origin(static_cast<float>(laser.x), static_cast<float>(laser.y),
-                                static_cast<float>(z));
+  const bool deskew = robot_pose_at_last_beam != nullptr && IsFinite(*robot_pose_at_last_beam) &&
+                      scan.ranges_m.size() > 1;
+  const Pose2D laser_last =
+      deskew ? Compose(*robot_pose_at_last_beam, options_.laser_mount_in_base) : laser;
+  // The octree's keys span +-32768 cells; a pose whose rays could leave that range is bogus.
+  const double reach = 32000.0 * options_.resolution_m - options_.max_insert_range_m;
+  if (!(std::abs(laser.x) < reach && std::abs(laser.y) < reach && std::abs(laser_last.x) < reach &&
+        std::abs(laser_last.y) < reach)) {
+    ++counters_.scans_rejected;
+    result.status = CycleStatus::kInvalidInput;
+    return result;
+  }
+  const double inv_res = 1.0 / options_.resolution_m;
   EnsureShadow(laser.Position());
   if (++scan_id_ >= (1u << 31)) {  // stamps hold 2 * id + 1
     std::fill(stamp_.begin(), stamp_.end(), 0);
@@ -188,9 +211,9 @@ ScanInsertResult ObstacleMap::InsertScan(const LaserScanMsg& scan, const Pose2D&
   human_r2_.clear();
   for (const FilteredTrack& h : humans) {
     if (h.state == TrackState::kLost) continue;
-    const double dt = std::clamp((scan.header.stamp - h.stamp).Seconds(),
-                                 -options_.max_human_extrapolation_s,
-                                 options_.max_human_extrapolation_s);
+    const double dt =
+        std::clamp((scan.header.stamp - h.stamp).Seconds(), -options_.max_human_extrapolation_s,
+                   options_.max_human_extrapolation_s);
     human_pos_.push_back(h.pose.Position() + dt * h.velocity_mps);
     const double r = h.radius_m + options_.human_margin_m;
     human_r2_.push_back(r * r);
@@ -205,8 +228,13 @@ ScanInsertResult ObstacleMap::InsertScan(const LaserScanMsg& scan, const Pose2D&
   const double clear_range = std::min(options_.max_insert_range_m, range_max);
   for (size_t i = 0; i < scan.ranges_m.size(); ++i) {
     const double r = scan.ranges_m[i];
-    const double a = laser.theta + scan.angle_min_rad +
-                     static_cast<double>(i) * scan.angle_increment_rad;
+    const Pose2D beam_laser =
+        deskew ? InterpolatePose(
+                     laser, laser_last,
+                     static_cast<double>(i) / static_cast<double>(scan.ranges_m.size() - 1))
+               : laser;
+    const double a =
+        beam_laser.theta + scan.angle_min_rad + static_cast<double>(i) * scan.angle_increment_rad;
     const Vec2 dir{std::cos(a), std::sin(a)};
     bool hit = false;
     double ray_len = 0.0;
@@ -223,7 +251,7 @@ ScanInsertResult ObstacleMap::InsertScan(const LaserScanMsg& scan, const Pose2D&
       ++result.beams_clear_only;
     } else {
       ray_len = r;
-      const Vec2 end = laser.Position() + r * dir;
+      const Vec2 end = beam_laser.Position() + r * dir;
       bool on_human = false;
       for (size_t k = 0; k < human_pos_.size(); ++k) {
         if ((end - human_pos_[k]).SquaredNorm() <= human_r2_[k]) {
@@ -238,36 +266,42 @@ ScanInsertResult ObstacleMap::InsertScan(const LaserScanMsg& scan, const Pose2D&
         ++result.beams_hit;
       }
     }
-    const Vec2 end = laser.Position() + ray_len * dir;
-    const octomap::point3d end3(static_cast<float>(end.x), static_cast<float>(end.y),
-                                static_cast<float>(z));
-    // The end voxel is not part of the ray: a human beam leaves it untouched, so a wall right
-    // behind a person is neither confirmed nor erased by that beam.
-    if (tree_->computeRayKeys(origin, end3, ray_)) {
-      for (const octomap::OcTreeKey& k : ray_) {
-        size_t idx;
-        if (ShadowIndex(k, idx)) {
-          if (stamp_[idx] < seen_free) {
-            stamp_[idx] = seen_free;
-            free_cells_.push_back(static_cast<uint32_t>(idx));
+    const Vec2 end = beam_laser.Position() + ray_len * dir;
+    // 2-D DDA over the single voxel layer (cheaper than the 3-D computeRayKeys, same cells up to
+    // ties at exact corners). The end voxel is not part of the ray: a human beam leaves it
+    // untouched, so a wall right behind a person is neither confirmed nor erased by that beam.
+    const double gx1 = end.x * inv_res, gy1 = end.y * inv_res;
+    TraceRayCells(
+        beam_laser.x * inv_res, beam_laser.y * inv_res, gx1, gy1, [&](int64_t cx, int64_t cy) {
+          const int64_t kx = cx + kKeyOffset, ky = cy + kKeyOffset;
+          const int64_t ix = kx - shadow_kx0_, iy = ky - shadow_ky0_;
+          if (ix >= 0 && iy >= 0 && ix < shadow_nx_ && iy < shadow_ny_) {
+            const size_t idx =
+                static_cast<size_t>(iy) * static_cast<size_t>(shadow_nx_) + static_cast<size_t>(ix);
+            if (stamp_[idx] < seen_free) {
+              stamp_[idx] = seen_free;
+              free_cells_.push_back(static_cast<uint32_t>(idx));
+            }
+          } else if (kx >= 0 && ky >= 0 && kx <= 0xFFFF && ky <= 0xFFFF) {
+            free_keys_.insert(octomap::OcTreeKey(static_cast<uint16_t>(kx),
+                                                 static_cast<uint16_t>(ky), plane_kz_));
           }
-        } else {
-          free_keys_.insert(k);
-        }
-      }
-    }
+        });
+    const int64_t ex = static_cast<int64_t>(std::floor(gx1));
+    const int64_t ey = static_cast<int64_t>(std::floor(gy1));
     if (hit) {
-      octomap::OcTreeKey key;
-      if (tree_->coordToKeyChecked(end3, key)) {
-        size_t idx;
-        if (ShadowIndex(key, idx)) {
-          if (stamp_[idx] != seen_hit) {
-            stamp_[idx] = seen_hit;
-            hit_cells_.push_back(static_cast<uint32_t>(idx));
-          }
-        } else {
-          hit_keys_.insert(key);
+      const int64_t kx = ex + kKeyOffset, ky = ey + kKeyOffset;
+      const int64_t ix = kx - shadow_kx0_, iy = ky - shadow_ky0_;
+      if (ix >= 0 && iy >= 0 && ix < shadow_nx_ && iy < shadow_ny_) {
+        const size_t idx =
+            static_cast<size_t>(iy) * static_cast<size_t>(shadow_nx_) + static_cast<size_t>(ix);
+        if (stamp_[idx] != seen_hit) {
+          stamp_[idx] = seen_hit;
+          hit_cells_.push_back(static_cast<uint32_t>(idx));
         }
+      } else if (kx >= 0 && ky >= 0 && kx <= 0xFFFF && ky <= 0xFFFF) {
+        hit_keys_.insert(
+            octomap::OcTreeKey(static_cast<uint16_t>(kx), static_cast<uint16_t>(ky), plane_kz_));
       }
     }
   }
@@ -310,10 +344,10 @@ void ObstacleMap::RasterizeWindow(Vec2 origin, int nx, int ny,
   octomap::OcTreeKey k0;
   size_t i0 = 0, i1 = 0;
   if (!shadow_.empty() &&
-      tree_->coordToKeyChecked(octomap::point3d(static_cast<float>(origin.x + 0.5 * res),
-                                                static_cast<float>(origin.y + 0.5 * res),
-                                                static_cast<float>(z)),
-                               k0) &&
+      tree_->coordToKeyChecked(
+          octomap::point3d(static_cast<float>(origin.x + 0.5 * res),
+                           static_cast<float>(origin.y + 0.5 * res), static_cast<float>(z)),
+          k0) &&
       ShadowIndex(k0, i0) &&
       ShadowIndex(octomap::OcTreeKey(static_cast<uint16_t>(k0[0] + nx - 1),
                                      static_cast<uint16_t>(k0[1] + ny - 1), plane_kz_),
@@ -339,10 +373,14 @@ void ObstacleMap::RasterizeWindow(Vec2 origin, int nx, int ny,
     if (!tree_->isNodeOccupied(*it)) continue;
     // A pruned leaf can cover several cells.
     const double half = 0.5 * it.getSize();
-    const int x0 = std::max(0, static_cast<int>(std::floor((it.getX() - half - origin.x) / res + 0.5)));
-    const int y0 = std::max(0, static_cast<int>(std::floor((it.getY() - half - origin.y) / res + 0.5)));
-    const int x1 = std::min(nx, static_cast<int>(std::floor((it.getX() + half - origin.x) / res + 0.5)));
-    const int y1 = std::min(ny, static_cast<int>(std::floor((it.getY() + half - origin.y) / res + 0.5)));
+    const int x0 =
+        std::max(0, static_cast<int>(std::floor((it.getX() - half - origin.x) / res + 0.5)));
+    const int y0 =
+        std::max(0, static_cast<int>(std::floor((it.getY() - half - origin.y) / res + 0.5)));
+    const int x1 =
+        std::min(nx, static_cast<int>(std::floor((it.getX() + half - origin.x) / res + 0.5)));
+    const int y1 =
+        std::min(ny, static_cast<int>(std::floor((it.getY() + half - origin.y) / res + 0.5)));
     for (int iy = y0; iy < y1; ++iy) {
       for (int ix = x0; ix < x1; ++ix) occupied[static_cast<size_t>(iy) * nx + ix] = 1;
     }

@@ -60,6 +60,8 @@ ObstacleMapOptions ReadObstacleMap(OptionsReader r) {
   o.occupancy_threshold = r.GetDouble("occupancy_threshold", 0.0001, 0.9999);
   o.static_occupied_threshold = static_cast<int>(r.GetInt("static_occupied_threshold", 1, 100));
   o.static_unknown_is_obstacle = r.GetBool("static_unknown_is_obstacle");
+  o.shadow_size_m = r.GetDouble("shadow_size_m", 1.0, 200.0);
+  o.deskew_beams = r.GetBool("deskew_beams");
   if (!(o.clamp_min < o.occupancy_threshold && o.occupancy_threshold < o.clamp_max)) {
     r.AddError("occupancy_threshold", "must lie strictly between clamp_min and clamp_max");
   }
@@ -84,11 +86,12 @@ GridSearchOptions ReadGrid(OptionsReader r) {
 
 PredictionOptions ReadPrediction(OptionsReader r) {
   PredictionOptions o;
-  o.mode = r.GetEnum<PredictionMode>("mode", {{"auto", PredictionMode::kAuto},
-                                              {"constant_velocity", PredictionMode::kConstantVelocity},
-                                              {"behind_robot", PredictionMode::kBehindRobot},
-                                              {"known_goals", PredictionMode::kKnownGoals},
-                                              {"external", PredictionMode::kExternal}});
+  o.mode =
+      r.GetEnum<PredictionMode>("mode", {{"auto", PredictionMode::kAuto},
+                                         {"constant_velocity", PredictionMode::kConstantVelocity},
+                                         {"behind_robot", PredictionMode::kBehindRobot},
+                                         {"known_goals", PredictionMode::kKnownGoals},
+                                         {"external", PredictionMode::kExternal}});
   o.horizon_s = r.GetDouble("horizon_s", 0.1, 60.0);
   o.dt_s = r.GetDouble("dt_s", 0.01, 5.0);
   o.static_speed_mps = r.GetDouble("static_speed_mps", 0.0, 2.0);

@@ -36,12 +36,13 @@ int OccupiedNear(const ObstacleMap& m, Vec2 c, double r) {
   return n;
 }
 
-// Robot at the origin facing +x, a wall at x = 5, a person at (2.5, 0), a box beside them.
+// Robot at the origin facing +x, a wall at x = 5.01 (walls are put off cell boundaries so the
+// cell they fall in is unambiguous), a person at (2.5, 0), a box beside them.
 struct Scene {
   World world;
   Vec2 human{2.5, 0.0};
   Scene() {
-    world.segments.push_back({{5.0, -5.0}, {5.0, 5.0}});
+    world.segments.push_back({{5.01, -5.0}, {5.01, 5.0}});
     world.AddBox(2.3, 0.6, 2.7, 1.0);  // 0.6 m from the person's centre: outside 0.3 + 0.2
     world.circles.push_back({human, 0.3});
   }
@@ -65,14 +66,14 @@ TEST(ObstacleMap, StandingHumanIsNotInTheMapButWallAndBoxAre) {
   EXPECT_EQ(OccupiedNear(map, s.human, 0.4), 0);
   // The wall behind them (outside their shadow) and the box next to them are obstacles.
   for (double y = -3.0; y <= 3.0; y += 0.25) {
-    if (std::abs(y) < 0.6) continue;          // the person's shadow on the wall
-    if (y > 1.0 && y < 2.3) continue;         // the box's shadow
+    if (std::abs(y) < 0.6) continue;   // the person's shadow on the wall
+    if (y > 1.0 && y < 2.3) continue;  // the box's shadow
     EXPECT_TRUE(map.IsOccupied({5.025, y + 0.01})) << "wall at y = " << y;
   }
   // Faces on cell boundaries land on either side of them: look within one cell.
-  EXPECT_GT(OccupiedNear(map, {2.3, 0.8}, 0.06), 0);   // box front face
-  EXPECT_GT(OccupiedNear(map, {2.5, 0.6}, 0.06), 0);   // box bottom face
-  EXPECT_FALSE(map.IsOccupied({1.5, 0.0}));    // free in front of the person
+  EXPECT_GT(OccupiedNear(map, {2.3, 0.8}, 0.06), 0);  // box front face
+  EXPECT_GT(OccupiedNear(map, {2.5, 0.6}, 0.06), 0);  // box bottom face
+  EXPECT_FALSE(map.IsOccupied({1.5, 0.0}));           // free in front of the person
 
   LocalObstacles local;
   local.Build(map, robot.Position(), 4.0, Time::FromSeconds(1.4));
@@ -88,15 +89,15 @@ TEST(ObstacleMap, WithoutTracksThePersonWouldBeAnObstacle) {
   Scene s;
   ObstacleMap map(ObstacleMapOptions{});
   const Pose2D robot{0.0, 0.0, 0.0};
-  const auto r = map.InsertScan(testing::SimulateScan(robot, s.world, 720, Time::FromSeconds(1)),
-                                robot, {});
+  const auto r =
+      map.InsertScan(testing::SimulateScan(robot, s.world, 720, Time::FromSeconds(1)), robot, {});
   EXPECT_EQ(r.beams_human, 0u);
   EXPECT_GT(OccupiedNear(map, s.human, 0.4), 5);
 }
 
 TEST(ObstacleMap, WalkingHumanLeavesNoTrail) {
   World world;
-  world.segments.push_back({{5.0, -5.0}, {5.0, 5.0}});
+  world.segments.push_back({{5.01, -5.0}, {5.01, 5.0}});
   ObstacleMap map(ObstacleMapOptions{});
   const Pose2D robot{0.0, 0.0, 0.0};
   // 1 m/s from (2.5, -2) to (2.5, 2); scans at 10 Hz; the track is 30 ms older than each scan
@@ -117,7 +118,7 @@ TEST(ObstacleMap, WalkingHumanLeavesNoTrail) {
 
 TEST(ObstacleMap, UntrackedObstacleThatMovesAwayIsClearedByClamping) {
   World world;
-  world.segments.push_back({{5.0, -5.0}, {5.0, 5.0}});
+  world.segments.push_back({{5.01, -5.0}, {5.01, 5.0}});
   world.AddBox(2.0, -0.2, 2.4, 0.2);
   ObstacleMap map(ObstacleMapOptions{});  // hit 0.7, miss 0.4, clamp 0.97
   const Pose2D robot{0.0, 0.0, 0.0};
@@ -138,15 +139,16 @@ TEST(ObstacleMap, UntrackedObstacleThatMovesAwayIsClearedByClamping) {
 
 TEST(ObstacleMap, LaserMountPoseIsApplied) {
   World world;
-  world.segments.push_back({{-5.0, 3.0}, {5.0, 3.0}});  // a wall at y = 3 only
+  world.segments.push_back({{-5.0, 3.01}, {5.0, 3.01}});  // a wall at y = 3.01 only
   ObstacleMapOptions o;
   o.laser_mount_in_base = {0.5, 0.0, std::numbers::pi / 2};  // looking left, 0.5 m ahead
   ObstacleMap map(o);
   const Pose2D robot{1.0, 0.0, 0.0};
   const Pose2D laser = Compose(robot, o.laser_mount_in_base);
   // 90 degree field of view: only the wall is seen, straight ahead of the laser.
-  map.InsertScan(testing::SimulateScan(laser, world, 181, Time::FromSeconds(1), std::numbers::pi / 2),
-                 robot, {});
+  map.InsertScan(
+      testing::SimulateScan(laser, world, 181, Time::FromSeconds(1), std::numbers::pi / 2), robot,
+      {});
   EXPECT_TRUE(map.IsOccupied({1.525, 3.025}));
   EXPECT_TRUE(map.IsOccupied({0.525, 3.025}));
   EXPECT_FALSE(map.IsOccupied({1.525, 1.5}));
@@ -243,11 +245,12 @@ TEST(ObstacleMap, BadScansAreRejectedOrBeamsSkipped) {
   s.range_max_m = 20.0f;
   EXPECT_EQ(map.InsertScan(s, Pose2D{std::nan(""), 0.0, 0.0}, {}).status,
             CycleStatus::kInvalidInput);
+  EXPECT_EQ(map.InsertScan(s, Pose2D{1e12, 0.0, 0.0}, {}).status, CycleStatus::kInvalidInput);
   const auto r = map.InsertScan(s, robot, {});
   EXPECT_EQ(r.status, CycleStatus::kOk);
   EXPECT_EQ(r.beams_hit, 2u);
   EXPECT_EQ(r.beams_invalid, 3u);
-  EXPECT_EQ(map.counters().scans_rejected, 3u);
+  EXPECT_EQ(map.counters().scans_rejected, 4u);
 }
 
 }  // namespace

@@ -1,6 +1,6 @@
-#include "perception_bridge/perception_options.h"
-
 #include <gtest/gtest.h>
+
+#include "perception_bridge/perception_options.h"
 
 namespace coopnav::perception {
 namespace {
@@ -57,6 +57,8 @@ TEST(PerceptionOptions, ShippedYamlEqualsStructDefaults) {
   EXPECT_DOUBLE_EQ(m.occupancy_threshold, md.occupancy_threshold);
   EXPECT_EQ(m.static_occupied_threshold, md.static_occupied_threshold);
   EXPECT_EQ(m.static_unknown_is_obstacle, md.static_unknown_is_obstacle);
+  EXPECT_DOUBLE_EQ(m.shadow_size_m, md.shadow_size_m);
+  EXPECT_EQ(m.deskew_beams, md.deskew_beams);
 
   EXPECT_DOUBLE_EQ(o.local_obstacles.window_half_size_m, d.local_obstacles.window_half_size_m);
 
@@ -104,8 +106,8 @@ std::string ErrorsOf(const std::string& yaml_edit_from, const std::string& yaml_
 }
 
 TEST(PerceptionOptions, ErrorsNameTheKey) {
-  EXPECT_NE(ErrorsOf("output_rate_hz: 10", "output_rate_hz: 0").find(
-                "perception.track_filter.output_rate_hz"),
+  EXPECT_NE(ErrorsOf("output_rate_hz: 10", "output_rate_hz: 0")
+                .find("perception.track_filter.output_rate_hz"),
             std::string::npos);
   EXPECT_NE(ErrorsOf("mode: auto", "mode: psychic").find("perception.prediction.mode"),
             std::string::npos);
