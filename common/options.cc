@@ -65,6 +65,14 @@ bool OptionsReader::Has(const std::string& key) const {
 
 void OptionsReader::Skip(const std::string& key) { consumed_->insert(key); }
 
+void OptionsReader::SkipAllExcept(const std::string& key) {
+  if (!node_.IsMap()) return;
+  for (const auto& kv : node_) {
+    const std::string k = kv.first.as<std::string>();
+    if (k != key) consumed_->insert(k);
+  }
+}
+
 YAML::Node OptionsReader::Fetch(const std::string& key) {
   if (!consumed_->insert(key).second) {
     // Reading a key twice is a bug in our code, not in the user's file.

@@ -65,6 +65,9 @@ class OptionsReader {
 
   // Marks a key as deliberately consumed by someone else (e.g. read by another component).
   void Skip(const std::string& key);
+  // Marks every key of this map but `key` as consumed: a component's test reads its own
+  // section of the whole coopnavd.yaml.
+  void SkipAllExcept(const std::string& key);
 
   // Records an error about a key of this map (for cross-field checks: "min > max").
   void AddError(const std::string& key, const std::string& message);

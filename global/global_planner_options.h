@@ -1,5 +1,5 @@
 // Every option of the global planner, read from the `global_planner:` map of the daemon's YAML
-// (config/global_planner.yaml documents each key and ships the defaults of these structs).
+// (the global_planner: section of config/coopnavd.yaml documents each key and ships the defaults of these structs).
 #pragma once
 
 #include "common/options.h"

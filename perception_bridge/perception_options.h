@@ -1,5 +1,5 @@
 // All of perception_bridge's options, read from the `perception` section of the configuration
-// (config/perception.yaml documents every key and its default, which equals the struct
+// (the perception: section of config/coopnavd.yaml documents every key and its default, which equals the struct
 // defaults below and in each component's header).
 #pragma once
 

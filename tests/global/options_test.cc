@@ -9,10 +9,11 @@
 namespace coopnav::global {
 namespace {
 
-const std::string kConfig = std::string(COOPNAV_SOURCE_DIR) + "/config/global_planner.yaml";
+const std::string kConfig = std::string(COOPNAV_SOURCE_DIR) + "/config/coopnavd.yaml";
 
 TEST(GlobalPlannerOptionsTest, ShippedConfigEqualsStructDefaults) {
   OptionsReader root = OptionsReader::FromFile(kConfig);
+  root.SkipAllExcept("global_planner");
   OptionsReader reader = root.Child("global_planner");
   const GlobalPlannerOptions o = ReadGlobalPlannerOptions(reader);
   ASSERT_NO_THROW(root.Finish());
@@ -62,6 +63,7 @@ std::string ConfigWith(const std::string& from, const std::string& to) {
 
 std::string ErrorsOf(const std::string& text) {
   OptionsReader root = OptionsReader::FromString(text);
+  root.SkipAllExcept("global_planner");
   OptionsReader reader = root.Child("global_planner");
   ReadGlobalPlannerOptions(reader);
   try {

@@ -13,7 +13,8 @@ void ExpectPoseEq(const Pose2D& a, const Pose2D& b) {
 }
 
 TEST(PerceptionOptions, ShippedYamlEqualsStructDefaults) {
-  OptionsReader root = OptionsReader::FromFile(COOPNAV_SOURCE_DIR "/config/perception.yaml");
+  OptionsReader root = OptionsReader::FromFile(COOPNAV_SOURCE_DIR "/config/coopnavd.yaml");
+  root.SkipAllExcept("perception");
   OptionsReader section = root.Child("perception");
   const PerceptionOptions o = ReadPerceptionOptions(section);
   ASSERT_NO_THROW(root.Finish());
@@ -87,7 +88,7 @@ TEST(PerceptionOptions, ShippedYamlEqualsStructDefaults) {
 }
 
 std::string ErrorsOf(const std::string& yaml_edit_from, const std::string& yaml_edit_to) {
-  OptionsReader file = OptionsReader::FromFile(COOPNAV_SOURCE_DIR "/config/perception.yaml");
+  OptionsReader file = OptionsReader::FromFile(COOPNAV_SOURCE_DIR "/config/coopnavd.yaml");
   YAML::Emitter e;
   e << file.node();
   std::string text = e.c_str();
@@ -95,6 +96,7 @@ std::string ErrorsOf(const std::string& yaml_edit_from, const std::string& yaml_
   EXPECT_NE(at, std::string::npos) << yaml_edit_from;
   if (at != std::string::npos) text.replace(at, yaml_edit_from.size(), yaml_edit_to);
   OptionsReader root = OptionsReader::FromString(text);
+  root.SkipAllExcept("perception");
   OptionsReader section = root.Child("perception");
   ReadPerceptionOptions(section);
   try {
