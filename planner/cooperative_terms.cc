@@ -31,6 +31,12 @@
 #include "planner/terms/visibility_term.h"
 
 namespace coopnav::planner {
+namespace {
+
+// Below this tracked speed a person counts as standing (nominal pace 0).
+constexpr double kStandingSpeedMps = 0.1;
+
+}  // namespace
 
 Vec2 PredictedPositionAt(Vec2 measured, std::span<const PredictedSample> path, double t_s) {
   if (path.empty() || t_s <= 0.0) return measured;
@@ -38,7 +44,15 @@ Vec2 PredictedPositionAt(Vec2 measured, std::span<const PredictedSample> path, d
     const double f = path.front().t_s > 0.0 ? t_s / path.front().t_s : 1.0;
     return measured + f * (path.front().position - measured);
   }
-  if (t_s >= path.back().t_s) return path.back().position;
+  if (t_s >= path.back().t_s) {
+    // Beyond the prediction the person keeps walking at the last predicted velocity (a held
+    // point would let the band zig-zag at its nominal pace around it).
+    const Vec2 before = path.size() >= 2 ? path[path.size() - 2].position : measured;
+    const double t_before = path.size() >= 2 ? path[path.size() - 2].t_s : 0.0;
+    const double span = path.back().t_s - t_before;
+    if (span <= 1e-9) return path.back().position;
+    return path.back().position + ((t_s - path.back().t_s) / span) * (path.back().position - before);
+  }
   size_t k = 1;
   while (k < path.size() && path[k].t_s < t_s) ++k;
   const PredictedSample& a = path[k - 1];
@@ -361,8 +375,13 @@ void CooperativeTerms::Update(const CycleInput& /*input*/, const BandGraph& grap
     if (human != nullptr) {
       const Twist2D& v = human->velocity_in_map;
       slot.start->set_start_velocity(std::hypot(v.vx, v.vy), v.omega);
-      slot.nominal->set_nominal_speed(human->is_static ? 0.0
-                                                       : terms_.human_nominal_speed.nominal_speed_mps);
+      // A person keeps their own pace: the tracked walking speed when moving (capped at the
+      // configured nominal, which is also the pace of a person just starting), 0 when standing.
+      const double tracked = std::hypot(v.vx, v.vy);
+      const double nominal = terms_.human_nominal_speed.nominal_speed_mps;
+      slot.nominal->set_nominal_speed(human->is_static || tracked < kStandingSpeedMps
+                                          ? 0.0
+                                          : std::min(tracked, nominal));
     }
   }
   for (const PairSlot& pair : pair_slots_) {

@@ -200,8 +200,9 @@ class CooperativeTerms final : public BandTermProvider {
   std::vector<double> nearest_distance_;
 };
 
-// Position on a predicted path at time t after the stamp (linear interpolation from the
-// measured position to the first sample, held after the last; band.h's convention).
+// Position on a predicted path at time t after the stamp: linear interpolation from the
+// measured position to the first sample and between samples (band.h's convention), and
+// beyond the last sample extrapolated with the last segment's velocity.
 Vec2 PredictedPositionAt(Vec2 measured, std::span<const PredictedSample> path, double t_s);
 
 // The point of a polyline nearest to p (the single point if it has one).

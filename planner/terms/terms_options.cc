@@ -50,35 +50,19 @@ TermsOptions::Safety ReadSafety(OptionsReader& parent, const std::string& key) {
 TermsOptions ReadTermsOptions(OptionsReader& reader) {
   TermsOptions o;
   o.penalty_epsilon = reader.GetDouble("penalty_epsilon", 0.0, 0.5);
-  o.robot_model = reader.GetEnum<RobotDriveModel>(
-      "robot_model", {{"differential_drive", RobotDriveModel::kDifferentialDrive},
-                      {"holonomic", RobotDriveModel::kHolonomic}});
-  {
-    OptionsReader r = reader.Child("robot_footprint");
-    o.robot_footprint.type = r.GetEnum<FootprintType>(
-        "type", {{"circle", FootprintType::kCircle}, {"polygon", FootprintType::kPolygon}});
-    o.robot_footprint.radius_m = r.GetDouble("radius_m", 0.01, 5.0);
-    for (OptionsReader& v : r.ChildList("polygon_m")) {
-      o.robot_footprint.polygon_m.push_back(
-          {v.GetDouble("x", -5.0, 5.0), v.GetDouble("y", -5.0, 5.0)});
-    }
-    if (o.robot_footprint.type == FootprintType::kPolygon &&
-        o.robot_footprint.polygon_m.size() < 3) {
-      r.AddError("polygon_m", "a polygon footprint needs at least 3 vertices");
-    }
-  }
   o.human_radius_m = reader.GetDouble("human_radius_m", 0.05, 2.0);
 
+  // The robot's drive model, footprint and velocity / acceleration limits are the robot
+  // profile's (common/robot_profile.h); CooperativePlanner fills them in. Only the weights are
+  // planner configuration.
   {
     OptionsReader r = reader.Child("robot_velocity");
-    auto& v = o.robot_velocity;
-    ReadEnabledWeight(r, &v.enabled, &v.weight);
-    v.max_forward_mps = r.GetDouble("max_forward_mps", 0.01, 10.0);
-    v.max_backward_mps = r.GetDouble("max_backward_mps", 0.0, 10.0);
-    v.max_lateral_mps = r.GetDouble("max_lateral_mps", 0.0, 10.0);
-    v.max_angular_radps = r.GetDouble("max_angular_radps", 0.01, 20.0);
+    ReadEnabledWeight(r, &o.robot_velocity.enabled, &o.robot_velocity.weight);
   }
-  o.robot_acceleration = ReadAcceleration(reader, "robot_acceleration");
+  {
+    OptionsReader r = reader.Child("robot_acceleration");
+    ReadEnabledWeight(r, &o.robot_acceleration.enabled, &o.robot_acceleration.weight);
+  }
   o.kinematics = ReadWeight(reader, "kinematics");
   o.forward_drive = ReadWeight(reader, "forward_drive");
   o.robot_time_optimal = ReadWeight(reader, "robot_time_optimal");

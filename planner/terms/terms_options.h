@@ -1,7 +1,9 @@
 // Options of every optimiser cost term: enabled flag, weight (gamma in paper eq. 1; the graph
 // multiplies each residual by sqrt(weight)) and the term's thresholds. Defaults are those of
-// config/planner_terms.yaml (planner-formulas.md, "Default values seen in reference
-// configurations"; where the table gives a range the chosen value is stated in the yaml).
+// the `planner.terms` section of config/planner.yaml (planner-formulas.md, "Default values seen
+// in reference configurations"; where the table gives a range the chosen value is stated in
+// the yaml). robot_model, robot_footprint and the robot's velocity / acceleration limits are
+// not configuration of the planner: CooperativePlanner sets them from the RobotProfile.
 // The graph builds each term from its own sub-struct (never passes the whole struct to a term).
 #pragma once
 
@@ -90,7 +92,7 @@ struct TermsOptions {
     double weight = 20.0;
     double min_distance_m = 0.6;
     friend bool operator==(const Safety&, const Safety&) = default;
-  } human_robot_safety;
+  } human_robot_safety{true, 100.0, 0.6};  // weight tuned, see config/planner.yaml
   Safety human_human_safety{true, 20.0, 0.2};
   struct TimeToCollision {
     bool enabled = true;
@@ -103,7 +105,7 @@ struct TermsOptions {
   struct Directional {
     bool enabled = true;
     double weight = 20.0;
-    double threshold_per_s = 5.0;
+    double threshold_per_s = 1.0;  // tuned for the corrected sign, see config/planner.yaml
     friend bool operator==(const Directional&, const Directional&) = default;
   } directional;
   struct RelativeVelocity {
@@ -123,7 +125,7 @@ struct TermsOptions {
   friend bool operator==(const TermsOptions&, const TermsOptions&) = default;
 };
 
-// Reads every key of the terms section (the keys of config/planner_terms.yaml) from `reader`,
+// Reads every key of the terms section (`planner.terms` in config/planner.yaml) from `reader`,
 // range checking each value; errors are collected in the reader (its root's Finish() throws).
 TermsOptions ReadTermsOptions(OptionsReader& reader);
 

@@ -1,6 +1,7 @@
 #include "planner/terms/terms_options.h"
 
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
 
 #include <fstream>
 #include <sstream>
@@ -9,7 +10,13 @@
 namespace coopnav::planner {
 namespace {
 
-const std::string kShippedConfig = std::string(COOPNAV_SOURCE_DIR) + "/config/planner_terms.yaml";
+const std::string kShippedConfig = std::string(COOPNAV_SOURCE_DIR) + "/config/planner.yaml";
+
+// The shipped `planner.terms` sub-map as YAML text (yaml-cpp keeps the scalars as written).
+std::string ShippedTermsText() {
+  const YAML::Node root = YAML::LoadFile(kShippedConfig);
+  return YAML::Dump(root["planner"]["terms"]);
+}
 
 std::string FinishError(OptionsReader& r) {
   try {
@@ -21,7 +28,7 @@ std::string FinishError(OptionsReader& r) {
 }
 
 TEST(TermsOptions, ShippedConfigEqualsTheStructDefaults) {
-  OptionsReader r = OptionsReader::FromFile(kShippedConfig);
+  OptionsReader r = OptionsReader::FromString(ShippedTermsText());
   const TermsOptions o = ReadTermsOptions(r);
   EXPECT_EQ(FinishError(r), "");
   EXPECT_TRUE(o == TermsOptions{});
@@ -35,10 +42,7 @@ TEST(TermsOptions, ShippedConfigEqualsTheStructDefaults) {
 
 // The shipped file's text with one replacement.
 std::string ShippedWith(const std::string& from, const std::string& to) {
-  std::ifstream in(kShippedConfig);
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  std::string text = buffer.str();
+  std::string text = ShippedTermsText();
   const size_t at = text.find(from);
   EXPECT_NE(at, std::string::npos) << from;
   if (at != std::string::npos) text.replace(at, from.size(), to);
@@ -52,34 +56,27 @@ TEST(TermsOptions, OutOfRangeValueIsReportedWithItsKey) {
   EXPECT_NE(err.find("time_to_collision.threshold_s"), std::string::npos) << err;
 }
 
-TEST(TermsOptions, UnknownKeyAndBadEnumAreReported) {
+TEST(TermsOptions, UnknownKeyIsReported) {
   OptionsReader r = OptionsReader::FromString(
-      ShippedWith("robot_model: differential_drive", "robot_model: tank\nrobot_modle: x"));
+      ShippedWith("penalty_epsilon: 0.05", "penalty_epsilon: 0.05\npenalty_epsilonn: 1"));
   ReadTermsOptions(r);
   const std::string err = FinishError(r);
-  EXPECT_NE(err.find("robot_model: 'tank' is not one of"), std::string::npos) << err;
-  EXPECT_NE(err.find("robot_modle: unknown key"), std::string::npos) << err;
+  EXPECT_NE(err.find("penalty_epsilonn: unknown key"), std::string::npos) << err;
 }
 
-TEST(TermsOptions, PolygonFootprintNeedsThreeVertices) {
-  OptionsReader r = OptionsReader::FromString(ShippedWith("type: circle", "type: polygon"));
+// The robot's limits belong to the robot profile: the terms section must not carry them.
+TEST(TermsOptions, RobotLimitsAreNotPlannerConfiguration) {
+  OptionsReader r = OptionsReader::FromString(
+      ShippedWith("penalty_epsilon: 0.05", "penalty_epsilon: 0.05\nrobot_model: holonomic"));
   ReadTermsOptions(r);
-  EXPECT_NE(FinishError(r).find("robot_footprint.polygon_m"), std::string::npos);
+  EXPECT_NE(FinishError(r).find("robot_model: unknown key"), std::string::npos);
+}
 
-  const std::string polygon = ShippedWith("polygon_m: []",
-                                          "polygon_m: [{x: 0.4, y: 0.3}, "
-                                          "{x: -0.2, y: 0.3}, {x: -0.2, y: -0.3}]");
-  const size_t at = polygon.find("type: circle");
-  ASSERT_NE(at, std::string::npos);
-  std::string text = polygon;
-  text.replace(at, 12, "type: polygon");
-  OptionsReader ok = OptionsReader::FromString(text);
-  const TermsOptions o = ReadTermsOptions(ok);
-  EXPECT_EQ(FinishError(ok), "");
-  ASSERT_EQ(o.robot_footprint.type, FootprintType::kPolygon);
-  ASSERT_EQ(o.robot_footprint.polygon_m.size(), 3u);
-  EXPECT_EQ(o.robot_footprint.polygon_m[1], (Vec2{-0.2, 0.3}));
-  EXPECT_DOUBLE_EQ(MakeRobotFootprint(o.robot_footprint).circumscribed_radius_m(), 0.5);
+TEST(TermsOptions, PolygonFootprintCircumscribedRadius) {
+  RobotFootprintOptions o;
+  o.type = FootprintType::kPolygon;
+  o.polygon_m = {{0.4, 0.3}, {-0.2, 0.3}, {-0.2, -0.3}};
+  EXPECT_DOUBLE_EQ(MakeRobotFootprint(o).circumscribed_radius_m(), 0.5);
 }
 
 TEST(TermsOptions, NominalSpeedAboveTheLimitIsRejected) {

@@ -1,0 +1,208 @@
+// Behaviour of the cooperative planner on static snapshots (no simulator): the situations of
+// the paper's Fig. 5-6 and of the issue, with numbers. Each scene is planned a few times at the
+// same stamp (warm-started refinement of one snapshot) with the shipped default options.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "planner/cooperative_planner.h"
+#include "tests/planner/planner_scenarios.h"
+
+namespace coopnav::planner {
+namespace {
+
+using scenarios::Scene;
+using scenarios::Walker;
+
+const SteadyClock kClock;
+constexpr double kRobotRadius = 0.25;  // scenarios::DiffDriveRobot
+constexpr double kHumanRadius = 0.3;
+constexpr double kCruise = 0.7;
+
+PlannerOptions TestOptions() {
+  PlannerOptions o;
+  o.cycle.budget = Duration::Max();  // behaviour, not timing (timing is in bench_planner)
+  return o;
+}
+
+PlannerOutput PlanSnapshot(CooperativePlanner& planner, Scene& scene, int cycles = 4) {
+  PlannerOutput out;
+  const PlannerInput input = scene.Input();
+  for (int k = 0; k < cycles; ++k) out = planner.Plan(input);
+  return out;
+}
+
+// The bands as text, printed when a test fails.
+std::string Describe(const BandSet& b) {
+  std::string s;
+  char line[256];
+  double t = 0.0;
+  for (int i = 0; i < b.num_poses(); ++i) {
+    std::snprintf(line, sizeof(line), "t=%5.2f", t);
+    s += line;
+    for (int a = 0; a < b.num_agents(); ++a) {
+      std::snprintf(line, sizeof(line), "  [%d] %6.2f %6.2f %5.2f", a, b.pose(a, i)[0],
+                    b.pose(a, i)[1], b.pose(a, i)[2]);
+      s += line;
+    }
+    s += "\n";
+    if (i + 1 < b.num_poses()) t += b.dt_value(i);
+  }
+  return s;
+}
+
+Scene Corridor(double width_m) {
+  Scene s;
+  scenarios::AddWall(&s.obstacles, -1.0, 11.0, 0.5 * width_m, 0.2);
+  scenarios::AddWall(&s.obstacles, -1.0, 11.0, -0.5 * width_m, 0.2);
+  // 5 cm off the centre line: a tracked person is never exactly on it, and the exactly
+  // symmetric problem has no lateral gradient to start from.
+  s.walkers.push_back(Walker{1, {5.0, 0.05}, {-1.0, 0.0}, kHumanRadius});
+  return s;
+}
+
+TEST(Behaviour, CorridorHeadOnRobotKeepsRightAndSlowsWhilePassing) {
+  Scene s = Corridor(2.2);
+  CooperativePlanner planner(scenarios::DiffDriveRobot(), TestOptions(), &kClock);
+  const PlannerOutput out = PlanSnapshot(planner, s);
+  ASSERT_TRUE(IsUsable(out.status)) << ToString(out.status);
+  ASSERT_EQ(out.humans_in_band, 1);
+  const BandSet& b = planner.bands();
+  SCOPED_TRACE(Describe(b));
+  // The robot moves to its right (-y), the band proposed to the human to the other side.
+  EXPECT_LT(scenarios::MinY(b, 0), -0.3);
+  EXPECT_GT(scenarios::MaxY(b, 1), 0.3);
+  // Same time, every pose: the surface distance respects d_s = 0.6 m.
+  for (int i = 0; i < b.num_poses(); ++i) {
+    EXPECT_GE(scenarios::SurfaceDistance(b, 1, i, kRobotRadius, kHumanRadius), 0.6) << "pose " << i;
+  }
+  // Passing (closest approach): below cruise speed.
+  const int pass = scenarios::PassingIndex(b, 1);
+  ASSERT_GT(pass, 0);
+  ASSERT_LT(pass, b.num_poses() - 1);
+  EXPECT_LT(scenarios::Speed(b, 0, pass), kCruise);
+  EXPECT_GT(scenarios::MinY(b, 0), -1.1 + kRobotRadius);  // and not into the wall
+}
+
+TEST(Behaviour, ConfinedCorridorRobotYieldsWithoutBackingUp) {
+  // 1.6 m: too narrow to pass side by side at 0.6 m; the robot has to make room.
+  Scene s = Corridor(1.6);
+  CooperativePlanner planner(scenarios::DiffDriveRobot(), TestOptions(), &kClock);
+  const PlannerOutput out = PlanSnapshot(planner, s);
+  ASSERT_TRUE(IsUsable(out.status)) << ToString(out.status);
+  const BandSet& b = planner.bands();
+  SCOPED_TRACE(Describe(b));
+  for (int i = 0; i + 1 < b.num_poses(); ++i) {
+    EXPECT_GE(scenarios::ForwardSpeed(b, i), -0.02) << "backward motion between poses " << i
+                                                    << " and " << i + 1;
+  }
+  const int pass = scenarios::PassingIndex(b, 1);
+  std::printf("confined: pass %d at t %.2f robot x %.2f speed %.2f, min surface %.2f\n", pass,
+              scenarios::TimeAt(b, pass), b.pose(0, pass)[0], scenarios::Speed(b, 0, pass),
+              scenarios::SurfaceDistance(b, 1, pass, kRobotRadius, kHumanRadius));
+  // Yielding: where the human passes, the robot has made little progress and (nearly) stops.
+  EXPECT_LT(scenarios::Speed(b, 0, pass), 0.2);
+  // The human band does get past the robot.
+  EXPECT_LT(b.pose(1, b.num_poses() - 1)[0], b.pose(0, pass)[0] - 1.0);
+}
+
+TEST(Behaviour, DoorRobotWaitsBeforeTheDoorWhileTheHumanPasses) {
+  Scene s;
+  s.goal = {8.0, 0.0, 0.0};
+  // A wall at x = 3 with a 1 m door (|y| < 0.5).
+  scenarios::AddCrossWall(&s.obstacles, 0.5, 3.0, 3.0, 0.1);
+  scenarios::AddCrossWall(&s.obstacles, -3.0, -0.5, 3.0, 0.1);
+  s.walkers.push_back(Walker{1, {5.5, 0.05}, {-1.0, 0.0}, kHumanRadius});
+  CooperativePlanner planner(scenarios::DiffDriveRobot(), TestOptions(), &kClock);
+  const PlannerOutput out = PlanSnapshot(planner, s);
+  ASSERT_TRUE(IsUsable(out.status)) << ToString(out.status);
+  const BandSet& b = planner.bands();
+  SCOPED_TRACE(Describe(b));
+  // The human band goes through the door: find when it is in the doorway (x = 3).
+  int human_at_door = -1;
+  for (int i = 0; i < b.num_poses() && human_at_door < 0; ++i) {
+    if (b.pose(1, i)[0] <= 3.0) human_at_door = i;
+  }
+  ASSERT_GE(human_at_door, 0) << "the human band never reaches the door";
+  EXPECT_LT(std::abs(b.pose(1, human_at_door)[1]), 0.5);
+  // Meanwhile the robot is still before the door, clear of the human's way out of it.
+  std::printf("door: human at door t %.2f, robot x %.2f\n", scenarios::TimeAt(b, human_at_door),
+              b.pose(0, human_at_door)[0]);
+  EXPECT_LT(b.pose(0, human_at_door)[0], 3.0 - 0.8);
+  // The robot only goes through after the human has: at every pose with the robot past the
+  // wall, the human band is already through (x < 3 - 0.5).
+  for (int i = 0; i < b.num_poses(); ++i) {
+    if (b.pose(0, i)[0] > 3.0) {
+      EXPECT_LT(b.pose(1, i)[0], 2.5) << "pose " << i;
+    }
+  }
+}
+
+struct Deviations {
+  double robot = 0.0;
+  double human = 0.0;
+};
+
+Deviations OpenSpaceHeadOn(EffortPreset preset) {
+  Scene s;
+  s.walkers.push_back(Walker{1, {5.0, 0.05}, {-1.0, 0.0}, kHumanRadius});
+  PlannerOptions o = TestOptions();
+  o.effort = preset;
+  CooperativePlanner planner(scenarios::DiffDriveRobot(), o, &kClock);
+  const PlannerOutput out = PlanSnapshot(planner, s);
+  EXPECT_TRUE(IsUsable(out.status)) << ToString(out.status);
+  const BandSet& b = planner.bands();
+  return {scenarios::MaxDeviation(b, 0, 0.0), scenarios::MaxDeviation(b, 1, 0.05)};
+}
+
+TEST(Behaviour, EffortPresetsShiftTheAvoidanceBetweenRobotAndHuman) {
+  const Deviations load = OpenSpaceHeadOn(EffortPreset::kRobotTakesLoad);
+  const Deviations equal = OpenSpaceHeadOn(EffortPreset::kEqual);
+  const Deviations rude = OpenSpaceHeadOn(EffortPreset::kRude);
+  std::printf("effort: robot %.3f / %.3f / %.3f, human %.3f / %.3f / %.3f\n", load.robot,
+              equal.robot, rude.robot, load.human, equal.human, rude.human);
+  EXPECT_GT(load.robot, equal.robot + 0.05);
+  EXPECT_GT(equal.robot, rude.robot + 0.05);
+  EXPECT_LT(load.human, equal.human - 0.05);
+  EXPECT_LT(equal.human, rude.human - 0.05);
+  // With the default the robot does most of the avoiding.
+  EXPECT_GT(load.robot, load.human);
+  EXPECT_LT(rude.robot, rude.human);
+}
+
+// The directional cost of the planner's graph on a barely optimised snapshot (one outer, one
+// inner iteration), robot 2.5 m from a person walking at 1 m/s.
+double DirectionalCost(Vec2 human_position, Vec2 human_velocity) {
+  Scene s;
+  s.robot_velocity = {0.5, 0.0, 0.0};
+  s.walkers.push_back(Walker{1, human_position, human_velocity, kHumanRadius});
+  PlannerOptions o = TestOptions();
+  o.cycle.outer_iterations = 1;
+  o.cycle.inner_iterations = 1;
+  CooperativePlanner planner(scenarios::DiffDriveRobot(), o, &kClock);
+  EXPECT_TRUE(IsUsable(planner.Plan(s.Input()).status));
+  CooperativePlanMsg msg;
+  planner.FillPlanMessage(Header{}, &msg);
+  for (const TermCostMsg& c : msg.costs) {
+    if (c.name == "directional") return c.cost;
+  }
+  ADD_FAILURE() << "no directional cost";
+  return 0.0;
+}
+
+TEST(Behaviour, DirectionalCostHeadOnAboveCrossingAboveDiverging) {
+  const double head_on = DirectionalCost({2.5, 0.0}, {-1.0, 0.0});
+  const double crossing = DirectionalCost({2.5, -2.5}, {0.0, 1.0});
+  const double diverging = DirectionalCost({1.5, 0.0}, {1.0, 0.0});
+  std::printf("directional: head-on %.4f crossing %.4f diverging %.4f\n", head_on, crossing,
+              diverging);
+  EXPECT_GT(head_on, 2.0 * crossing);
+  EXPECT_GT(crossing, diverging);
+  EXPECT_GT(head_on, 0.0);
+  EXPECT_DOUBLE_EQ(diverging, 0.0);
+}
+
+}  // namespace
+}  // namespace coopnav::planner
