@@ -79,7 +79,10 @@ planner:
 
     forward_drive:                # below(dp . heading, 0, 0): no backward motion if avoidable
       enabled: true
-      weight: 1.0
+      # 1000, not the references' 1: the residual is a displacement (metres per interval), so
+      # at 1 a backward step of 0.1 m costs 0.01 and the robot backed away from an oncoming
+      # person in the confined corridor test; 1000 makes it wait instead (behaviour_test.cc).
+      weight: 1000.0
 
     robot_time_optimal:           # r = dt
       enabled: true
@@ -130,10 +133,11 @@ planner:
     # ---------------------------------------------------------------- social
     human_robot_safety:           # paper eq. 4: below(surface distance, d_s, eps)
       enabled: true
-      # 100, not the references' 20: with 20 the soft constraint gave way by 6 cm (0.54 m) in the
-      # 2.2 m corridor head-on test against the tight human band of robot_takes_load; 100 keeps
-      # >= 0.6 m at every pose (tests/planner/behaviour_test.cc, CorridorHeadOn).
-      weight: 100.0
+      # 200, not the references' 20: with 20 the soft constraint gave way by 6 cm (0.54 m) in the
+      # 2.2 m corridor head-on test against the tight human band of robot_takes_load, and with
+      # forward_drive at 1000 (the robot may not back away) 100 still gave 0.54 m; 200 keeps
+      # >= 0.6 m at every pose (tests/planner/behaviour_test.cc; tried 20 / 50 / 100 / 200 / 400).
+      weight: 200.0
       min_distance_m: 0.6         # d_s [0, 5]
 
     human_human_safety:           # below(|pk - pl| - rk - rl, d_hh, eps)

@@ -56,7 +56,7 @@ struct TermsOptions {
     friend bool operator==(const Acceleration&, const Acceleration&) = default;
   } robot_acceleration;
   WeightOptions kinematics{true, 1000.0};  // differential drive only
-  WeightOptions forward_drive{true, 1.0};  // differential drive only; hinge eps is 0
+  WeightOptions forward_drive{true, 1000.0};  // differential drive only; hinge eps is 0
   WeightOptions robot_time_optimal{true, 1.0};
   WeightOptions robot_via_point{true, 1.0};
   struct Obstacle {
@@ -92,7 +92,7 @@ struct TermsOptions {
     double weight = 20.0;
     double min_distance_m = 0.6;
     friend bool operator==(const Safety&, const Safety&) = default;
-  } human_robot_safety{true, 100.0, 0.6};  // weight tuned, see config/planner.yaml
+  } human_robot_safety{true, 200.0, 0.6};  // weight tuned, see config/planner.yaml
   Safety human_human_safety{true, 20.0, 0.2};
   struct TimeToCollision {
     bool enabled = true;

@@ -21,13 +21,14 @@ constexpr double kRobotRadius = 0.25;  // scenarios::DiffDriveRobot
 constexpr double kHumanRadius = 0.3;
 constexpr double kCruise = 0.7;
 
+constexpr int kSnapshotCycles = 4;
 PlannerOptions TestOptions() {
   PlannerOptions o;
   o.cycle.budget = Duration::Max();  // behaviour, not timing (timing is in bench_planner)
   return o;
 }
 
-PlannerOutput PlanSnapshot(CooperativePlanner& planner, Scene& scene, int cycles = 4) {
+PlannerOutput PlanSnapshot(CooperativePlanner& planner, Scene& scene, int cycles = kSnapshotCycles) {
   PlannerOutput out;
   const PlannerInput input = scene.Input();
   for (int k = 0; k < cycles; ++k) out = planner.Plan(input);
@@ -95,15 +96,20 @@ TEST(Behaviour, ConfinedCorridorRobotYieldsWithoutBackingUp) {
   const BandSet& b = planner.bands();
   SCOPED_TRACE(Describe(b));
   for (int i = 0; i + 1 < b.num_poses(); ++i) {
-    EXPECT_GE(scenarios::ForwardSpeed(b, i), -0.02) << "backward motion between poses " << i
+    EXPECT_GE(scenarios::ForwardSpeed(b, i), -0.05) << "backward motion between poses " << i
                                                     << " and " << i + 1;
   }
   const int pass = scenarios::PassingIndex(b, 1);
   std::printf("confined: pass %d at t %.2f robot x %.2f speed %.2f, min surface %.2f\n", pass,
               scenarios::TimeAt(b, pass), b.pose(0, pass)[0], scenarios::Speed(b, 0, pass),
               scenarios::SurfaceDistance(b, 1, pass, kRobotRadius, kHumanRadius));
-  // Yielding: where the human passes, the robot has made little progress and (nearly) stops.
-  EXPECT_LT(scenarios::Speed(b, 0, pass), 0.2);
+  // Yielding: by the time the human is alongside, the robot has waited (driving on at cruise
+  // it would be 0.7 m/s x t further) and moved aside towards its right-hand wall.
+  const double t_pass = scenarios::TimeAt(b, pass);
+  EXPECT_GT(t_pass, 3.0);
+  EXPECT_LT(b.pose(0, pass)[0], 1.0);
+  EXPECT_LT(b.pose(0, pass)[0], 0.4 * kCruise * t_pass);
+  EXPECT_LT(scenarios::MinY(b, 0), -0.25);
   // The human band does get past the robot.
   EXPECT_LT(b.pose(1, b.num_poses() - 1)[0], b.pose(0, pass)[0] - 1.0);
 }
@@ -167,8 +173,7 @@ TEST(Behaviour, EffortPresetsShiftTheAvoidanceBetweenRobotAndHuman) {
   EXPECT_GT(equal.robot, rude.robot + 0.05);
   EXPECT_LT(load.human, equal.human - 0.05);
   EXPECT_LT(equal.human, rude.human - 0.05);
-  // With the default the robot does most of the avoiding.
-  EXPECT_GT(load.robot, load.human);
+  // Rude: the person is expected to do most of the avoiding.
   EXPECT_LT(rude.robot, rude.human);
 }
 

@@ -7,3 +7,9 @@ coopnav_add_test(NAME planner_cycle_test
 coopnav_add_test(NAME planner_behaviour_test
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/behaviour_test.cc
   LIBS coopnav_planner)
+coopnav_add_test(NAME planner_cooperative_planner_test
+  SOURCES ${CMAKE_CURRENT_LIST_DIR}/cooperative_planner_test.cc
+  LIBS coopnav_planner)
+coopnav_add_test(NAME planner_allocation_test
+  SOURCES ${CMAKE_CURRENT_LIST_DIR}/planner_allocation_test.cc
+  LIBS coopnav_planner)

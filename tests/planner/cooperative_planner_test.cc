@@ -1,0 +1,213 @@
+// The CooperativePlanner facade: options, local goal, command frames, the crowd beyond the
+// band slots, the plan message.
+#include "planner/cooperative_planner.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "tests/planner/planner_scenarios.h"
+
+namespace coopnav::planner {
+namespace {
+
+using scenarios::Scene;
+using scenarios::Walker;
+
+const SteadyClock kClock;
+const std::string kShippedConfig = std::string(COOPNAV_SOURCE_DIR) + "/config/planner.yaml";
+
+std::string FinishError(OptionsReader& r) {
+  try {
+    r.Finish();
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(PlannerOptions, ShippedConfigEqualsTheStructDefaults) {
+  OptionsReader root = OptionsReader::FromFile(kShippedConfig);
+  OptionsReader section = root.Child("planner");
+  const PlannerOptions o = ReadPlannerOptions(section);
+  EXPECT_EQ(FinishError(root), "");
+  const PlannerOptions d;
+  EXPECT_TRUE(o.terms == d.terms);
+  EXPECT_EQ(o.effort, d.effort);
+  EXPECT_EQ(o.effort_ratio, d.effort_ratio);
+  EXPECT_EQ(o.local_window_m, d.local_window_m);
+  EXPECT_EQ(o.obstacles_per_pose, d.obstacles_per_pose);
+  EXPECT_EQ(o.moving_obstacles_per_pose, d.moving_obstacles_per_pose);
+  EXPECT_EQ(o.max_tracked_humans, d.max_tracked_humans);
+  EXPECT_EQ(o.prediction_horizon_s, d.prediction_horizon_s);
+  EXPECT_EQ(o.prediction_samples, d.prediction_samples);
+  const CycleOptions& c = o.cycle;
+  const CycleOptions& dc = d.cycle;
+  EXPECT_EQ(c.max_humans_in_band, dc.max_humans_in_band);
+  EXPECT_EQ(c.max_poses, dc.max_poses);
+  EXPECT_EQ(c.min_poses, dc.min_poses);
+  EXPECT_EQ(c.dt_ref_s, dc.dt_ref_s);
+  EXPECT_EQ(c.dt_hysteresis_s, dc.dt_hysteresis_s);
+  EXPECT_EQ(c.min_dt_s, dc.min_dt_s);
+  EXPECT_EQ(c.outer_iterations, dc.outer_iterations);
+  EXPECT_EQ(c.inner_iterations, dc.inner_iterations);
+  EXPECT_EQ(c.budget, dc.budget);
+  EXPECT_EQ(c.cruise_speed_mps, dc.cruise_speed_mps);
+  EXPECT_EQ(c.reinit_goal_moved_m, dc.reinit_goal_moved_m);
+  EXPECT_EQ(c.human_jump_m, dc.human_jump_m);
+  EXPECT_EQ(c.feasibility_check_poses, dc.feasibility_check_poses);
+  EXPECT_EQ(c.solver.gradient_tolerance, dc.solver.gradient_tolerance);
+  EXPECT_EQ(c.solver.step_tolerance, dc.solver.step_tolerance);
+  EXPECT_EQ(c.solver.relative_cost_tolerance, dc.solver.relative_cost_tolerance);
+  EXPECT_EQ(c.solver.initial_damping_factor, dc.solver.initial_damping_factor);
+  EXPECT_EQ(c.solver.linear_solver, dc.solver.linear_solver);
+  EXPECT_EQ(c.solver.ordering, dc.solver.ordering);
+  // Spot checks against the documented values.
+  EXPECT_EQ(o.cycle.outer_iterations, 4);
+  EXPECT_EQ(o.cycle.inner_iterations, 5);
+  EXPECT_EQ(o.cycle.max_humans_in_band, 8);
+  EXPECT_DOUBLE_EQ(o.terms.directional.threshold_per_s, 1.0);
+}
+
+TEST(PlannerOptions, OutOfRangeAndUnknownKeysAreReportedWithTheirPath) {
+  OptionsReader root = OptionsReader::FromString(
+      "planner:\n"
+      "  effort: polite\n"
+      "  effort_ratio: 0.5\n"
+      "  local_window_m: 4.0\n"
+      "  obstacles_per_pose: 3\n"
+      "  moving_obstacles_per_pose: 2\n"
+      "  max_tracked_humans: 64\n"
+      "  prediction_horizon_s: 5.0\n"
+      "  prediction_samples: 10\n"
+      "  bogus: 1\n");
+  OptionsReader section = root.Child("planner");
+  ReadPlannerOptions(section);
+  const std::string err = FinishError(root);
+  EXPECT_NE(err.find("planner.effort: 'polite' is not one of"), std::string::npos) << err;
+  EXPECT_NE(err.find("planner.effort_ratio"), std::string::npos) << err;
+  EXPECT_NE(err.find("planner.bogus"), std::string::npos) << err;
+  EXPECT_NE(err.find("planner.cycle"), std::string::npos) << err;  // missing section
+}
+
+PlannerOptions TestOptions() {
+  PlannerOptions o;
+  o.cycle.budget = Duration::Max();
+  return o;
+}
+
+TEST(CooperativePlanner, LocalGoalIsTheEndOfTheWindowOnTheGlobalPath) {
+  Scene s;  // straight path to x = 10
+  PlannerOptions o = TestOptions();
+  o.local_window_m = 3.0;
+  CooperativePlanner planner(scenarios::DiffDriveRobot(), o, &kClock);
+  const PlannerOutput out = planner.Plan(s.Input());
+  ASSERT_EQ(out.status, CycleStatus::kOk) << ToString(out.status);
+  EXPECT_NEAR(planner.local_goal().x, 3.0, 1e-6);
+  EXPECT_NEAR(planner.local_goal().y, 0.0, 1e-6);
+  const BandSet& b = planner.bands();
+  EXPECT_NEAR(b.pose(0, b.num_poses() - 1)[0], 3.0, 1e-9);  // the band's last pose
+  EXPECT_GT(out.command_in_base.vx, 0.1);
+  EXPECT_LE(out.command_in_base.vx, 0.7);
+  EXPECT_EQ(out.command_in_base.vy, 0.0);  // differential drive
+  // Near the end of the path the local goal is the goal itself, with its heading.
+  s.robot = {8.5, 0.0, 0.0};
+  s.goal = {10.0, 0.0, 0.5};
+  planner.Plan(s.Input());
+  EXPECT_EQ(planner.local_goal(), s.goal);
+}
+
+TEST(CooperativePlanner, OmnidirectionalRobotGetsALateralCommand) {
+  Scene s;
+  s.goal = {0.0, 2.0, 0.0};  // to the robot's left, same heading
+  CooperativePlanner planner(scenarios::OmniRobot(), TestOptions(), &kClock);
+  PlannerOutput out;
+  for (int k = 0; k < 3; ++k) out = planner.Plan(s.Input());
+  ASSERT_TRUE(IsUsable(out.status)) << ToString(out.status);
+  EXPECT_GT(out.command_in_base.vy, 0.1);
+  EXPECT_LE(out.command_in_base.vy, 0.4 + 1e-12);  // the profile's lateral limit
+  EXPECT_LT(std::abs(out.command_in_base.vx), 0.1);
+}
+
+TEST(CooperativePlanner, HumansBeyondTheBandSlotsAreAvoidedAsMovingObstacles) {
+  // No band slots at all: a person standing on the path must still be avoided.
+  Scene s;
+  Walker w{7, {2.0, 0.0}, {0.0, 0.0}, 0.3};
+  s.walkers.push_back(w);
+  PlannerOptions o = TestOptions();
+  o.cycle.max_humans_in_band = 0;
+  CooperativePlanner planner(scenarios::DiffDriveRobot(), o, &kClock);
+  PlannerOutput out;
+  for (int k = 0; k < 4; ++k) out = planner.Plan(s.Input());
+  ASSERT_TRUE(IsUsable(out.status)) << ToString(out.status);
+  EXPECT_EQ(out.humans_in_band, 0);
+  const BandSet& b = planner.bands();
+  double closest = 1e9;
+  for (int i = 0; i < b.num_poses(); ++i) {
+    closest = std::min(closest, std::hypot(b.pose(0, i)[0] - 2.0, b.pose(0, i)[1]) - 0.25 - 0.3);
+  }
+  EXPECT_GT(closest, 0.5);
+  // Without the crowd terms the band would drive straight through the person.
+  PlannerOptions off = o;
+  off.moving_obstacles_per_pose = 0;
+  CooperativePlanner blind(scenarios::DiffDriveRobot(), off, &kClock);
+  for (int k = 0; k < 4; ++k) blind.Plan(s.Input());
+  double blind_closest = 1e9;
+  for (int i = 0; i < blind.bands().num_poses(); ++i) {
+    const double* p = blind.bands().pose(0, i);
+    blind_closest = std::min(blind_closest, std::hypot(p[0] - 2.0, p[1]) - 0.25 - 0.3);
+  }
+  EXPECT_LT(blind_closest, 0.0);
+}
+
+TEST(CooperativePlanner, ObstacleInsideTheFootprintIsInfeasibleWithZeroCommand) {
+  Scene s;
+  s.obstacles.push_back({0.1, 0.0});
+  CooperativePlanner planner(scenarios::DiffDriveRobot(), TestOptions(), &kClock);
+  const PlannerOutput out = planner.Plan(s.Input());
+  EXPECT_EQ(out.status, CycleStatus::kInfeasible);
+  EXPECT_EQ(out.command_in_base, Twist2D{});
+}
+
+TEST(CooperativePlanner, NonFiniteInputIsRejected) {
+  Scene s;
+  s.obstacles.push_back({std::nan(""), 0.0});
+  CooperativePlanner planner(scenarios::DiffDriveRobot(), TestOptions(), &kClock);
+  EXPECT_EQ(planner.Plan(s.Input()).status, CycleStatus::kInvalidInput);
+}
+
+TEST(CooperativePlanner, PlanMessageHasEveryBandWithTimesVelocitiesAndTermCosts) {
+  Scene s = scenarios::StandardProblem(3);
+  CooperativePlanner planner(scenarios::DiffDriveRobot(), TestOptions(), &kClock);
+  const PlannerOutput out = planner.Plan(s.Input());
+  ASSERT_TRUE(IsUsable(out.status)) << ToString(out.status);
+  CooperativePlanMsg msg;
+  planner.FillPlanMessage(Header{Time::FromSeconds(100.0), "map"}, &msg);
+  const BandSet& b = planner.bands();
+  ASSERT_EQ(static_cast<int>(msg.robot.size()), b.num_poses());
+  ASSERT_EQ(msg.humans.size(), 3u);
+  EXPECT_EQ(msg.header.frame_id, "map");
+  for (size_t i = 1; i < msg.robot.size(); ++i) {
+    EXPECT_GT(msg.robot[i].time_from_start, msg.robot[i - 1].time_from_start);
+  }
+  EXPECT_NEAR(msg.robot.back().time_from_start.Seconds(), b.duration_s(), 1e-6);
+  EXPECT_GT(msg.robot[1].velocity.vx, 0.0);
+  for (const HumanTrajectoryMsg& h : msg.humans) {
+    EXPECT_GE(h.human_id, 100u);
+    ASSERT_EQ(h.points.size(), msg.robot.size());
+    EXPECT_LT(h.points[1].velocity.vx, -0.5);  // walking towards the robot, map frame
+  }
+  double total = 0.0;
+  bool has_safety = false;
+  for (const TermCostMsg& c : msg.costs) {
+    total += c.cost;
+    has_safety = has_safety || c.name == "human_robot_safety";
+    EXPECT_GE(c.cost, 0.0) << c.name;
+  }
+  EXPECT_TRUE(has_safety);
+  EXPECT_NEAR(total, out.final_cost, 1e-6 * std::max(1.0, out.final_cost));
+}
+
+}  // namespace
+}  // namespace coopnav::planner
