@@ -1,0 +1,299 @@
+// Planning-cycle benchmarks on the standard problem P(h) (tests/planner/
+// planner_scenarios.h: 2.2 m x 12 m corridor, walls as points, goal 10 m ahead, h humans
+// walking towards the robot from 4-9 m, every human in a band):
+//   BM_PlanCycle/h       one full CooperativePlanner::Plan from a fresh band (re-initialised
+//                        every iteration: the local goal alternates by 1.2 m), 4 outer x 5
+//                        inner LM iterations with resizing; the worst, structure-changing cycle.
+//   BM_PlanCycleWarm/h   a steady-state warm-started cycle on the same snapshot.
+//   BM_PlanSolve/h       our LM on the fixed structure of P(h)'s first outer iteration, from
+//                        the initial bands, exactly 20 iterations (no early stop).
+//   BM_PlanCycleCeres/h  the same terms (wrapped as ceres::CostFunction), blocks, bounds and
+//                        start, solved by Ceres 2.1 LM with SPARSE_NORMAL_CHOLESKY, exactly 20
+//                        iterations, one thread: the independent reference.
+// Counters: lm_iterations, final_cost (sum of weight * r^2, our convention; Ceres reports half
+// of that), ms_per_iteration, linear_share (factorisation + solve / solve time).
+#include <benchmark/benchmark.h>
+#include <ceres/ceres.h>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "planner/cooperative_planner.h"
+#include "planner/cooperative_terms.h"
+#include "planner/solver/levenberg_marquardt.h"
+#include "tests/planner/planner_scenarios.h"
+
+namespace coopnav::planner::bench {
+namespace {
+
+const SteadyClock kClock;
+constexpr int kIterations = 20;  // 4 outer x 5 inner
+
+PlannerOptions BenchOptions(int humans) {
+  PlannerOptions o;
+  o.cycle.max_humans_in_band = std::clamp(humans, 0, CycleOptions::kMaxHumansInBand);
+  o.cycle.budget = Duration::Max();
+  return o;
+}
+
+void BM_PlanCycle(benchmark::State& state) {
+  const int h = static_cast<int>(state.range(0));
+  scenarios::Scene a = scenarios::StandardProblem(h);
+  scenarios::Scene b = scenarios::StandardProblem(h);
+  b.robot.x = 1.2;  // the local goal moves 1.2 m: re-initialisation
+  for (auto& w : b.walkers) w.position.x += 1.2;
+  CooperativePlanner planner(scenarios::DiffDriveRobot(), BenchOptions(h), &kClock);
+  const PlannerInput in_a = a.Input();
+  const PlannerInput in_b = b.Input();
+  long iterations = 0;
+  long cycles = 0;
+  double cost = 0.0;
+  bool flip = false;
+  for (int k = 0; k < 3; ++k) planner.Plan((flip = !flip) ? in_a : in_b);
+  for (auto _ : state) {
+    const PlannerOutput out = planner.Plan((flip = !flip) ? in_a : in_b);
+    if (!IsUsable(out.status)) {
+      state.SkipWithError("cycle not usable");
+      return;
+    }
+    iterations += out.lm_iterations;
+    cost += out.final_cost;
+    ++cycles;
+  }
+  state.counters["lm_iterations"] = static_cast<double>(iterations) / std::max(cycles, 1L);
+  state.counters["final_cost"] = cost / std::max(cycles, 1L);
+  state.counters["ms_per_iteration"] = benchmark::Counter(
+      static_cast<double>(iterations) * 1e-3,
+      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_PlanCycle)->DenseRange(0, 2)->Arg(4)->Arg(8)->Arg(16)->Arg(32)->Unit(benchmark::kMillisecond);
+
+void BM_PlanCycleWarm(benchmark::State& state) {
+  const int h = static_cast<int>(state.range(0));
+  scenarios::Scene s = scenarios::StandardProblem(h);
+  CooperativePlanner planner(scenarios::DiffDriveRobot(), BenchOptions(h), &kClock);
+  Time stamp = Time::FromSeconds(100.0);
+  PlannerInput in = s.Input(stamp);
+  for (int k = 0; k < 5; ++k) planner.Plan(in);
+  long iterations = 0;
+  long cycles = 0;
+  for (auto _ : state) {
+    stamp = stamp + Duration::FromMilliseconds(1.0);
+    in.stamp = stamp;
+    const PlannerOutput out = planner.Plan(in);
+    iterations += out.lm_iterations;
+    ++cycles;
+  }
+  state.counters["lm_iterations"] = static_cast<double>(iterations) / std::max(cycles, 1L);
+}
+BENCHMARK(BM_PlanCycleWarm)->DenseRange(0, 2)->Arg(4)->Arg(8)->Arg(16)->Arg(32)->Unit(benchmark::kMillisecond);
+
+// P(h)'s problem as the first outer iteration of a fresh cycle sees it: bands initialised,
+// blocks as CyclePlanner::RebuildProblem adds them, every term of CooperativeTerms.
+struct FixedProblem {
+  explicit FixedProblem(int h)
+      : scene(scenarios::StandardProblem(h)),
+        input(scene.Input()),
+        planner(scenarios::DiffDriveRobot(), BenchOptions(h), &kClock),
+        bands(planner.options().cycle.max_humans_in_band + 1, planner.options().cycle.max_poses),
+        initial(bands.max_agents(), bands.max_poses()) {
+    planner.Plan(input);  // the local goal and path, the robot profile's options
+    const PlannerOptions& o = planner.options();
+    CooperativeTermsOptions to;
+    to.obstacles_per_pose = o.obstacles_per_pose;
+    to.moving_obstacles_per_pose = o.moving_obstacles_per_pose;
+    to.human_band_scale = o.effort_ratio;  // robot_takes_load
+    terms = std::make_unique<CooperativeTerms>(o.terms, to, bands.max_agents(), bands.max_poses());
+    local_path.assign(planner.local_path().begin(), planner.local_path().end());
+    bands.InitializeRobot(input.robot_pose_in_map, planner.local_goal(), o.cycle.cruise_speed_mps,
+                          o.cycle.dt_ref_s, o.cycle.min_poses);
+    const int k = std::min(h, o.cycle.max_humans_in_band);
+    bands.SetNumHumans(k);
+    for (int a = 1; a <= k; ++a) {
+      const PlannerHuman& human = scene.humans[a - 1];
+      bands.InitializeHuman(a, human.pose_in_map, human.predicted_path);
+      ids.push_back(static_cast<int64_t>(human.id));
+    }
+    const int n = bands.num_poses();
+    pose_blocks.assign(static_cast<size_t>(bands.max_agents()) * bands.max_poses(), -1);
+    for (int i = 0; i + 1 < n; ++i) {
+      dt_blocks.push_back(problem.AddTimeBlock(bands.dt(i), {-1, i}, o.cycle.min_dt_s));
+    }
+    for (int a = 0; a < bands.num_agents(); ++a) {
+      for (int i = 0; i < n; ++i) {
+        pose_blocks[static_cast<size_t>(a) * bands.max_poses() + i] =
+            problem.AddPoseBlock(bands.pose(a, i), {a, i});
+      }
+      problem.SetFixed(pose_blocks[static_cast<size_t>(a) * bands.max_poses()], true);
+    }
+    problem.SetFixed(pose_blocks[n - 1], true);
+    BandGraph graph(bands, ids, pose_blocks, dt_blocks);
+    CooperativeCycleData data;
+    data.robot_velocity_in_base = input.robot_velocity_in_base;
+    data.goal_speed_mps = o.cycle.cruise_speed_mps;
+    data.local_path_in_map = local_path;
+    data.obstacles_in_map = input.obstacles_in_map;
+    data.humans = scene.humans;
+    terms->SetCycleData(data);
+    terms->AddTerms(graph, problem);
+    terms->Update(CycleInput{}, graph);
+    initial = bands;
+  }
+  void Restore() { bands = initial; }  // same capacity: the blocks' pointers stay valid
+
+  scenarios::Scene scene;
+  PlannerInput input;
+  CooperativePlanner planner;
+  BandSet bands;
+  BandSet initial;
+  std::unique_ptr<CooperativeTerms> terms;
+  std::vector<Vec2> local_path;
+  std::vector<int64_t> ids;
+  std::vector<Problem::BlockId> pose_blocks;
+  std::vector<Problem::BlockId> dt_blocks;
+  Problem problem;
+};
+
+void BM_PlanSolve(benchmark::State& state) {
+  FixedProblem fp(static_cast<int>(state.range(0)));
+  SolverOptions options;
+  options.max_iterations = kIterations;
+  options.gradient_tolerance = 0.0;
+  options.step_tolerance = 0.0;
+  options.relative_cost_tolerance = 0.0;
+  LevenbergMarquardt lm(options);
+  SolverSummary summary;
+  double linear = 0.0;
+  double total = 0.0;
+  long iterations = 0;
+  for (auto _ : state) {
+    fp.Restore();
+    summary = lm.Solve(fp.problem, kClock, Duration::Max());
+    linear += summary.linear_solver_time.Seconds();
+    total += summary.elapsed.Seconds();
+    iterations += summary.iterations;
+  }
+  state.counters["lm_iterations"] = summary.iterations;
+  state.counters["final_cost"] = summary.final_cost;
+  state.counters["initial_cost"] = summary.initial_cost;
+  state.counters["ms_per_iteration"] = 1e3 * total / std::max(iterations, 1L);
+  state.counters["linear_share"] = total > 0.0 ? linear / total : 0.0;
+}
+
+// A term of ours as a ceres::CostFunction. Ceres does not accept the same parameter block twice
+// in one residual (the six-block social terms read the shared dt_i for both agents), so the
+// wrapper takes each distinct block once and sums the Jacobians of repeated ones.
+class TermCost final : public ceres::CostFunction {
+ public:
+  TermCost(const Term* term, double weight, std::span<const Problem::BlockId> blocks,
+           const Problem& problem, std::vector<double*>* parameters)
+      : term_(term), sqrt_weight_(std::sqrt(weight)), num_blocks_(term->num_blocks()) {
+    set_num_residuals(term->residual_dim());
+    for (int k = 0; k < num_blocks_; ++k) {
+      int u = 0;
+      while (u < static_cast<int>(unique_.size()) && unique_[u] != blocks[k]) ++u;
+      if (u == static_cast<int>(unique_.size())) {
+        unique_.push_back(blocks[k]);
+        mutable_parameter_block_sizes()->push_back(problem.block(blocks[k]).size);
+        parameters->push_back(problem.block(blocks[k]).values);
+      }
+      map_[k] = u;
+      sizes_[k] = problem.block(blocks[k]).size;
+    }
+  }
+
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override {
+    const double* params[Problem::kMaxBlocksPerTerm];
+    double* jac[Problem::kMaxBlocksPerTerm];
+    double scratch[Problem::kMaxBlocksPerTerm * 9];
+    const int nr = num_residuals();
+    for (int k = 0; k < num_blocks_; ++k) {
+      params[k] = parameters[map_[k]];
+      jac[k] = jacobians != nullptr && jacobians[map_[k]] != nullptr ? scratch + 9 * k : nullptr;
+    }
+    if (!term_->Evaluate(params, residuals, jacobians != nullptr ? jac : nullptr)) return false;
+    for (int i = 0; i < nr; ++i) residuals[i] *= sqrt_weight_;
+    if (jacobians == nullptr) return true;
+    for (size_t u = 0; u < unique_.size(); ++u) {
+      if (jacobians[u] == nullptr) continue;
+      std::fill(jacobians[u], jacobians[u] + nr * parameter_block_sizes()[u], 0.0);
+    }
+    for (int k = 0; k < num_blocks_; ++k) {
+      if (jac[k] == nullptr) continue;
+      double* out = jacobians[map_[k]];
+      for (int e = 0; e < nr * sizes_[k]; ++e) out[e] += sqrt_weight_ * jac[k][e];
+    }
+    return true;
+  }
+
+ private:
+  const Term* term_;
+  double sqrt_weight_;
+  int num_blocks_;
+  std::vector<Problem::BlockId> unique_;
+  int map_[Problem::kMaxBlocksPerTerm] = {};
+  int sizes_[Problem::kMaxBlocksPerTerm] = {};
+};
+
+void BM_PlanCycleCeres(benchmark::State& state) {
+  FixedProblem fp(static_cast<int>(state.range(0)));
+  ceres::Problem problem;
+  const Problem& ours = fp.problem;
+  for (int b = 0; b < ours.num_blocks(); ++b) {
+    const Problem::Block& block = ours.block(b);
+    problem.AddParameterBlock(block.values, block.size);
+  }
+  for (Problem::TermId t = 0; t < ours.num_terms(); ++t) {
+    const double w = ours.weight(t);
+    if (w == 0.0) continue;  // contributes nothing (our assembly skips it as well)
+    std::vector<double*> parameters;
+    auto* cost = new TermCost(ours.term(t).term, w, ours.term_blocks(t), ours, &parameters);
+    problem.AddResidualBlock(cost, nullptr, parameters);
+  }
+  for (int b = 0; b < ours.num_blocks(); ++b) {
+    const Problem::Block& block = ours.block(b);
+    if (!problem.HasParameterBlock(block.values)) continue;
+    if (block.fixed) {
+      problem.SetParameterBlockConstant(block.values);
+    } else if (block.size == 1 && std::isfinite(block.min_value)) {
+      problem.SetParameterLowerBound(block.values, 0, block.min_value);
+    }
+  }
+  ceres::Solver::Options options;
+  options.minimizer_type = ceres::TRUST_REGION;
+  options.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+  options.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
+  options.sparse_linear_algebra_library_type = ceres::SUITE_SPARSE;
+  options.num_threads = 1;
+  options.max_num_iterations = kIterations;
+  options.function_tolerance = 0.0;
+  options.gradient_tolerance = 0.0;
+  options.parameter_tolerance = 0.0;
+  options.logging_type = ceres::SILENT;
+  ceres::Solver::Summary summary;
+  double linear = 0.0;
+  double total = 0.0;
+  long iterations = 0;
+  for (auto _ : state) {
+    fp.Restore();
+    ceres::Solve(options, &problem, &summary);
+    linear += summary.linear_solver_time_in_seconds;
+    total += summary.total_time_in_seconds;
+    iterations += summary.num_successful_steps + summary.num_unsuccessful_steps;
+  }
+  state.counters["lm_iterations"] = summary.num_successful_steps + summary.num_unsuccessful_steps;
+  state.counters["final_cost"] = 2.0 * summary.final_cost;  // Ceres: 1/2 sum r^2
+  state.counters["initial_cost"] = 2.0 * summary.initial_cost;
+  state.counters["ms_per_iteration"] = 1e3 * total / std::max(iterations, 1L);
+  state.counters["linear_share"] = total > 0.0 ? linear / total : 0.0;
+}
+
+BENCHMARK(BM_PlanSolve)->DenseRange(0, 2)->Arg(4)->Arg(8)->Arg(16)->Arg(32)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PlanCycleCeres)->DenseRange(0, 2)->Arg(4)->Arg(8)->Arg(16)->Arg(32)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace coopnav::planner::bench
