@@ -65,9 +65,7 @@ void BM_PlanCycle(benchmark::State& state) {
   }
   state.counters["lm_iterations"] = static_cast<double>(iterations) / std::max(cycles, 1L);
   state.counters["final_cost"] = cost / std::max(cycles, 1L);
-  state.counters["ms_per_iteration"] = benchmark::Counter(
-      static_cast<double>(iterations) * 1e-3,
-      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["poses"] = planner.bands().num_poses();
 }
 BENCHMARK(BM_PlanCycle)->DenseRange(0, 2)->Arg(4)->Arg(8)->Arg(16)->Arg(32)->Unit(benchmark::kMillisecond);
 
@@ -88,6 +86,7 @@ void BM_PlanCycleWarm(benchmark::State& state) {
     ++cycles;
   }
   state.counters["lm_iterations"] = static_cast<double>(iterations) / std::max(cycles, 1L);
+  state.counters["poses"] = planner.bands().num_poses();
 }
 BENCHMARK(BM_PlanCycleWarm)->DenseRange(0, 2)->Arg(4)->Arg(8)->Arg(16)->Arg(32)->Unit(benchmark::kMillisecond);
 
@@ -181,6 +180,7 @@ void BM_PlanSolve(benchmark::State& state) {
   state.counters["initial_cost"] = summary.initial_cost;
   state.counters["ms_per_iteration"] = 1e3 * total / std::max(iterations, 1L);
   state.counters["linear_share"] = total > 0.0 ? linear / total : 0.0;
+  state.counters["poses"] = fp.bands.num_poses();
 }
 
 // A term of ours as a ceres::CostFunction. Ceres does not accept the same parameter block twice
