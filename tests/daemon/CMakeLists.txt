@@ -5,3 +5,7 @@ endforeach()
 coopnav_add_test(NAME daemon_coopnavd_process_test DDS TIMEOUT 120
                  SOURCES coopnavd_process_test.cc LIBS coopnav_transport)
 add_dependencies(daemon_coopnavd_process_test coopnavd)
+add_test(NAME daemon_systemd_unit_test
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/systemd_unit_test.sh ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_BINARY_DIR}/bin)
+set_tests_properties(daemon_systemd_unit_test PROPERTIES TIMEOUT 60)
