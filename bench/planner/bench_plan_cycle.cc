@@ -5,8 +5,9 @@
 //                        every iteration: the local goal alternates by 1.2 m), 4 outer x 5
 //                        inner LM iterations with resizing; the worst, structure-changing cycle.
 //   BM_PlanCycleWarm/h   a steady-state warm-started cycle on the same snapshot.
-//   BM_PlanSolve/h       our LM on the fixed structure of P(h)'s first outer iteration, from
-//                        the initial bands, exactly 20 iterations (no early stop).
+//   BM_PlanSolve/h/e     our LM on the fixed structure of P(h)'s first outer iteration, from
+//                        the initial bands, exactly 20 iterations (no early stop), initial
+//                        damping factor tau = 10^-e (4: the default).
 //   BM_PlanCycleCeres/h  the same terms (wrapped as ceres::CostFunction), blocks, bounds and
 //                        start, solved by Ceres 2.1 LM with SPARSE_NORMAL_CHOLESKY, exactly 20
 //                        iterations, one thread: the independent reference.
@@ -87,6 +88,7 @@ void BM_PlanCycleWarm(benchmark::State& state) {
   }
   state.counters["lm_iterations"] = static_cast<double>(iterations) / std::max(cycles, 1L);
   state.counters["poses"] = planner.bands().num_poses();
+  state.counters["duration_s"] = planner.bands().duration_s();
 }
 BENCHMARK(BM_PlanCycleWarm)->DenseRange(0, 2)->Arg(4)->Arg(8)->Arg(16)->Arg(32)->Unit(benchmark::kMillisecond);
 
@@ -158,11 +160,13 @@ struct FixedProblem {
 
 void BM_PlanSolve(benchmark::State& state) {
   FixedProblem fp(static_cast<int>(state.range(0)));
-  SolverOptions options;
+  SolverOptions options = PlannerOptions{}.cycle.solver;
   options.max_iterations = kIterations;
   options.gradient_tolerance = 0.0;
   options.step_tolerance = 0.0;
   options.relative_cost_tolerance = 0.0;
+  // Second argument: -log10 of the initial damping factor tau (4 = the solver's default).
+  options.initial_damping_factor = std::pow(10.0, -static_cast<double>(state.range(1)));
   LevenbergMarquardt lm(options);
   SolverSummary summary;
   double linear = 0.0;
@@ -292,7 +296,9 @@ void BM_PlanCycleCeres(benchmark::State& state) {
   state.counters["linear_share"] = total > 0.0 ? linear / total : 0.0;
 }
 
-BENCHMARK(BM_PlanSolve)->DenseRange(0, 2)->Arg(4)->Arg(8)->Arg(16)->Arg(32)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PlanSolve)
+    ->ArgsProduct({{0, 1, 2, 4, 8, 16, 32}, {4, 8}})
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PlanCycleCeres)->DenseRange(0, 2)->Arg(4)->Arg(8)->Arg(16)->Arg(32)->Unit(benchmark::kMillisecond);
 
 }  // namespace
