@@ -10,7 +10,11 @@ planner:
   #   equal             same weights
   #   rude              robot band tighter, people expected to move: never for deployment
   effort: robot_takes_load
-  effort_ratio: 5.0             # [1, 1000]
+  # [1, 1000]. 8: with 5 the robot deviated less than the person under robot_takes_load
+  # (0.58 vs 0.64 m, open-space head-on); 8 gives 0.77 vs 0.44. At 10 the tighter human band
+  # pushed the robot into a slow backward creep (-0.09 m/s) in the confined corridor; 20 passes
+  # again (behaviour_test.cc): the effect is not monotonic, re-check when retuning.
+  effort_ratio: 8.0
 
   # Local goal: this much path length of the global path, from the point nearest to the robot,
   # gives the robot band's via-points; its end is the band's last (fixed) pose. [0.5, 50] m

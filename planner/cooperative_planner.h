@@ -50,7 +50,7 @@ struct PlannerOptions {
   // taken from the RobotProfile.
   TermsOptions terms;
   EffortPreset effort = EffortPreset::kRobotTakesLoad;
-  double effort_ratio = 5.0;          // weight ratio of the tight band to the loose one
+  double effort_ratio = 8.0;          // weight ratio of the tight band to the loose one
   double local_window_m = 4.0;        // path length of the global path used as local goal
   int obstacles_per_pose = 3;         // nearest obstacle points with a term, per band pose
   int moving_obstacles_per_pose = 2;  // nearest humans without a band, per robot pose

@@ -173,7 +173,8 @@ TEST(Behaviour, EffortPresetsShiftTheAvoidanceBetweenRobotAndHuman) {
   EXPECT_GT(equal.robot, rude.robot + 0.05);
   EXPECT_LT(load.human, equal.human - 0.05);
   EXPECT_LT(equal.human, rude.human - 0.05);
-  // Rude: the person is expected to do most of the avoiding.
+  // The default has the robot do most of the avoiding; rude expects it from the person.
+  EXPECT_GT(load.robot, load.human);
   EXPECT_LT(rude.robot, rude.human);
 }
 
