@@ -25,6 +25,7 @@
 #include "daemon/navigator.h"
 #include "daemon/signals.h"
 #include "daemon/systemd_notify.h"
+#include "global/ompl_log.h"
 #include "transport/participant.h"
 #include "transport/typed.h"
 
@@ -211,6 +212,7 @@ int Main(int argc, char** argv) {
 
   spdlog::set_default_logger(spdlog::stderr_logger_st("coopnavd"));
   spdlog::set_pattern("%l: %v");
+  global::InstallOmplLogToSpdlog();  // OMPL's Debian build logs at DEBUG on stdout otherwise
 
   YAML::Node effective;
   NavigatorOptions options;

@@ -59,7 +59,7 @@ struct PlannerOptions {
   int prediction_samples = 10;
 };
 
-// Reads the `planner:` section (config/planner.yaml): keys cycle, effort, terms, ...; every key
+// Reads the `planner:` section (the planner: section of config/coopnavd.yaml): keys cycle, effort, terms, ...; every key
 // range checked, errors collected in the reader (its root's Finish() throws).
 PlannerOptions ReadPlannerOptions(OptionsReader& planner_section);
 

@@ -178,9 +178,10 @@ void CooperativeTerms::AddTerms(const BandGraph& graph, Problem& problem) {
   }
   const auto& hh = terms_.human_human_safety;
   if (hh.enabled) {
-    const int n = graph.num_poses();
     for (int k = 1; k < graph.num_agents(); ++k) {
       for (int l = k + 1; l < graph.num_agents(); ++l) {
+        // Human bands cover only their prediction horizon (band.h): pair where both exist.
+        const int n = std::min(graph.bands().num_poses(k), graph.bands().num_poses(l));
         auto* term = Make<HumanHumanSafetyTerm>(terms_.human_radius_m, terms_.human_radius_m,
                                                 hh.min_distance_m, terms_.penalty_epsilon);
         pair_slots_.push_back({term, k, l});
@@ -265,7 +266,8 @@ void CooperativeTerms::AddRobotTerms(const BandGraph& graph, Problem& problem) {
 
 void CooperativeTerms::AddHumanTerms(const BandGraph& graph, Problem& problem, int agent) {
   const TermsOptions& o = terms_;
-  const int n = graph.num_poses();
+  // A human band has only the grid poses within its prediction horizon (band.h).
+  const int n = graph.bands().num_poses(agent);
   const double eps = o.penalty_epsilon;
   HumanSlot slot;
   slot.start = Make<HumanStartAccelerationTerm>(o.human_acceleration.max_linear_mps2,
@@ -313,7 +315,9 @@ void CooperativeTerms::AddHumanTerms(const BandGraph& graph, Problem& problem, i
 
 void CooperativeTerms::AddSocialTerms(const BandGraph& graph, Problem& problem, int agent) {
   const TermsOptions& o = terms_;
-  const int n = graph.num_poses();
+  // Social terms pair robot pose i with human pose i (same time t_i) where the human band has
+  // that pose: within its prediction horizon.
+  const int n = graph.bands().num_poses(agent);
   const double eps = o.penalty_epsilon;
   HumanSlot& slot = human_slots_[agent - 1];
   if (o.human_robot_safety.enabled) {

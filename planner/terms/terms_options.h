@@ -1,6 +1,6 @@
 // Options of every optimiser cost term: enabled flag, weight (gamma in paper eq. 1; the graph
 // multiplies each residual by sqrt(weight)) and the term's thresholds. Defaults are those of
-// the `planner.terms` section of config/planner.yaml (planner-formulas.md, "Default values seen
+// the `planner.terms` section of the planner: section of config/coopnavd.yaml (planner-formulas.md, "Default values seen
 // in reference configurations"; where the table gives a range the chosen value is stated in
 // the yaml). robot_model, robot_footprint and the robot's velocity / acceleration limits are
 // not configuration of the planner: CooperativePlanner sets them from the RobotProfile.
@@ -92,7 +92,7 @@ struct TermsOptions {
     double weight = 20.0;
     double min_distance_m = 0.6;
     friend bool operator==(const Safety&, const Safety&) = default;
-  } human_robot_safety{true, 200.0, 0.6};  // weight tuned, see config/planner.yaml
+  } human_robot_safety{true, 200.0, 0.6};  // weight tuned, see the planner: section of config/coopnavd.yaml
   Safety human_human_safety{true, 20.0, 0.2};
   struct TimeToCollision {
     bool enabled = true;
@@ -105,7 +105,7 @@ struct TermsOptions {
   struct Directional {
     bool enabled = true;
     double weight = 20.0;
-    double threshold_per_s = 1.0;  // tuned for the corrected sign, see config/planner.yaml
+    double threshold_per_s = 1.0;  // tuned for the corrected sign, see the planner: section of config/coopnavd.yaml
     friend bool operator==(const Directional&, const Directional&) = default;
   } directional;
   struct RelativeVelocity {
@@ -125,7 +125,7 @@ struct TermsOptions {
   friend bool operator==(const TermsOptions&, const TermsOptions&) = default;
 };
 
-// Reads every key of the terms section (`planner.terms` in config/planner.yaml) from `reader`,
+// Reads every key of the terms section (`planner.terms` in the planner: section of config/coopnavd.yaml) from `reader`,
 // range checking each value; errors are collected in the reader (its root's Finish() throws).
 TermsOptions ReadTermsOptions(OptionsReader& reader);
 

@@ -16,7 +16,7 @@ using scenarios::Scene;
 using scenarios::Walker;
 
 const SteadyClock kClock;
-const std::string kShippedConfig = std::string(COOPNAV_SOURCE_DIR) + "/config/planner.yaml";
+const std::string kShippedConfig = std::string(COOPNAV_SOURCE_DIR) + "/config/coopnavd.yaml";
 
 std::string FinishError(OptionsReader& r) {
   try {
@@ -29,6 +29,7 @@ std::string FinishError(OptionsReader& r) {
 
 TEST(PlannerOptions, ShippedConfigEqualsTheStructDefaults) {
   OptionsReader root = OptionsReader::FromFile(kShippedConfig);
+  root.SkipAllExcept("planner");
   OptionsReader section = root.Child("planner");
   const PlannerOptions o = ReadPlannerOptions(section);
   EXPECT_EQ(FinishError(root), "");

@@ -10,7 +10,7 @@
 namespace coopnav::planner {
 namespace {
 
-const std::string kShippedConfig = std::string(COOPNAV_SOURCE_DIR) + "/config/planner.yaml";
+const std::string kShippedConfig = std::string(COOPNAV_SOURCE_DIR) + "/config/coopnavd.yaml";
 
 // The shipped `planner.terms` sub-map as YAML text (yaml-cpp keeps the scalars as written).
 std::string ShippedTermsText() {
