@@ -1,3 +1,3 @@
-foreach(dir dds_exchange)
+foreach(dir dds_exchange coopnav)
   add_subdirectory(${dir})
 endforeach()

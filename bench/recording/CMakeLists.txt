@@ -1,0 +1,3 @@
+add_executable(bench_recording recording_bench.cc)
+coopnav_common_settings(bench_recording)
+target_link_libraries(bench_recording PRIVATE coopnav_recording benchmark::benchmark)

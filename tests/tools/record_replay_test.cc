@@ -1,0 +1,213 @@
+// record -> replay -> record over real DDS, through the `coopnav` binary: the first recording
+// holds exactly what was published (CDR payloads byte for byte, arrival times matching the send
+// times), the replay of it recorded again holds the same payloads with the same timing, and
+// both recorders were stopped with SIGINT and still left finalised, valid files.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "recording/mcap_reader.h"
+#include "testing/sample_messages.h"
+#include "transport/participant.h"
+#include "transport/typed.h"
+
+extern char** environ;
+
+namespace coopnav {
+namespace {
+
+const std::string kCoopnav = std::string(COOPNAV_BIN_DIR) + "/coopnav";
+
+int TestDomain() {
+  const char* env = std::getenv("COOPNAV_TEST_DOMAIN_ID");
+  return env != nullptr ? std::atoi(env) : 78;
+}
+
+std::string TempPath(const std::string& name) {
+  return (std::filesystem::temp_directory_path() /
+          ("coopnav_rr_" + name + "_" + std::to_string(::getpid()) + ".mcap"))
+      .string();
+}
+
+pid_t Spawn(const std::vector<std::string>& args) {
+  std::vector<char*> argv;
+  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  pid_t pid = -1;
+  if (posix_spawn(&pid, argv[0], nullptr, nullptr, argv.data(), environ) != 0) return -1;
+  return pid;
+}
+
+// Waits up to `timeout` for the child; -1 if it did not exit (then it is killed).
+int WaitExit(pid_t pid, std::chrono::seconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  int status = 0;
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (waitpid(pid, &status, WNOHANG) == pid) return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  kill(pid, SIGKILL);
+  waitpid(pid, &status, 0);
+  return -1;
+}
+
+std::vector<std::string> RecordCommand(const std::string& out) {
+  return {kCoopnav, "record", "--topics", "rt/humans/tracks,rt/scan", "--qos", "reliable_stream",
+          "--out", out, "--domain", std::to_string(TestDomain()), "--compression", "lz4"};
+}
+
+// "" when equal, else where they first differ (a readable failure instead of two byte dumps).
+std::string Difference(const std::vector<uint8_t>& got, const std::vector<uint8_t>& want) {
+  if (got == want) return "";
+  size_t i = 0;
+  while (i < got.size() && i < want.size() && got[i] == want[i]) ++i;
+  return "sizes " + std::to_string(got.size()) + "/" + std::to_string(want.size()) +
+         ", first difference at byte " + std::to_string(i);
+}
+
+// The recorder stores what coopnav's typed reader received, serialised again (transport/typed.h
+// SerializeCdr): the yaw <-> quaternion conversion of transport/convert.cc is not bit-exact, so a
+// heading can move by an ulp per trip through DDS. Scans have no angle and must be identical byte
+// for byte; tracks must decode to the same message with headings equal to 1e-12 rad.
+std::string PayloadDifference(const std::string& topic, const std::vector<uint8_t>& got,
+                              const std::vector<uint8_t>& want) {
+  if (topic != "rt/humans/tracks") return Difference(got, want);
+  TrackedHumansMsg g, w;
+  if (!transport::DeserializeCdr(got.data(), got.size(), &g)) return "recorded bytes do not decode";
+  if (!transport::DeserializeCdr(want.data(), want.size(), &w)) return "expected bytes do not decode";
+  if (g.humans.size() != w.humans.size()) return "different number of humans";
+  for (size_t i = 0; i < g.humans.size(); ++i) {
+    if (std::abs(g.humans[i].pose.theta - w.humans[i].pose.theta) > 1e-12) return "heading differs";
+    g.humans[i].pose.theta = w.humans[i].pose.theta;
+  }
+  return g == w ? "" : "decoded tracks differ";
+}
+
+struct Recorded {
+  uint64_t log_time;
+  std::vector<uint8_t> cdr;
+};
+
+// topic -> messages in log-time order, from a strictly opened (finalised) file.
+std::map<std::string, std::vector<Recorded>> Load(const std::string& path) {
+  std::map<std::string, std::vector<Recorded>> out;
+  recording::McapReader r;
+  EXPECT_TRUE(r.Open(path)) << r.error();
+  EXPECT_TRUE(r.Verify()) << r.error();
+  EXPECT_TRUE(r.ReadMessages([&](const recording::McapMessageView& m) {
+    out[m.channel->topic].push_back({m.log_time, {m.data.begin(), m.data.end()}});
+    return true;
+  })) << r.error();
+  return out;
+}
+
+TEST(RecordReplay, PayloadsAndTimingSurviveRecordReplayRecord) {
+  const std::string first = TempPath("first");
+  const std::string second = TempPath("second");
+  constexpr int kTicks = 30;
+  constexpr auto kPeriod = std::chrono::milliseconds(50);
+
+  // 1. Record what this test publishes: tracks every tick (20 Hz), a scan every other tick.
+  std::map<std::string, std::vector<std::vector<uint8_t>>> sent;
+  std::map<std::string, std::vector<double>> sent_at_s;  // relative to the first send
+  {
+    const pid_t recorder = Spawn(RecordCommand(first));
+    ASSERT_GT(recorder, 0);
+    transport::ParticipantOptions po;
+    po.domain_id = TestDomain();
+    std::string error;
+    auto participant = transport::Participant::Create(po, &error);
+    ASSERT_NE(participant, nullptr) << error;
+    transport::Writer<TrackedHumansMsg> tracks(*participant, "rt/humans/tracks",
+                                               transport::TopicKind::kReliableStream);
+    transport::Writer<LaserScanMsg> scans(*participant, "rt/scan", transport::TopicKind::kReliableStream);
+    ASSERT_TRUE(tracks.ok() && scans.ok());
+    ASSERT_TRUE(tracks.WaitForReaders(1, Duration::FromSeconds(20))) << "recorder never subscribed";
+    ASSERT_TRUE(scans.WaitForReaders(1, Duration::FromSeconds(20)));
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));  // reader side of the match
+
+    const auto start = std::chrono::steady_clock::now();
+    for (int k = 0; k < kTicks; ++k) {
+      std::this_thread::sleep_until(start + k * kPeriod);
+      const double at = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      const auto t = testing::AfterWire(testing::MakeTrackedHumans(5 + k % 7, k));
+      std::vector<uint8_t> cdr;
+      ASSERT_TRUE(transport::SerializeCdr(t, &cdr));
+      sent["rt/humans/tracks"].push_back(cdr);
+      sent_at_s["rt/humans/tracks"].push_back(at);
+      ASSERT_TRUE(tracks.Write(t));
+      if (k % 2 == 0) {
+        const auto s = testing::AfterWire(testing::MakeScan(360, k));
+        ASSERT_TRUE(transport::SerializeCdr(s, &cdr));
+        sent["rt/scan"].push_back(cdr);
+        sent_at_s["rt/scan"].push_back(at);
+        ASSERT_TRUE(scans.Write(s));
+      }
+    }
+    ASSERT_TRUE(tracks.WaitForAcknowledgments(Duration::FromSeconds(5)));
+    ASSERT_TRUE(scans.WaitForAcknowledgments(Duration::FromSeconds(5)));
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));  // recorder drains every 5 ms
+    ASSERT_EQ(kill(recorder, SIGINT), 0);
+    ASSERT_EQ(WaitExit(recorder, std::chrono::seconds(15)), 0);
+  }
+  const auto a = Load(first);
+  ASSERT_EQ(a.size(), 2u);
+  const uint64_t a0 = std::min(a.at("rt/humans/tracks").front().log_time, a.at("rt/scan").front().log_time);
+  for (const auto& [topic, messages] : a) {
+    ASSERT_EQ(messages.size(), sent[topic].size()) << topic;
+    for (size_t i = 0; i < messages.size(); ++i) {
+      EXPECT_EQ(PayloadDifference(topic, messages[i].cdr, sent[topic][i]), "") << topic << " #" << i;
+      // Arrival (log) time tracks the send time: local DDS delivers in well under 25 ms.
+      EXPECT_NEAR(static_cast<double>(messages[i].log_time - a0) * 1e-9, sent_at_s[topic][i], 0.025)
+          << topic << " #" << i;
+    }
+  }
+
+  // 2. Replay the first recording while recording again.
+  {
+    const pid_t recorder = Spawn(RecordCommand(second));
+    ASSERT_GT(recorder, 0);
+    const pid_t replay = Spawn({kCoopnav, "replay", first, "--wait-subscribers", "20", "--domain",
+                                std::to_string(TestDomain())});
+    ASSERT_GT(replay, 0);
+    ASSERT_EQ(WaitExit(replay, std::chrono::seconds(40)), 0);
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    ASSERT_EQ(kill(recorder, SIGINT), 0);
+    ASSERT_EQ(WaitExit(recorder, std::chrono::seconds(15)), 0);
+  }
+  const auto b = Load(second);
+  ASSERT_EQ(b.size(), 2u);
+  const uint64_t b0 = std::min(b.at("rt/humans/tracks").front().log_time, b.at("rt/scan").front().log_time);
+  for (const auto& [topic, messages] : b) {
+    const auto& original = a.at(topic);
+    ASSERT_EQ(messages.size(), original.size()) << topic;
+    for (size_t i = 0; i < messages.size(); ++i) {
+      EXPECT_EQ(PayloadDifference(topic, messages[i].cdr, original[i].cdr), "") << topic << " #" << i;
+      EXPECT_NEAR(static_cast<double>(messages[i].log_time - b0) * 1e-9,
+                  static_cast<double>(original[i].log_time - a0) * 1e-9, 0.025)
+          << topic << " #" << i;
+    }
+  }
+  std::filesystem::remove(first);
+  std::filesystem::remove(second);
+}
+
+TEST(RecordReplay, RecordRejectsUnknownTopicsWithoutAType) {
+  const pid_t p = Spawn({kCoopnav, "record", "--topics", "rt/unknown", "--out", TempPath("bad"),
+                         "--domain", std::to_string(TestDomain())});
+  ASSERT_GT(p, 0);
+  EXPECT_EQ(WaitExit(p, std::chrono::seconds(10)), 2);
+}
+
+}  // namespace
+}  // namespace coopnav
