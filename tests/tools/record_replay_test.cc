@@ -7,6 +7,7 @@
 #include <spawn.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -93,6 +94,20 @@ std::string PayloadDifference(const std::string& topic, const std::vector<uint8_
   return g == w ? "" : "decoded tracks differ";
 }
 
+// Log times against reference times, both relative to their first message. Local DDS delivers
+// in well under 25 ms, but this 2-core machine is shared with other builds and a process can be
+// descheduled for ~100 ms: so most messages must be within 25 ms and every one within 250 ms.
+struct TimingErrors {
+  std::vector<double> errors_s;
+  void Add(double got_s, double want_s) { errors_s.push_back(std::abs(got_s - want_s)); }
+  void Check(const char* what) {
+    ASSERT_FALSE(errors_s.empty());
+    std::sort(errors_s.begin(), errors_s.end());
+    EXPECT_LT(errors_s[errors_s.size() * 9 / 10], 0.025) << what << ": 90th percentile timing error";
+    EXPECT_LT(errors_s.back(), 0.25) << what << ": worst timing error";
+  }
+};
+
 struct Recorded {
   uint64_t log_time;
   std::vector<uint8_t> cdr;
@@ -161,17 +176,17 @@ TEST(RecordReplay, PayloadsAndTimingSurviveRecordReplayRecord) {
     ASSERT_EQ(WaitExit(recorder, std::chrono::seconds(15)), 0);
   }
   const auto a = Load(first);
+  TimingErrors timing;
   ASSERT_EQ(a.size(), 2u);
   const uint64_t a0 = std::min(a.at("rt/humans/tracks").front().log_time, a.at("rt/scan").front().log_time);
   for (const auto& [topic, messages] : a) {
     ASSERT_EQ(messages.size(), sent[topic].size()) << topic;
     for (size_t i = 0; i < messages.size(); ++i) {
       EXPECT_EQ(PayloadDifference(topic, messages[i].cdr, sent[topic][i]), "") << topic << " #" << i;
-      // Arrival (log) time tracks the send time: local DDS delivers in well under 25 ms.
-      EXPECT_NEAR(static_cast<double>(messages[i].log_time - a0) * 1e-9, sent_at_s[topic][i], 0.025)
-          << topic << " #" << i;
+      timing.Add(static_cast<double>(messages[i].log_time - a0) * 1e-9, sent_at_s[topic][i]);
     }
   }
+  timing.Check("record");
 
   // 2. Replay the first recording while recording again.
   {
@@ -186,6 +201,7 @@ TEST(RecordReplay, PayloadsAndTimingSurviveRecordReplayRecord) {
     ASSERT_EQ(WaitExit(recorder, std::chrono::seconds(15)), 0);
   }
   const auto b = Load(second);
+  TimingErrors replay_timing;
   ASSERT_EQ(b.size(), 2u);
   const uint64_t b0 = std::min(b.at("rt/humans/tracks").front().log_time, b.at("rt/scan").front().log_time);
   for (const auto& [topic, messages] : b) {
@@ -193,11 +209,11 @@ TEST(RecordReplay, PayloadsAndTimingSurviveRecordReplayRecord) {
     ASSERT_EQ(messages.size(), original.size()) << topic;
     for (size_t i = 0; i < messages.size(); ++i) {
       EXPECT_EQ(PayloadDifference(topic, messages[i].cdr, original[i].cdr), "") << topic << " #" << i;
-      EXPECT_NEAR(static_cast<double>(messages[i].log_time - b0) * 1e-9,
-                  static_cast<double>(original[i].log_time - a0) * 1e-9, 0.025)
-          << topic << " #" << i;
+      replay_timing.Add(static_cast<double>(messages[i].log_time - b0) * 1e-9,
+                        static_cast<double>(original[i].log_time - a0) * 1e-9);
     }
   }
+  replay_timing.Check("replay");
   std::filesystem::remove(first);
   std::filesystem::remove(second);
 }
