@@ -218,11 +218,51 @@ TEST(RecordReplay, PayloadsAndTimingSurviveRecordReplayRecord) {
   std::filesystem::remove(second);
 }
 
-TEST(RecordReplay, RecordRejectsUnknownTopicsWithoutAType) {
-  const pid_t p = Spawn({kCoopnav, "record", "--topics", "rt/unknown", "--out", TempPath("bad"),
-                         "--domain", std::to_string(TestDomain())});
+TEST(RecordReplay, RecordRejectsTypesItDoesNotKnow) {
+  const pid_t p = Spawn({kCoopnav, "record", "--topics", "rt/x=foo_msgs/msg/Bar", "--out",
+                         TempPath("bad"), "--domain", std::to_string(TestDomain())});
   ASSERT_GT(p, 0);
   EXPECT_EQ(WaitExit(p, std::chrono::seconds(10)), 2);
+}
+
+// --all finds topics by discovery, whatever their names, and records those of coopnav types.
+TEST(RecordReplay, RecordAllDiscoversTopicsAndTheirTypes) {
+  const std::string out = TempPath("all");
+  const pid_t recorder = Spawn({kCoopnav, "record", "--all", "--out", out, "--domain",
+                                std::to_string(TestDomain())});
+  ASSERT_GT(recorder, 0);
+  transport::ParticipantOptions po;
+  po.domain_id = TestDomain();
+  std::string error;
+  auto participant = transport::Participant::Create(po, &error);
+  ASSERT_NE(participant, nullptr) << error;
+  transport::Writer<OdometryMsg> odom(*participant, "rt/odom", transport::TopicKind::kSensor);
+  transport::Writer<TrackedHumansMsg> custom(*participant, "rt/elsewhere/people",
+                                             transport::TopicKind::kReliableStream);
+  ASSERT_TRUE(odom.WaitForReaders(1, Duration::FromSeconds(20))) << "rt/odom never discovered";
+  ASSERT_TRUE(custom.WaitForReaders(1, Duration::FromSeconds(20))) << "custom topic never discovered";
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  for (int k = 0; k < 20; ++k) {
+    ASSERT_TRUE(odom.Write(testing::MakeOdometry(k)));
+    ASSERT_TRUE(custom.Write(testing::MakeTrackedHumans(3, k)));
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  ASSERT_TRUE(custom.WaitForAcknowledgments(Duration::FromSeconds(5)));
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  ASSERT_EQ(kill(recorder, SIGINT), 0);
+  ASSERT_EQ(WaitExit(recorder, std::chrono::seconds(15)), 0);
+
+  recording::McapReader r;
+  ASSERT_TRUE(r.Open(out)) << r.error();
+  std::map<std::string, std::string> types;
+  for (const auto& [id, c] : r.channels()) types[c.topic] = r.SchemaOf(c)->name;
+  EXPECT_EQ(types["rt/odom"], "nav_msgs/msg/Odometry");
+  EXPECT_EQ(types["rt/elsewhere/people"], "coopnav_msgs/msg/TrackedHumans");
+  std::map<std::string, int> counts;
+  for (const auto& [id, n] : r.statistics().channel_message_counts) counts[r.channels().at(id).topic] = static_cast<int>(n);
+  EXPECT_EQ(counts["rt/elsewhere/people"], 20);  // reliable publisher: recorded reliably
+  EXPECT_GE(counts["rt/odom"], 15);              // best effort: local loss is rare, not impossible
+  std::filesystem::remove(out);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cstdio>
 #include <memory>
+#include <set>
 #include <string>
 #include <thread>
 #include <vector>
@@ -12,6 +13,7 @@
 #include "tools/coopnav/mcap_topics.h"
 #include "tools/coopnav/message_types.h"
 #include "tools/coopnav/subcommand.h"
+#include "tools/coopnav/topic_discovery.h"
 
 namespace coopnav::tools {
 namespace {
@@ -36,21 +38,22 @@ struct Subscription {
   uint64_t written = 0;
 };
 
-// "topic" (a default topic) or "topic=pkg/msg/Type[:kind]" or "topic=Type".
+// "topic=pkg/msg/Type" (or the DDS type name), or a default topic's name. Any other bare name
+// sets *needs_discovery: its type is learnt from the first publisher seen.
 bool ResolveTopic(const std::string& entry, const std::string& qos_override, Subscription* out,
-                  std::string* error) {
+                  bool* needs_discovery, std::string* error) {
   const size_t eq = entry.find('=');
   out->topic = entry.substr(0, eq);
   const DefaultTopic* d = FindDefaultTopic(out->topic);
   std::string type_name;
+  *needs_discovery = false;
   if (eq != std::string::npos) {
     type_name = entry.substr(eq + 1);
   } else if (d != nullptr) {
     type_name = d->ros2_type;
   } else {
-    *error = "topic " + out->topic + " is not one of coopnav's; give its type as " + out->topic +
-             "=pkg/msg/Type";
-    return false;
+    *needs_discovery = true;
+    return true;
   }
   out->type = FindMessageType(type_name);
   if (out->type == nullptr) {
@@ -63,25 +66,26 @@ bool ResolveTopic(const std::string& entry, const std::string& qos_override, Sub
 }
 
 int RunRecord(const RecordArgs& a) {
-  std::vector<std::string> entries = SplitList(a.topics);
-  if (a.all) {
-    for (const auto& d : DefaultTopics()) entries.push_back(d.topic);
-  }
-  if (entries.empty()) {
+  const std::vector<std::string> entries = SplitList(a.topics);
+  if (entries.empty() && !a.all) {
     std::fprintf(stderr, "coopnav record: nothing to record: give --topics or --all\n");
     return 2;
   }
-  std::vector<Subscription> subs;
+  std::vector<Subscription> initial;
+  std::set<std::string> awaited;  // bare topic names whose type discovery will tell
   for (const auto& e : entries) {
     Subscription s;
+    bool needs_discovery = false;
     std::string error;
-    if (!ResolveTopic(e, a.qos, &s, &error)) {
+    if (!ResolveTopic(e, a.qos, &s, &needs_discovery, &error)) {
       std::fprintf(stderr, "coopnav record: %s\n", error.c_str());
       return 2;
     }
-    bool duplicate = false;
-    for (const auto& other : subs) duplicate = duplicate || other.topic == s.topic;
-    if (!duplicate) subs.push_back(std::move(s));
+    if (needs_discovery) {
+      awaited.insert(s.topic);
+    } else {
+      initial.push_back(std::move(s));
+    }
   }
 
   std::string error;
@@ -89,6 +93,14 @@ int RunRecord(const RecordArgs& a) {
   if (!participant) {
     std::fprintf(stderr, "coopnav record: %s\n", error.c_str());
     return 1;
+  }
+  std::unique_ptr<TopicDiscovery> discovery;
+  if (a.all || !awaited.empty()) {
+    discovery = TopicDiscovery::Create(a.participant, &error);
+    if (!discovery) {
+      std::fprintf(stderr, "coopnav record: %s\n", error.c_str());
+      return 1;
+    }
   }
   recording::McapWriter writer;
   recording::McapWriterOptions wo;
@@ -100,20 +112,48 @@ int RunRecord(const RecordArgs& a) {
   Ros2ChannelTable channels(&writer);
   // Log times are UNIX-epoch arrival times, like rosbag2's.
   static const SystemClock system_clock;
-  for (auto& s : subs) {
+  std::vector<Subscription> subs;
+  std::set<std::string> subscribed, skipped;
+  auto add = [&](Subscription s) -> bool {
+    if (!subscribed.insert(s.topic).second) return true;
     s.channel = channels.Channel(s.topic, s.type->ros2_name, s.kind, &error);
     if (s.channel == 0) {
       std::fprintf(stderr, "coopnav record: %s\n", error.c_str());
-      return 1;
+      return false;
     }
     s.tap = s.type->subscribe(*participant, s.topic, s.kind, &system_clock);
     if (!s.tap->ok()) {
       std::fprintf(stderr, "coopnav record: %s: %s\n", s.topic.c_str(), s.tap->error().c_str());
-      return 1;
+      return false;
     }
-    std::fprintf(stderr, "recording %s (%s, %s QoS)\n", s.topic.c_str(), s.type->ros2_name.c_str(),
+    std::fprintf(stderr, "\rrecording %s (%s, %s QoS)          \n", s.topic.c_str(), s.type->ros2_name.c_str(),
                  std::string(transport::ToString(s.kind)).c_str());
+    subs.push_back(std::move(s));
+    return true;
+  };
+  for (auto& s : initial) {
+    if (!add(std::move(s))) return 1;
   }
+  // Subscribes to newly discovered topics that --all or a bare --topics name asks for.
+  auto discover = [&]() -> bool {
+    if (!discovery) return true;
+    for (const auto& d : discovery->TakeNew()) {
+      if (subscribed.contains(d.topic) || (!a.all && !awaited.contains(d.topic))) continue;
+      Subscription s;
+      s.topic = d.topic;
+      s.type = FindMessageType(d.dds_type);
+      if (s.type == nullptr) {
+        if (skipped.insert(d.topic).second) {
+          std::fprintf(stderr, "\nnot recording %s: type %s is not one of coopnav's\n", d.topic.c_str(),
+                       d.dds_type.c_str());
+        }
+        continue;
+      }
+      s.kind = a.qos.empty() ? d.kind : *ParseTopicKind(a.qos);
+      if (!add(std::move(s))) return false;
+    }
+    return true;
+  };
   InstallStopHandlers();
 
   const auto start = std::chrono::steady_clock::now();
@@ -137,6 +177,10 @@ int RunRecord(const RecordArgs& a) {
     }
   };
   while (!StopRequested() && !failed) {
+    if (!discover()) {
+      failed = true;
+      break;
+    }
     const auto now = std::chrono::steady_clock::now();
     const double elapsed = std::chrono::duration<double>(now - start).count();
     if (a.duration_s > 0 && elapsed >= a.duration_s) break;
@@ -176,9 +220,12 @@ int RunRecord(const RecordArgs& a) {
 RunFn SetupRecord(CLI::App* app) {
   auto a = std::make_shared<RecordArgs>();
   auto* topics = app->add_option("--topics", a->topics,
-                                 "comma-separated topics: a default topic name (rt/scan) or "
-                                 "topic=pkg/msg/Type for any other name");
-  auto* all = app->add_flag("--all", a->all, "every default topic of docs/topics.md");
+                                 "comma-separated topics: topic=pkg/msg/Type, a default topic "
+                                 "name (rt/scan), or any name whose type is learnt from its "
+                                 "publisher");
+  auto* all = app->add_flag("--all", a->all,
+                            "every topic of a coopnav type that is published, discovered while "
+                            "recording (QoS chosen to match each publisher)");
   topics->excludes(all);
   app->add_option("--out", a->out, "MCAP file to write")->required();
   app->add_option("--duration", a->duration_s, "stop after this many seconds (0: until Ctrl-C)")
