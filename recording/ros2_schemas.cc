@@ -96,7 +96,9 @@ bool Ros2MsgDefinition(std::string_view ros2_type, std::string* text, std::strin
   for (const auto& dep : deps) {
     if (!out.empty() && out.back() != '\n') out += '\n';
     out += std::string(80, '=');
-    out += "\nMSG: " + dep + "\n";
+    // "MSG: pkg/Name", the spelling of the field types in the .msg texts: readers (Foxglove's
+    // @foxglove/rosmsg) match the two literally, and "pkg/msg/Name" fails there.
+    out += "\nMSG: " + dep.substr(0, dep.find('/')) + dep.substr(dep.rfind('/')) + "\n";
     out += *FindText(dep);
   }
   *text = std::move(out);

@@ -1,6 +1,9 @@
 // The ROS 2 profile of MCAP for our types: schema encoding "ros2msg" whose data is the complete
 // message definition (the type's .msg text, then every type it depends on, each after a line of
-// 80 '=' and a "MSG: pkg/msg/Name" line, as rosbag2 writes it), message encoding "cdr".
+// 80 '=' and a "MSG: pkg/Name" line), message encoding "cdr". rosbag2's encoding note shows
+// "MSG: pkg/msg/Name", but Foxglove's parser matches the MSG name against the field type as
+// spelled in the .msg text ("std_msgs/Header header"), so we write "pkg/Name"; the optional
+// @mcap/core cross-check test decodes our messages with it.
 //
 // The .msg texts are embedded at build time from idl/coopnav_msgs/msg and the ROS 2 interface
 // definitions in ${COOPNAV_SHARED_DIR}/ros2_interfaces.

@@ -29,10 +29,10 @@ TEST(Ros2Schemas, TrackedHumansCarriesEveryDependencyOnce) {
   const std::string top = Slurp(std::string(COOPNAV_SOURCE_DIR) + "/idl/coopnav_msgs/msg/TrackedHumans.msg");
   ASSERT_FALSE(top.empty());
   EXPECT_EQ(text.substr(0, top.size()), top) << "the top-level definition comes first, verbatim";
-  for (const char* dep : {"coopnav_msgs/msg/TrackedHuman", "std_msgs/msg/Header",
-                          "builtin_interfaces/msg/Time", "geometry_msgs/msg/Pose",
-                          "geometry_msgs/msg/Point", "geometry_msgs/msg/Quaternion",
-                          "geometry_msgs/msg/Twist", "geometry_msgs/msg/Vector3"}) {
+  for (const char* dep : {"coopnav_msgs/TrackedHuman", "std_msgs/Header",
+                          "builtin_interfaces/Time", "geometry_msgs/Pose",
+                          "geometry_msgs/Point", "geometry_msgs/Quaternion",
+                          "geometry_msgs/Twist", "geometry_msgs/Vector3"}) {
     EXPECT_EQ(Count(text, std::string("\nMSG: ") + dep + "\n"), 1u) << dep;
   }
   const std::string separator = "\n" + std::string(80, '=') + "\nMSG: ";
@@ -45,7 +45,7 @@ TEST(Ros2Schemas, LaserScanFromTheRos2Definitions) {
   ASSERT_TRUE(Ros2MsgDefinition("sensor_msgs/msg/LaserScan", &text, &error)) << error;
   EXPECT_NE(text.find("float32[] ranges"), std::string::npos);
   EXPECT_EQ(Count(text, "\nMSG: "), 2u);  // std_msgs/Header, builtin_interfaces/Time
-  EXPECT_NE(text.find("\nMSG: std_msgs/msg/Header\n"), std::string::npos);
+  EXPECT_NE(text.find("\nMSG: std_msgs/Header\n"), std::string::npos);
 }
 
 TEST(Ros2Schemas, EveryEmbeddedTypeResolves) {
