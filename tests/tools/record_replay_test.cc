@@ -18,6 +18,8 @@
 #include <vector>
 
 #include "recording/mcap_reader.h"
+#include "recording/mcap_writer.h"
+#include "recording/ros2_schemas.h"
 #include "testing/sample_messages.h"
 #include "transport/participant.h"
 #include "transport/typed.h"
@@ -216,6 +218,61 @@ TEST(RecordReplay, PayloadsAndTimingSurviveRecordReplayRecord) {
   replay_timing.Check("replay");
   std::filesystem::remove(first);
   std::filesystem::remove(second);
+}
+
+// A source file written directly (no DDS): 2 s of scans and tracks at 10 Hz. Replayed at twice
+// the speed from 0.5 s in, scans only: 15 scans arrive, 50 ms apart, byte for byte.
+TEST(RecordReplay, ReplayHonoursRateStartAndTopics) {
+  const std::string source = TempPath("source");
+  const std::string out = TempPath("ratestart");
+  std::vector<std::vector<uint8_t>> scans;
+  {
+    recording::McapWriter w;
+    ASSERT_TRUE(w.Open(source, {}));
+    std::string def, error;
+    ASSERT_TRUE(recording::Ros2MsgDefinition("sensor_msgs/msg/LaserScan", &def, &error)) << error;
+    const uint16_t scan_schema = w.AddSchema("sensor_msgs/msg/LaserScan", "ros2msg", def);
+    ASSERT_TRUE(recording::Ros2MsgDefinition("coopnav_msgs/msg/TrackedHumans", &def, &error)) << error;
+    const uint16_t tracks_schema = w.AddSchema("coopnav_msgs/msg/TrackedHumans", "ros2msg", def);
+    const uint16_t scan_channel =
+        w.AddChannel(scan_schema, "rt/scan", "cdr", {{"coopnav_qos_kind", "reliable_stream"}});
+    const uint16_t tracks_channel =
+        w.AddChannel(tracks_schema, "rt/humans/tracks", "cdr", {{"coopnav_qos_kind", "reliable_stream"}});
+    const uint64_t t0 = 1'700'000'000'000'000'000ull;
+    for (int k = 0; k < 20; ++k) {
+      const uint64_t t = t0 + static_cast<uint64_t>(k) * 100'000'000ull;
+      std::vector<uint8_t> cdr;
+      ASSERT_TRUE(transport::SerializeCdr(testing::MakeScan(90, k), &cdr));
+      scans.push_back(cdr);
+      ASSERT_TRUE(w.WriteMessage(scan_channel, k, t, t, cdr.data(), cdr.size()));
+      ASSERT_TRUE(transport::SerializeCdr(testing::MakeTrackedHumans(2, k), &cdr));
+      ASSERT_TRUE(w.WriteMessage(tracks_channel, k, t, t, cdr.data(), cdr.size()));
+    }
+    ASSERT_TRUE(w.Close()) << w.error();
+  }
+  const pid_t recorder = Spawn(RecordCommand(out));
+  ASSERT_GT(recorder, 0);
+  const pid_t replay = Spawn({kCoopnav, "replay", source, "--rate", "2", "--start", "0.5", "--topics",
+                              "rt/scan", "--wait-subscribers", "20", "--domain", std::to_string(TestDomain())});
+  ASSERT_GT(replay, 0);
+  ASSERT_EQ(WaitExit(replay, std::chrono::seconds(40)), 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  ASSERT_EQ(kill(recorder, SIGINT), 0);
+  ASSERT_EQ(WaitExit(recorder, std::chrono::seconds(15)), 0);
+
+  const auto got = Load(out);
+  EXPECT_FALSE(got.contains("rt/humans/tracks")) << "--topics rt/scan replays scans only";
+  ASSERT_TRUE(got.contains("rt/scan"));
+  const auto& recorded = got.at("rt/scan");
+  ASSERT_EQ(recorded.size(), 15u);  // scans 5..19: from 0.5 s on
+  TimingErrors timing;
+  for (size_t i = 0; i < recorded.size(); ++i) {
+    EXPECT_EQ(Difference(recorded[i].cdr, scans[i + 5]), "") << "scan #" << i + 5;
+    timing.Add(static_cast<double>(recorded[i].log_time - recorded[0].log_time) * 1e-9, 0.05 * static_cast<double>(i));
+  }
+  timing.Check("--rate 2");
+  std::filesystem::remove(source);
+  std::filesystem::remove(out);
 }
 
 TEST(RecordReplay, RecordRejectsTypesItDoesNotKnow) {
