@@ -59,6 +59,21 @@ TEST(Crc32, MatchesTheStandardCheckValue) {
   EXPECT_EQ(Crc32("", 0), 0u);
   // Incremental use equals one pass.
   EXPECT_EQ(Crc32("6789", 4, Crc32("12345", 5)), 0xCBF43926u);
+  // The 8-bytes-at-a-time path agrees with the bytewise definition at every length and split.
+  std::vector<uint8_t> data(1000);
+  for (size_t i = 0; i < data.size(); ++i) data[i] = static_cast<uint8_t>(i * 131 + 7);
+  auto bitwise = [](const uint8_t* p, size_t n) {
+    uint32_t c = 0xFFFFFFFFu;
+    for (size_t i = 0; i < n; ++i) {
+      c ^= p[i];
+      for (int b = 0; b < 8; ++b) c = (c & 1u) != 0 ? 0xEDB88320u ^ (c >> 1) : c >> 1;
+    }
+    return c ^ 0xFFFFFFFFu;
+  };
+  for (size_t n : {0, 1, 7, 8, 9, 15, 16, 17, 63, 64, 999, 1000}) {
+    EXPECT_EQ(Crc32(data.data(), n), bitwise(data.data(), n)) << n;
+    EXPECT_EQ(Crc32(data.data() + n / 3, n - n / 3, Crc32(data.data(), n / 3)), bitwise(data.data(), n)) << n;
+  }
 }
 
 TEST(McapGolden, UnchunkedFileIsByteForByteTheSpecLayout) {
