@@ -157,18 +157,22 @@ void EncodeMessage(const MessageHeader& m, const uint8_t* data, size_t size,
   End(s, out);
 }
 
-void EncodeChunk(const ChunkHeader& c, const uint8_t* records, size_t size,
-                 std::vector<uint8_t>* out) {
-  const size_t s = Begin(Op::kChunk, out);
+void EncodeChunkPrefix(const ChunkHeader& c, uint64_t records_size, std::vector<uint8_t>* out) {
   ByteWriter w(out);
+  w.U8(static_cast<uint8_t>(Op::kChunk));
+  w.U64(8 + 8 + 8 + 4 + 4 + c.compression.size() + 8 + records_size);
   w.U64(c.message_start_time);
   w.U64(c.message_end_time);
   w.U64(c.uncompressed_size);
   w.U32(c.uncompressed_crc);
   w.String(c.compression);
-  w.U64(size);
-  w.Raw(records, size);
-  End(s, out);
+  w.U64(records_size);
+}
+
+void EncodeChunk(const ChunkHeader& c, const uint8_t* records, size_t size,
+                 std::vector<uint8_t>* out) {
+  EncodeChunkPrefix(c, size, out);
+  out->insert(out->end(), records, records + size);
 }
 
 void EncodeMessageIndex(const MessageIndex& m, std::vector<uint8_t>* out) {

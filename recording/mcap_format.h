@@ -170,6 +170,9 @@ void EncodeMessage(const MessageHeader& m, const uint8_t* data, size_t size,
 // The chunk record around already-compressed `records`.
 void EncodeChunk(const ChunkHeader& c, const uint8_t* records, size_t size,
                  std::vector<uint8_t>* out);
+// Everything of the chunk record before its `records` bytes (which the caller writes next), so
+// large chunks need not be copied into one buffer.
+void EncodeChunkPrefix(const ChunkHeader& c, uint64_t records_size, std::vector<uint8_t>* out);
 void EncodeMessageIndex(const MessageIndex& m, std::vector<uint8_t>* out);
 void EncodeChunkIndex(const ChunkIndex& c, std::vector<uint8_t>* out);
 void EncodeStatistics(const Statistics& s, std::vector<uint8_t>* out);

@@ -38,17 +38,17 @@ bool McapWriter::Open(const std::string& path, const McapWriterOptions& options)
   return WriteOut(head);
 }
 
-bool McapWriter::WriteOut(const std::vector<uint8_t>& bytes) {
-  if (bytes.empty()) return true;
-  if (std::fwrite(bytes.data(), 1, bytes.size(), file_) != bytes.size()) {
+bool McapWriter::WriteOut(const uint8_t* data, size_t size) {
+  if (size == 0) return true;
+  if (std::fwrite(data, 1, size, file_) != size) {
     return Fail("write to " + path_ + " failed: " + std::strerror(errno));
   }
   if (in_summary_) {
-    summary_crc_ = Crc32(bytes.data(), bytes.size(), summary_crc_);
+    summary_crc_ = Crc32(data, size, summary_crc_);
   } else {
-    data_crc_ = Crc32(bytes.data(), bytes.size(), data_crc_);
+    data_crc_ = Crc32(data, size, data_crc_);
   }
-  position_ += bytes.size();
+  position_ += size;
   return true;
 }
 
@@ -128,20 +128,22 @@ bool McapWriter::FlushChunk() {
   header.uncompressed_size = chunk_.size();
   header.uncompressed_crc = Crc32(chunk_.data(), chunk_.size());
   header.compression = std::string(CompressionName(options_.compression));
-  if (!Compress(options_.compression, chunk_.data(), chunk_.size(), &compressed_, &error_)) {
+  const bool compress = options_.compression != Compression::kNone;
+  if (compress && !Compress(options_.compression, chunk_.data(), chunk_.size(), &compressed_, &error_)) {
     return false;
   }
+  const std::vector<uint8_t>& records = compress ? compressed_ : chunk_;
   mcap::ChunkIndex ci;
   ci.message_start_time = header.message_start_time;
   ci.message_end_time = header.message_end_time;
   ci.chunk_start_offset = position_;
   ci.compression = header.compression;
-  ci.compressed_size = compressed_.size();
+  ci.compressed_size = records.size();
   ci.uncompressed_size = chunk_.size();
   scratch_.clear();
-  mcap::EncodeChunk(header, compressed_.data(), compressed_.size(), &scratch_);
-  ci.chunk_length = scratch_.size();
-  if (!WriteOut(scratch_)) return false;
+  mcap::EncodeChunkPrefix(header, records.size(), &scratch_);
+  ci.chunk_length = scratch_.size() + records.size();
+  if (!WriteOut(scratch_) || !WriteOut(records)) return false;
 
   // One MessageIndex per channel with messages in the chunk, in channel id order.
   const uint64_t index_start = position_;

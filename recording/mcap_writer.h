@@ -60,7 +60,9 @@ class McapWriter {
   uint64_t bytes_written() const { return position_; }
 
  private:
-  bool WriteOut(const std::vector<uint8_t>& bytes);  // appends to the file, CRC and position
+  // Append to the file, updating the running CRC and the position.
+  bool WriteOut(const std::vector<uint8_t>& bytes) { return WriteOut(bytes.data(), bytes.size()); }
+  bool WriteOut(const uint8_t* data, size_t size);
   bool FlushChunk();
   void AddToDataOrChunk(const std::vector<uint8_t>& record);
   bool Fail(const std::string& what);
