@@ -19,9 +19,12 @@ constexpr int kZstdLevel = 3;
 
 std::string_view CompressionName(Compression c) {
   switch (c) {
-    case Compression::kNone: return "";
-    case Compression::kZstd: return "zstd";
-    case Compression::kLz4: return "lz4";
+    case Compression::kNone:
+      return "";
+    case Compression::kZstd:
+      return "zstd";
+    case Compression::kLz4:
+      return "lz4";
   }
   return "";
 }

@@ -195,7 +195,8 @@ bool ParseFooter(std::span<const uint8_t> c, Footer* out);
 bool ParseSchema(std::span<const uint8_t> c, Schema* out);
 bool ParseChannel(std::span<const uint8_t> c, Channel* out);
 // `payload` points into `c`.
-bool ParseMessage(std::span<const uint8_t> c, MessageHeader* out, std::span<const uint8_t>* payload);
+bool ParseMessage(std::span<const uint8_t> c, MessageHeader* out,
+                  std::span<const uint8_t>* payload);
 // `records` points into `c` (compressed bytes).
 bool ParseChunk(std::span<const uint8_t> c, ChunkHeader* out, std::span<const uint8_t>* records);
 bool ParseMessageIndex(std::span<const uint8_t> c, MessageIndex* out);

@@ -67,7 +67,8 @@ bool McapReader::Open(const std::string& path, const McapReaderOptions& options)
   }
   mcap::RecordView rec;
   if (!mcap::ReadRecord(file.subspan(8), &rec) ||
-      rec.opcode != static_cast<uint8_t>(mcap::Op::kHeader) || !mcap::ParseHeader(rec.content, &header_)) {
+      rec.opcode != static_cast<uint8_t>(mcap::Op::kHeader) ||
+      !mcap::ParseHeader(rec.content, &header_)) {
     return Fail(path + ": missing or malformed Header record" + At(8));
   }
   data_start_ = 8 + rec.size();
@@ -117,7 +118,8 @@ bool McapReader::Open(const std::string& path, const McapReaderOptions& options)
   // Statistics of what is readable (ReadLinear tolerates the damage of a recovered file).
   return ReadLinear({}, [&](const McapMessageView& m) {
     auto& s = statistics_;
-    if (s.message_count == 0 || m.log_time < s.message_start_time) s.message_start_time = m.log_time;
+    if (s.message_count == 0 || m.log_time < s.message_start_time)
+      s.message_start_time = m.log_time;
     if (s.message_count == 0 || m.log_time > s.message_end_time) s.message_end_time = m.log_time;
     ++s.message_count;
     ++s.channel_message_counts[m.channel->id];
@@ -144,10 +146,13 @@ bool McapReader::OpenSummary(uint64_t footer_pos, const mcap::Footer& footer) {
           } else if (r.opcode == static_cast<uint8_t>(mcap::Op::kMessage)) {
             mcap::MessageHeader h;
             std::span<const uint8_t> payload;
-            if (!mcap::ParseMessage(r.content, &h, &payload)) return Fail("malformed Message record");
+            if (!mcap::ParseMessage(r.content, &h, &payload))
+              return Fail("malformed Message record");
             auto& s = statistics_;
-            if (s.message_count == 0 || h.log_time < s.message_start_time) s.message_start_time = h.log_time;
-            if (s.message_count == 0 || h.log_time > s.message_end_time) s.message_end_time = h.log_time;
+            if (s.message_count == 0 || h.log_time < s.message_start_time)
+              s.message_start_time = h.log_time;
+            if (s.message_count == 0 || h.log_time > s.message_end_time)
+              s.message_end_time = h.log_time;
             ++s.message_count;
             ++s.channel_message_counts[h.channel_id];
           } else if (r.opcode == static_cast<uint8_t>(mcap::Op::kChunk)) {
@@ -161,7 +166,8 @@ bool McapReader::OpenSummary(uint64_t footer_pos, const mcap::Footer& footer) {
     return stats_ok;
   }
 
-  const uint64_t summary_end = footer.summary_offset_start != 0 ? footer.summary_offset_start : footer_pos;
+  const uint64_t summary_end =
+      footer.summary_offset_start != 0 ? footer.summary_offset_start : footer_pos;
   if (footer.summary_start < data_start_ || footer.summary_start > footer_pos ||
       summary_end < footer.summary_start || summary_end > footer_pos) {
     return Fail("Footer points at a summary outside the file (summary_start " +
@@ -233,8 +239,10 @@ bool McapReader::OpenSummary(uint64_t footer_pos, const mcap::Footer& footer) {
     if (chunk_indexes_.empty()) {
       return ReadLinear({}, [&](const McapMessageView& m) {
         auto& s = statistics_;
-        if (s.message_count == 0 || m.log_time < s.message_start_time) s.message_start_time = m.log_time;
-        if (s.message_count == 0 || m.log_time > s.message_end_time) s.message_end_time = m.log_time;
+        if (s.message_count == 0 || m.log_time < s.message_start_time)
+          s.message_start_time = m.log_time;
+        if (s.message_count == 0 || m.log_time > s.message_end_time)
+          s.message_end_time = m.log_time;
         ++s.message_count;
         ++s.channel_message_counts[m.channel->id];
         return true;
@@ -242,7 +250,8 @@ bool McapReader::OpenSummary(uint64_t footer_pos, const mcap::Footer& footer) {
     }
     return ReadIndexed({}, [&](const McapMessageView& m) {
       auto& s = statistics_;
-      if (s.message_count == 0 || m.log_time < s.message_start_time) s.message_start_time = m.log_time;
+      if (s.message_count == 0 || m.log_time < s.message_start_time)
+        s.message_start_time = m.log_time;
       if (s.message_count == 0 || m.log_time > s.message_end_time) s.message_end_time = m.log_time;
       ++s.message_count;
       ++s.channel_message_counts[m.channel->id];
@@ -307,7 +316,8 @@ bool McapReader::LoadChunk(uint64_t offset, std::vector<uint8_t>* records) {
   mcap::ChunkHeader ch;
   std::span<const uint8_t> compressed;
   if (offset >= data_end_ || !mcap::ReadRecord(file.subspan(offset, data_end_ - offset), &r) ||
-      r.opcode != static_cast<uint8_t>(mcap::Op::kChunk) || !mcap::ParseChunk(r.content, &ch, &compressed)) {
+      r.opcode != static_cast<uint8_t>(mcap::Op::kChunk) ||
+      !mcap::ParseChunk(r.content, &ch, &compressed)) {
     return Fail("malformed Chunk record" + At(offset));
   }
   std::string why;
@@ -320,7 +330,8 @@ bool McapReader::LoadChunk(uint64_t offset, std::vector<uint8_t>* records) {
     const uint32_t crc = Crc32(records->data(), records->size());
     if (crc != ch.uncompressed_crc) {
       return Fail("chunk CRC mismatch" + At(offset) + " (file says " +
-                  std::to_string(ch.uncompressed_crc) + ", content gives " + std::to_string(crc) + ")");
+                  std::to_string(ch.uncompressed_crc) + ", content gives " + std::to_string(crc) +
+                  ")");
     }
   }
   return true;
@@ -330,7 +341,8 @@ bool McapReader::WantChannel(const McapReadRange& range, uint16_t channel_id) co
   if (range.topics.empty()) return true;
   auto it = channels_.find(channel_id);
   if (it == channels_.end()) return false;
-  return std::find(range.topics.begin(), range.topics.end(), it->second.topic) != range.topics.end();
+  return std::find(range.topics.begin(), range.topics.end(), it->second.topic) !=
+         range.topics.end();
 }
 
 bool McapReader::ReadMessages(const McapReadRange& range, const Visitor& visit) {
@@ -380,7 +392,8 @@ bool McapReader::ReadLinear(const McapReadRange& range, const Visitor& visit) {
                    [](const Owned& a, const Owned& b) { return a.log_time < b.log_time; });
   for (const auto& m : messages) {
     auto it = channels_.find(m.channel_id);
-    if (it == channels_.end()) it = channels_.emplace(m.channel_id, seen_channels[m.channel_id]).first;
+    if (it == channels_.end())
+      it = channels_.emplace(m.channel_id, seen_channels[m.channel_id]).first;
     McapMessageView v{&it->second, m.sequence, m.log_time, m.publish_time, m.data};
     if (!visit(v)) return true;
   }
@@ -398,7 +411,8 @@ bool McapReader::ReadIndexed(const McapReadRange& range, const Visitor& visit) {
   for (const auto& ci : chunk_indexes_) {
     if (ci.message_end_time < range.start_time || ci.message_start_time >= range.end_time) continue;
     bool has_channel = ci.message_index_offsets.empty();  // no index: cannot tell, must look
-    for (const auto& [id, off] : ci.message_index_offsets) has_channel = has_channel || wanted.contains(id);
+    for (const auto& [id, off] : ci.message_index_offsets)
+      has_channel = has_channel || wanted.contains(id);
     if (has_channel) chunks.push_back(&ci);
   }
   std::stable_sort(chunks.begin(), chunks.end(), [](const auto* a, const auto* b) {
@@ -466,7 +480,8 @@ bool McapReader::ReadIndexed(const McapReadRange& range, const Visitor& visit) {
 
   while (true) {
     // Open every chunk that could hold a message earlier than the earliest one we have.
-    while (next < chunks.size() && (heap.empty() || chunks[next]->message_start_time <= heap.top().log_time)) {
+    while (next < chunks.size() &&
+           (heap.empty() || chunks[next]->message_start_time <= heap.top().log_time)) {
       if (!open_chunk(next)) return false;
       ++next;
     }
@@ -482,10 +497,12 @@ bool McapReader::ReadIndexed(const McapReadRange& range, const Visitor& visit) {
         r.opcode != static_cast<uint8_t>(mcap::Op::kMessage) ||
         !mcap::ParseMessage(r.content, &h, &payload) || h.log_time != e.log_time) {
       return Fail("Message Index entry does not point at its message (chunk" +
-                  At(chunks[e.chunk]->chunk_start_offset) + ", offset " + std::to_string(e.offset) + ")");
+                  At(chunks[e.chunk]->chunk_start_offset) + ", offset " + std::to_string(e.offset) +
+                  ")");
     }
     auto ch = channels_.find(h.channel_id);
-    if (ch == channels_.end()) return Fail("message on unknown channel " + std::to_string(h.channel_id));
+    if (ch == channels_.end())
+      return Fail("message on unknown channel " + std::to_string(h.channel_id));
     const McapMessageView v{&ch->second, h.sequence, h.log_time, h.publish_time, payload};
     if (!visit(v)) return true;
     if (--pending == 0) open.erase(e.chunk);
@@ -538,7 +555,8 @@ bool McapReader::Verify() {
     if (r.opcode == static_cast<uint8_t>(mcap::Op::kDataEnd)) saw_data_end = true;
     pos += r.size();
   }
-  if (!saw_data_end && !recovered()) return Fail("no DataEnd record at the end of the data section");
+  if (!saw_data_end && !recovered())
+    return Fail("no DataEnd record at the end of the data section");
   return true;
 }
 

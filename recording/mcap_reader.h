@@ -39,8 +39,8 @@ struct McapMessageView {
 };
 
 struct McapReadRange {
-  std::vector<std::string> topics;  // empty = every topic
-  uint64_t start_time = 0;          // log time, inclusive
+  std::vector<std::string> topics;                           // empty = every topic
+  uint64_t start_time = 0;                                   // log time, inclusive
   uint64_t end_time = std::numeric_limits<uint64_t>::max();  // log time, exclusive
 };
 

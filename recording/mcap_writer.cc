@@ -129,7 +129,8 @@ bool McapWriter::FlushChunk() {
   header.uncompressed_crc = Crc32(chunk_.data(), chunk_.size());
   header.compression = std::string(CompressionName(options_.compression));
   const bool compress = options_.compression != Compression::kNone;
-  if (compress && !Compress(options_.compression, chunk_.data(), chunk_.size(), &compressed_, &error_)) {
+  if (compress &&
+      !Compress(options_.compression, chunk_.data(), chunk_.size(), &compressed_, &error_)) {
     return false;
   }
   const std::vector<uint8_t>& records = compress ? compressed_ : chunk_;
@@ -165,7 +166,8 @@ bool McapWriter::FlushChunk() {
 bool McapWriter::Flush() {
   if (file_ == nullptr) return Fail("writer not open");
   if (!FlushChunk()) return false;
-  if (std::fflush(file_) != 0) return Fail("flush of " + path_ + " failed: " + std::strerror(errno));
+  if (std::fflush(file_) != 0)
+    return Fail("flush of " + path_ + " failed: " + std::strerror(errno));
   return true;
 }
 

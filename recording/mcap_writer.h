@@ -87,8 +87,8 @@ class McapWriter {
   uint64_t chunk_end_time_ = 0;
   bool chunk_has_messages_ = false;
   std::map<uint16_t, mcap::MessageIndex> chunk_index_;
-  std::vector<uint8_t> scratch_;      // reused record buffer
-  std::vector<uint8_t> compressed_;   // reused compression output
+  std::vector<uint8_t> scratch_;     // reused record buffer
+  std::vector<uint8_t> compressed_;  // reused compression output
 };
 
 }  // namespace coopnav::recording

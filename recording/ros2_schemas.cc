@@ -8,9 +8,9 @@
 namespace coopnav::recording {
 namespace {
 
-const std::set<std::string_view> kPrimitives = {
-    "bool",   "byte",   "char",  "float32", "float64", "int8",   "uint8",  "int16",
-    "uint16", "int32",  "uint32", "int64",  "uint64",  "string", "wstring"};
+const std::set<std::string_view> kPrimitives = {"bool",   "byte",  "char",   "float32", "float64",
+                                                "int8",   "uint8", "int16",  "uint16",  "int32",
+                                                "uint32", "int64", "uint64", "string",  "wstring"};
 
 const std::string_view* FindText(std::string_view type) {
   for (size_t i = 0; i < internal::kMsgTextCount; ++i) {
@@ -20,8 +20,10 @@ const std::string_view* FindText(std::string_view type) {
 }
 
 std::string_view Trim(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t' || s.front() == '\r')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t' || s.front() == '\r'))
+    s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r'))
+    s.remove_suffix(1);
   return s;
 }
 
@@ -34,7 +36,8 @@ std::vector<std::string> Dependencies(std::string_view text, std::string_view pa
     if (end == std::string_view::npos) end = text.size();
     std::string_view line = text.substr(start, end - start);
     start = end + 1;
-    if (const size_t hash = line.find('#'); hash != std::string_view::npos) line = line.substr(0, hash);
+    if (const size_t hash = line.find('#'); hash != std::string_view::npos)
+      line = line.substr(0, hash);
     line = Trim(line);
     if (line.empty()) continue;
     std::string_view type = line.substr(0, line.find_first_of(" \t"));

@@ -72,7 +72,8 @@ const Traffic& MakeTraffic() {
 
 std::string BenchPath(Compression c) {
   return (std::filesystem::temp_directory_path() /
-          ("coopnav_bench_recording_" + std::string(c == Compression::kNone ? "none" : CompressionName(c)) + ".mcap"))
+          ("coopnav_bench_recording_" +
+           std::string(c == Compression::kNone ? "none" : CompressionName(c)) + ".mcap"))
       .string();
 }
 
@@ -83,11 +84,13 @@ bool WriteTraffic(const std::string& path, Compression c) {
   o.compression = c;
   if (!w.Open(path, o)) return false;
   const uint16_t s = w.AddSchema("x/msg/Y", "ros2msg", "uint8[] data\n");
-  const uint16_t ch[3] = {w.AddChannel(s, "rt/scan", "cdr"), w.AddChannel(s, "rt/humans/tracks", "cdr"),
+  const uint16_t ch[3] = {w.AddChannel(s, "rt/scan", "cdr"),
+                          w.AddChannel(s, "rt/humans/tracks", "cdr"),
                           w.AddChannel(s, "rt/odom", "cdr")};
   uint32_t seq = 0;
   for (const auto& m : t.messages) {
-    if (!w.WriteMessage(ch[m.channel], seq++, m.log_time, m.log_time, m.data.data(), m.data.size())) return false;
+    if (!w.WriteMessage(ch[m.channel], seq++, m.log_time, m.log_time, m.data.data(), m.data.size()))
+      return false;
   }
   return w.Close();
 }
@@ -142,8 +145,9 @@ void BM_ReadOneTopicTwoSeconds(benchmark::State& state) {
   state.counters["messages"] = static_cast<double>(n);
 }
 
-#define COOPNAV_COMPRESSIONS                                                        \
-  Arg(static_cast<int>(Compression::kNone))->Arg(static_cast<int>(Compression::kZstd)) \
+#define COOPNAV_COMPRESSIONS                      \
+  Arg(static_cast<int>(Compression::kNone))       \
+      ->Arg(static_cast<int>(Compression::kZstd)) \
       ->Arg(static_cast<int>(Compression::kLz4))
 BENCHMARK(BM_Write)->COOPNAV_COMPRESSIONS->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Read)->COOPNAV_COMPRESSIONS->Unit(benchmark::kMillisecond);

@@ -72,7 +72,9 @@ TEST(Crc32, MatchesTheStandardCheckValue) {
   };
   for (size_t n : {0, 1, 7, 8, 9, 15, 16, 17, 63, 64, 999, 1000}) {
     EXPECT_EQ(Crc32(data.data(), n), bitwise(data.data(), n)) << n;
-    EXPECT_EQ(Crc32(data.data() + n / 3, n - n / 3, Crc32(data.data(), n / 3)), bitwise(data.data(), n)) << n;
+    EXPECT_EQ(Crc32(data.data() + n / 3, n - n / 3, Crc32(data.data(), n / 3)),
+              bitwise(data.data(), n))
+        << n;
   }
 }
 
@@ -94,14 +96,14 @@ TEST(McapGolden, UnchunkedFileIsByteForByteTheSpecLayout) {
 
   Bytes e;
   e.raw({0x89, 'M', 'C', 'A', 'P', 0x30, '\r', '\n'});
-  e.record(0x01, Bytes().str("ros2").str("t"));                                // Header
+  e.record(0x01, Bytes().str("ros2").str("t"));  // Header
   const Bytes schema = Bytes().u16(1).str("a/msg/B").str("ros2msg").str("int8 x\n");
-  const Bytes channel = Bytes().u16(1).u16(1).str("rt/x").str("cdr").u32(0);     // empty map
+  const Bytes channel = Bytes().u16(1).u16(1).str("rt/x").str("cdr").u32(0);  // empty map
   e.record(0x03, schema);
   e.record(0x04, channel);
-  e.record(0x05, Bytes().u16(1).u32(7).u64(100).u64(90).raw({0xAA, 0xBB}));     // Message
+  e.record(0x05, Bytes().u16(1).u32(7).u64(100).u64(90).raw({0xAA, 0xBB}));  // Message
   const uint32_t data_crc = Crc32(e.b.data(), e.b.size());
-  e.record(0x0F, Bytes().u32(data_crc));                                         // DataEnd
+  e.record(0x0F, Bytes().u32(data_crc));  // DataEnd
   const uint64_t summary_start = e.b.size();
   const uint64_t schema_group = e.b.size();
   e.record(0x03, schema);
@@ -110,17 +112,20 @@ TEST(McapGolden, UnchunkedFileIsByteForByteTheSpecLayout) {
   const uint64_t stats_group = e.b.size();
   // Statistics: 1 message, 1 schema, 1 channel, 0 attachments, 0 metadata, 0 chunks, 100..100,
   // channel_message_counts {1: 1} (10 bytes).
-  e.record(0x0B, Bytes().u64(1).u16(1).u32(1).u32(0).u32(0).u32(0).u64(100).u64(100).u32(10).u16(1).u64(1));
+  e.record(
+      0x0B,
+      Bytes().u64(1).u16(1).u32(1).u32(0).u32(0).u32(0).u64(100).u64(100).u32(10).u16(1).u64(1));
   const uint64_t summary_offset_start = e.b.size();
   e.record(0x0E, Bytes().u8(0x03).u64(schema_group).u64(channel_group - schema_group));
   e.record(0x0E, Bytes().u8(0x04).u64(channel_group).u64(stats_group - channel_group));
   e.record(0x0E, Bytes().u8(0x0B).u64(stats_group).u64(summary_offset_start - stats_group));
-  e.u8(0x02).u64(20).u64(summary_start).u64(summary_offset_start);               // Footer
+  e.u8(0x02).u64(20).u64(summary_start).u64(summary_offset_start);  // Footer
   e.u32(Crc32(e.b.data() + summary_start, e.b.size() - summary_start));
   e.raw({0x89, 'M', 'C', 'A', 'P', 0x30, '\r', '\n'});
 
   ASSERT_EQ(got.size(), e.b.size());
-  for (size_t i = 0; i < got.size(); ++i) ASSERT_EQ(got[i], e.b[i]) << "first difference at byte " << i;
+  for (size_t i = 0; i < got.size(); ++i)
+    ASSERT_EQ(got[i], e.b[i]) << "first difference at byte " << i;
 
   McapReader r;
   ASSERT_TRUE(r.Open(path)) << r.error();
@@ -180,7 +185,8 @@ TEST(McapGolden, ChunkedFileHasTheSpecRecordOrder) {
   EXPECT_EQ(f[mi + 2], 32);
   // Footer's summary_start points at the first Schema record of the summary.
   uint64_t summary_start = 0;
-  for (int i = 0; i < 8; ++i) summary_start |= static_cast<uint64_t>(f[starts.back() + 9 + i]) << (8 * i);
+  for (int i = 0; i < 8; ++i)
+    summary_start |= static_cast<uint64_t>(f[starts.back() + 9 + i]) << (8 * i);
   EXPECT_EQ(summary_start, starts[5]);
 
   McapReader r;

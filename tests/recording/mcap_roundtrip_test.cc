@@ -86,7 +86,8 @@ bool WriteFile(const std::string& path, const McapWriterOptions& options,
   std::map<std::string, uint16_t> channel;
   const uint16_t schema = w.AddSchema("test_msgs/msg/Blob", "ros2msg", "uint8[] data\n");
   for (const auto& m : messages) {
-    if (!channel.contains(m.topic)) channel[m.topic] = w.AddChannel(schema, m.topic, "cdr", {{"k", "v"}});
+    if (!channel.contains(m.topic))
+      channel[m.topic] = w.AddChannel(schema, m.topic, "cdr", {{"k", "v"}});
     if (!w.WriteMessage(channel[m.topic], m.sequence, m.log_time, m.publish_time, m.data.data(),
                         m.data.size())) {
       return false;
@@ -109,11 +110,13 @@ std::vector<Sent> ReadBack(McapReader* r, const McapReadRange& range = {}) {
 std::vector<Sent> Expected(std::vector<Sent> all, const McapReadRange& range = {}) {
   std::vector<Sent> out;
   for (auto& m : all) {
-    const bool topic_ok = range.topics.empty() ||
-                          std::find(range.topics.begin(), range.topics.end(), m.topic) != range.topics.end();
+    const bool topic_ok =
+        range.topics.empty() ||
+        std::find(range.topics.begin(), range.topics.end(), m.topic) != range.topics.end();
     if (topic_ok && m.log_time >= range.start_time && m.log_time < range.end_time) out.push_back(m);
   }
-  std::stable_sort(out.begin(), out.end(), [](const Sent& a, const Sent& b) { return a.log_time < b.log_time; });
+  std::stable_sort(out.begin(), out.end(),
+                   [](const Sent& a, const Sent& b) { return a.log_time < b.log_time; });
   return out;
 }
 
@@ -154,7 +157,8 @@ TEST_P(RoundTrip, EveryMessageBackInLogTimeOrderWithIndexesAndCrcs) {
     EXPECT_EQ(r.chunk_indexes().size(), r.statistics().chunk_count);
   }
   uint64_t first = UINT64_MAX, last = 0;
-  for (const auto& m : messages) first = std::min(first, m.log_time), last = std::max(last, m.log_time);
+  for (const auto& m : messages)
+    first = std::min(first, m.log_time), last = std::max(last, m.log_time);
   EXPECT_EQ(r.statistics().message_start_time, first);
   EXPECT_EQ(r.statistics().message_end_time, last);
   EXPECT_TRUE(r.Verify()) << r.error();
@@ -181,10 +185,10 @@ TEST_P(RoundTrip, EveryMessageBackInLogTimeOrderWithIndexesAndCrcs) {
   std::remove(path.c_str());
 }
 
-INSTANTIATE_TEST_SUITE_P(AllLayouts, RoundTrip,
-                         ::testing::Combine(::testing::Values(Compression::kNone, Compression::kZstd,
-                                                              Compression::kLz4),
-                                            ::testing::Bool()));
+INSTANTIATE_TEST_SUITE_P(
+    AllLayouts, RoundTrip,
+    ::testing::Combine(::testing::Values(Compression::kNone, Compression::kZstd, Compression::kLz4),
+                       ::testing::Bool()));
 
 TEST(McapReader, EmptyRecordingOpensWithNoMessages) {
   const std::string path = TempPath("empty");
@@ -281,16 +285,17 @@ TEST(McapReader, TruncatedFilesAreRejectedAndRecoverTheirReadablePrefix) {
   for (const auto& m : messages) by_sequence[m.sequence] = &m;
 
   size_t best_recovered = 0;
-  for (size_t len : {size_t{0}, size_t{5}, size_t{8}, size_t{20}, bytes.size() / 10,
-                     bytes.size() / 2, bytes.size() * 9 / 10, bytes.size() - 40,
-                     bytes.size() - 1}) {
+  for (size_t len :
+       {size_t{0}, size_t{5}, size_t{8}, size_t{20}, bytes.size() / 10, bytes.size() / 2,
+        bytes.size() * 9 / 10, bytes.size() - 40, bytes.size() - 1}) {
     WriteAll(cut, bytes, len);
     McapReader strict;
     EXPECT_FALSE(strict.Open(cut)) << "cut at " << len;
     EXPECT_FALSE(strict.error().empty());
 
     McapReader lenient;
-    if (!lenient.Open(cut, {.recover = true})) continue;  // nothing readable: too short for a header
+    if (!lenient.Open(cut, {.recover = true}))
+      continue;  // nothing readable: too short for a header
     EXPECT_TRUE(lenient.recovered());
     EXPECT_FALSE(lenient.recovery_note().empty());
     // Whatever comes back is real: each message equals the one written with its sequence.

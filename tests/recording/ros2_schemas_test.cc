@@ -1,11 +1,11 @@
 // The ros2msg schema texts: complete definitions in rosbag2's concatenation convention.
+#include "recording/ros2_schemas.h"
+
 #include <gtest/gtest.h>
 
 #include <fstream>
 #include <sstream>
 #include <string>
-
-#include "recording/ros2_schemas.h"
 
 namespace coopnav::recording {
 namespace {
@@ -26,12 +26,12 @@ size_t Count(const std::string& text, const std::string& what) {
 TEST(Ros2Schemas, TrackedHumansCarriesEveryDependencyOnce) {
   std::string text, error;
   ASSERT_TRUE(Ros2MsgDefinition("coopnav_msgs/msg/TrackedHumans", &text, &error)) << error;
-  const std::string top = Slurp(std::string(COOPNAV_SOURCE_DIR) + "/idl/coopnav_msgs/msg/TrackedHumans.msg");
+  const std::string top =
+      Slurp(std::string(COOPNAV_SOURCE_DIR) + "/idl/coopnav_msgs/msg/TrackedHumans.msg");
   ASSERT_FALSE(top.empty());
   EXPECT_EQ(text.substr(0, top.size()), top) << "the top-level definition comes first, verbatim";
-  for (const char* dep : {"coopnav_msgs/TrackedHuman", "std_msgs/Header",
-                          "builtin_interfaces/Time", "geometry_msgs/Pose",
-                          "geometry_msgs/Point", "geometry_msgs/Quaternion",
+  for (const char* dep : {"coopnav_msgs/TrackedHuman", "std_msgs/Header", "builtin_interfaces/Time",
+                          "geometry_msgs/Pose", "geometry_msgs/Point", "geometry_msgs/Quaternion",
                           "geometry_msgs/Twist", "geometry_msgs/Vector3"}) {
     EXPECT_EQ(Count(text, std::string("\nMSG: ") + dep + "\n"), 1u) << dep;
   }
@@ -64,7 +64,8 @@ TEST(Ros2Schemas, UnknownTypesAreErrors) {
 }
 
 TEST(Ros2Schemas, DdsTypeNamesMapToRos2Names) {
-  EXPECT_EQ(Ros2TypeFromDdsTypeName("sensor_msgs::msg::dds_::LaserScan_"), "sensor_msgs/msg/LaserScan");
+  EXPECT_EQ(Ros2TypeFromDdsTypeName("sensor_msgs::msg::dds_::LaserScan_"),
+            "sensor_msgs/msg/LaserScan");
   EXPECT_EQ(DdsTypeNameFromRos2Type("coopnav_msgs/msg/TrackedHumans"),
             "coopnav_msgs::msg::dds_::TrackedHumans_");
   EXPECT_EQ(Ros2TypeFromDdsTypeName("LaserScan"), "");

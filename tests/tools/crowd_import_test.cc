@@ -1,6 +1,8 @@
 // The ETH/UCY importer: exact on synthetic walkers, and on a real file (students003) the
 // recording the `coopnav import-crowd` command writes has the file's people, duration and the
 // walking speeds the data set is known for; `coopnav info` reports it.
+#include "tools/coopnav/crowd_import.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -13,7 +15,6 @@
 #include <vector>
 
 #include "recording/mcap_reader.h"
-#include "tools/coopnav/crowd_import.h"
 #include "transport/typed.h"
 
 namespace coopnav::tools {
@@ -132,7 +133,9 @@ TEST(ImportCrowdCommand, Students003HasItsPeopleDurationAndWalkingSpeeds) {
   // students003: frames 0..5400 every 10 frames (0.4 s) -> 216 s; at 10 Hz 2161 messages.
   EXPECT_EQ(reader.statistics().message_count, 2161u);
   EXPECT_NEAR(static_cast<double>(reader.statistics().message_end_time -
-                                  reader.statistics().message_start_time) * 1e-9, 216.0, 1e-6);
+                                  reader.statistics().message_start_time) *
+                  1e-9,
+              216.0, 1e-6);
   std::set<uint64_t> people;
   std::vector<double> speeds;
   size_t max_in_scene = 0;
@@ -156,7 +159,8 @@ TEST(ImportCrowdCommand, Students003HasItsPeopleDurationAndWalkingSpeeds) {
   // 434 distinct pedestrian ids in the file (counted with awk over column 2).
   EXPECT_EQ(people.size(), 434u);
   EXPECT_GT(max_in_scene, 30u);  // a dense scene: students crossing a square
-  std::nth_element(speeds.begin(), speeds.begin() + static_cast<long>(speeds.size() / 2), speeds.end());
+  std::nth_element(speeds.begin(), speeds.begin() + static_cast<long>(speeds.size() / 2),
+                   speeds.end());
   const double median = speeds[speeds.size() / 2];
   EXPECT_GT(median, 0.5);
   EXPECT_LT(median, 1.3);
@@ -164,7 +168,8 @@ TEST(ImportCrowdCommand, Students003HasItsPeopleDurationAndWalkingSpeeds) {
   // info reports the same.
   std::string info;
   ASSERT_EQ(RunCommand(kCoopnav + " info " + out, &info), 0);
-  EXPECT_NE(info.find("Topic: rt/humans/tracks | Type: coopnav_msgs/msg/TrackedHumans | Count: 2161 | Rate: 10.00 Hz"),
+  EXPECT_NE(info.find("Topic: rt/humans/tracks | Type: coopnav_msgs/msg/TrackedHumans | Count: "
+                      "2161 | Rate: 10.00 Hz"),
             std::string::npos)
       << info;
   EXPECT_NE(info.find("Duration:          216.000 s"), std::string::npos) << info;

@@ -65,8 +65,12 @@ int WaitExit(pid_t pid, std::chrono::seconds timeout) {
 }
 
 std::vector<std::string> RecordCommand(const std::string& out) {
-  return {kCoopnav, "record", "--topics", "rt/humans/tracks,rt/scan", "--qos", "reliable_stream",
-          "--out", out, "--domain", std::to_string(TestDomain()), "--compression", "lz4"};
+  return {kCoopnav,        "record",
+          "--topics",      "rt/humans/tracks,rt/scan",
+          "--qos",         "reliable_stream",
+          "--out",         out,
+          "--domain",      std::to_string(TestDomain()),
+          "--compression", "lz4"};
 }
 
 // "" when equal, else where they first differ (a readable failure instead of two byte dumps).
@@ -87,7 +91,8 @@ std::string PayloadDifference(const std::string& topic, const std::vector<uint8_
   if (topic != "rt/humans/tracks") return Difference(got, want);
   TrackedHumansMsg g, w;
   if (!transport::DeserializeCdr(got.data(), got.size(), &g)) return "recorded bytes do not decode";
-  if (!transport::DeserializeCdr(want.data(), want.size(), &w)) return "expected bytes do not decode";
+  if (!transport::DeserializeCdr(want.data(), want.size(), &w))
+    return "expected bytes do not decode";
   if (g.humans.size() != w.humans.size()) return "different number of humans";
   for (size_t i = 0; i < g.humans.size(); ++i) {
     if (std::abs(g.humans[i].pose.theta - w.humans[i].pose.theta) > 1e-12) return "heading differs";
@@ -105,7 +110,8 @@ struct TimingErrors {
   void Check(const char* what) {
     ASSERT_FALSE(errors_s.empty());
     std::sort(errors_s.begin(), errors_s.end());
-    EXPECT_LT(errors_s[errors_s.size() * 9 / 10], 0.025) << what << ": 90th percentile timing error";
+    EXPECT_LT(errors_s[errors_s.size() * 9 / 10], 0.025)
+        << what << ": 90th percentile timing error";
     EXPECT_LT(errors_s.back(), 0.25) << what << ": worst timing error";
   }
 };
@@ -147,7 +153,8 @@ TEST(RecordReplay, PayloadsAndTimingSurviveRecordReplayRecord) {
     ASSERT_NE(participant, nullptr) << error;
     transport::Writer<TrackedHumansMsg> tracks(*participant, "rt/humans/tracks",
                                                transport::TopicKind::kReliableStream);
-    transport::Writer<LaserScanMsg> scans(*participant, "rt/scan", transport::TopicKind::kReliableStream);
+    transport::Writer<LaserScanMsg> scans(*participant, "rt/scan",
+                                          transport::TopicKind::kReliableStream);
     ASSERT_TRUE(tracks.ok() && scans.ok());
     ASSERT_TRUE(tracks.WaitForReaders(1, Duration::FromSeconds(20))) << "recorder never subscribed";
     ASSERT_TRUE(scans.WaitForReaders(1, Duration::FromSeconds(20)));
@@ -156,7 +163,8 @@ TEST(RecordReplay, PayloadsAndTimingSurviveRecordReplayRecord) {
     const auto start = std::chrono::steady_clock::now();
     for (int k = 0; k < kTicks; ++k) {
       std::this_thread::sleep_until(start + k * kPeriod);
-      const double at = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      const double at =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       const auto t = testing::AfterWire(testing::MakeTrackedHumans(5 + k % 7, k));
       std::vector<uint8_t> cdr;
       ASSERT_TRUE(transport::SerializeCdr(t, &cdr));
@@ -180,11 +188,13 @@ TEST(RecordReplay, PayloadsAndTimingSurviveRecordReplayRecord) {
   const auto a = Load(first);
   TimingErrors timing;
   ASSERT_EQ(a.size(), 2u);
-  const uint64_t a0 = std::min(a.at("rt/humans/tracks").front().log_time, a.at("rt/scan").front().log_time);
+  const uint64_t a0 =
+      std::min(a.at("rt/humans/tracks").front().log_time, a.at("rt/scan").front().log_time);
   for (const auto& [topic, messages] : a) {
     ASSERT_EQ(messages.size(), sent[topic].size()) << topic;
     for (size_t i = 0; i < messages.size(); ++i) {
-      EXPECT_EQ(PayloadDifference(topic, messages[i].cdr, sent[topic][i]), "") << topic << " #" << i;
+      EXPECT_EQ(PayloadDifference(topic, messages[i].cdr, sent[topic][i]), "")
+          << topic << " #" << i;
       timing.Add(static_cast<double>(messages[i].log_time - a0) * 1e-9, sent_at_s[topic][i]);
     }
   }
@@ -205,12 +215,14 @@ TEST(RecordReplay, PayloadsAndTimingSurviveRecordReplayRecord) {
   const auto b = Load(second);
   TimingErrors replay_timing;
   ASSERT_EQ(b.size(), 2u);
-  const uint64_t b0 = std::min(b.at("rt/humans/tracks").front().log_time, b.at("rt/scan").front().log_time);
+  const uint64_t b0 =
+      std::min(b.at("rt/humans/tracks").front().log_time, b.at("rt/scan").front().log_time);
   for (const auto& [topic, messages] : b) {
     const auto& original = a.at(topic);
     ASSERT_EQ(messages.size(), original.size()) << topic;
     for (size_t i = 0; i < messages.size(); ++i) {
-      EXPECT_EQ(PayloadDifference(topic, messages[i].cdr, original[i].cdr), "") << topic << " #" << i;
+      EXPECT_EQ(PayloadDifference(topic, messages[i].cdr, original[i].cdr), "")
+          << topic << " #" << i;
       replay_timing.Add(static_cast<double>(messages[i].log_time - b0) * 1e-9,
                         static_cast<double>(original[i].log_time - a0) * 1e-9);
     }
@@ -232,12 +244,13 @@ TEST(RecordReplay, ReplayHonoursRateStartAndTopics) {
     std::string def, error;
     ASSERT_TRUE(recording::Ros2MsgDefinition("sensor_msgs/msg/LaserScan", &def, &error)) << error;
     const uint16_t scan_schema = w.AddSchema("sensor_msgs/msg/LaserScan", "ros2msg", def);
-    ASSERT_TRUE(recording::Ros2MsgDefinition("coopnav_msgs/msg/TrackedHumans", &def, &error)) << error;
+    ASSERT_TRUE(recording::Ros2MsgDefinition("coopnav_msgs/msg/TrackedHumans", &def, &error))
+        << error;
     const uint16_t tracks_schema = w.AddSchema("coopnav_msgs/msg/TrackedHumans", "ros2msg", def);
     const uint16_t scan_channel =
         w.AddChannel(scan_schema, "rt/scan", "cdr", {{"coopnav_qos_kind", "reliable_stream"}});
-    const uint16_t tracks_channel =
-        w.AddChannel(tracks_schema, "rt/humans/tracks", "cdr", {{"coopnav_qos_kind", "reliable_stream"}});
+    const uint16_t tracks_channel = w.AddChannel(tracks_schema, "rt/humans/tracks", "cdr",
+                                                 {{"coopnav_qos_kind", "reliable_stream"}});
     const uint64_t t0 = 1'700'000'000'000'000'000ull;
     for (int k = 0; k < 20; ++k) {
       const uint64_t t = t0 + static_cast<uint64_t>(k) * 100'000'000ull;
@@ -252,8 +265,9 @@ TEST(RecordReplay, ReplayHonoursRateStartAndTopics) {
   }
   const pid_t recorder = Spawn(RecordCommand(out));
   ASSERT_GT(recorder, 0);
-  const pid_t replay = Spawn({kCoopnav, "replay", source, "--rate", "2", "--start", "0.5", "--topics",
-                              "rt/scan", "--wait-subscribers", "20", "--domain", std::to_string(TestDomain())});
+  const pid_t replay =
+      Spawn({kCoopnav, "replay", source, "--rate", "2", "--start", "0.5", "--topics", "rt/scan",
+             "--wait-subscribers", "20", "--domain", std::to_string(TestDomain())});
   ASSERT_GT(replay, 0);
   ASSERT_EQ(WaitExit(replay, std::chrono::seconds(40)), 0);
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
@@ -268,7 +282,8 @@ TEST(RecordReplay, ReplayHonoursRateStartAndTopics) {
   TimingErrors timing;
   for (size_t i = 0; i < recorded.size(); ++i) {
     EXPECT_EQ(Difference(recorded[i].cdr, scans[i + 5]), "") << "scan #" << i + 5;
-    timing.Add(static_cast<double>(recorded[i].log_time - recorded[0].log_time) * 1e-9, 0.05 * static_cast<double>(i));
+    timing.Add(static_cast<double>(recorded[i].log_time - recorded[0].log_time) * 1e-9,
+               0.05 * static_cast<double>(i));
   }
   timing.Check("--rate 2");
   std::filesystem::remove(source);
@@ -285,8 +300,8 @@ TEST(RecordReplay, RecordRejectsTypesItDoesNotKnow) {
 // --all finds topics by discovery, whatever their names, and records those of coopnav types.
 TEST(RecordReplay, RecordAllDiscoversTopicsAndTheirTypes) {
   const std::string out = TempPath("all");
-  const pid_t recorder = Spawn({kCoopnav, "record", "--all", "--out", out, "--domain",
-                                std::to_string(TestDomain())});
+  const pid_t recorder =
+      Spawn({kCoopnav, "record", "--all", "--out", out, "--domain", std::to_string(TestDomain())});
   ASSERT_GT(recorder, 0);
   transport::ParticipantOptions po;
   po.domain_id = TestDomain();
@@ -297,7 +312,8 @@ TEST(RecordReplay, RecordAllDiscoversTopicsAndTheirTypes) {
   transport::Writer<TrackedHumansMsg> custom(*participant, "rt/elsewhere/people",
                                              transport::TopicKind::kReliableStream);
   ASSERT_TRUE(odom.WaitForReaders(1, Duration::FromSeconds(20))) << "rt/odom never discovered";
-  ASSERT_TRUE(custom.WaitForReaders(1, Duration::FromSeconds(20))) << "custom topic never discovered";
+  ASSERT_TRUE(custom.WaitForReaders(1, Duration::FromSeconds(20)))
+      << "custom topic never discovered";
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   for (int k = 0; k < 20; ++k) {
     ASSERT_TRUE(odom.Write(testing::MakeOdometry(k)));
@@ -316,7 +332,8 @@ TEST(RecordReplay, RecordAllDiscoversTopicsAndTheirTypes) {
   EXPECT_EQ(types["rt/odom"], "nav_msgs/msg/Odometry");
   EXPECT_EQ(types["rt/elsewhere/people"], "coopnav_msgs/msg/TrackedHumans");
   std::map<std::string, int> counts;
-  for (const auto& [id, n] : r.statistics().channel_message_counts) counts[r.channels().at(id).topic] = static_cast<int>(n);
+  for (const auto& [id, n] : r.statistics().channel_message_counts)
+    counts[r.channels().at(id).topic] = static_cast<int>(n);
   EXPECT_EQ(counts["rt/elsewhere/people"], 20);  // reliable publisher: recorded reliably
   EXPECT_GE(counts["rt/odom"], 15);              // best effort: local loss is rare, not impossible
   std::filesystem::remove(out);

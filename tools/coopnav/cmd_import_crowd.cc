@@ -44,8 +44,8 @@ int RunImport(const ImportArgs& a) {
   o.rotate_rad = a.rotate_rad;
   o.frame_id = a.frame;
   const double whole = std::floor(a.start_time_s);
-  o.start_time_ns = static_cast<int64_t>(whole) * 1'000'000'000 +
-                    std::llround((a.start_time_s - whole) * 1e9);
+  o.start_time_ns =
+      static_cast<int64_t>(whole) * 1'000'000'000 + std::llround((a.start_time_s - whole) * 1e9);
   o.radius_m = a.radius_m;
   o.dt_s = a.dt_s;
   std::fprintf(stderr, "read %zu pedestrians from %s; interpolating at %.1f Hz\n", tracks.size(),
@@ -88,7 +88,9 @@ int RunImport(const ImportArgs& a) {
     std::fprintf(stderr, "\ncoopnav import-crowd: %s\n", writer.error().c_str());
     return 1;
   }
-  const double duration = messages.empty() ? 0.0 : (messages.back().header.stamp - messages.front().header.stamp).Seconds();
+  const double duration =
+      messages.empty() ? 0.0
+                       : (messages.back().header.stamp - messages.front().header.stamp).Seconds();
   std::fprintf(stderr, "\nwrote %s: %zu messages over %.1f s, %zu pedestrians, %zu track samples\n",
                a.out.c_str(), messages.size(), duration, tracks.size(), humans);
   return 0;

@@ -58,18 +58,22 @@ int RunInfo(const InfoArgs& args) {
   }
   const auto& st = reader->statistics();
   const double duration_s =
-      st.message_count > 0 ? static_cast<double>(st.message_end_time - st.message_start_time) * 1e-9 : 0.0;
+      st.message_count > 0 ? static_cast<double>(st.message_end_time - st.message_start_time) * 1e-9
+                           : 0.0;
   std::string compressions;
   for (const auto& ci : reader->chunk_indexes()) {
     const std::string c = ci.compression.empty() ? "none" : ci.compression;
-    if (compressions.find(c) == std::string::npos) compressions += (compressions.empty() ? "" : ", ") + c;
+    if (compressions.find(c) == std::string::npos)
+      compressions += (compressions.empty() ? "" : ", ") + c;
   }
   std::printf("File:              %s\n", args.file.c_str());
-  std::printf("Size:              %s\n", HumanBytes(static_cast<double>(reader->file_size())).c_str());
+  std::printf("Size:              %s\n",
+              HumanBytes(static_cast<double>(reader->file_size())).c_str());
   std::printf("Storage:           mcap, profile \"%s\", written by \"%s\"\n",
               reader->header().profile.c_str(), reader->header().library.c_str());
   if (reader->indexed()) {
-    std::printf("Chunks:            %zu (%s), indexed\n", reader->chunk_indexes().size(), compressions.c_str());
+    std::printf("Chunks:            %zu (%s), indexed\n", reader->chunk_indexes().size(),
+                compressions.c_str());
   } else {
     std::printf("Chunks:            none indexed (read by scanning)\n");
   }
@@ -86,11 +90,12 @@ int RunInfo(const InfoArgs& args) {
     const Span& s = spans[id];
     const double span_s = static_cast<double>(s.last - s.first) * 1e-9;
     const double rate = s.count > 1 && span_s > 0 ? static_cast<double>(s.count - 1) / span_s : 0.0;
-    std::printf("  Topic: %s | Type: %s | Count: %llu | Rate: %.2f Hz | Size: %s | "
-                "Serialization Format: %s\n",
-                channel.topic.c_str(), schema != nullptr ? schema->name.c_str() : "(none)",
-                static_cast<unsigned long long>(s.count), rate,
-                HumanBytes(static_cast<double>(s.bytes)).c_str(), channel.message_encoding.c_str());
+    std::printf(
+        "  Topic: %s | Type: %s | Count: %llu | Rate: %.2f Hz | Size: %s | "
+        "Serialization Format: %s\n",
+        channel.topic.c_str(), schema != nullptr ? schema->name.c_str() : "(none)",
+        static_cast<unsigned long long>(s.count), rate,
+        HumanBytes(static_cast<double>(s.bytes)).c_str(), channel.message_encoding.c_str());
   }
   if (args.verify) {
     if (!reader->Verify()) {

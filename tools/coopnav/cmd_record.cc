@@ -60,7 +60,8 @@ bool ResolveTopic(const std::string& entry, const std::string& qos_override, Sub
     *error = "unknown message type " + type_name + " for " + out->topic;
     return false;
   }
-  out->kind = d != nullptr && d->ros2_type == out->type->ros2_name ? d->kind : transport::TopicKind::kSensor;
+  out->kind = d != nullptr && d->ros2_type == out->type->ros2_name ? d->kind
+                                                                   : transport::TopicKind::kSensor;
   if (!qos_override.empty()) out->kind = *ParseTopicKind(qos_override);
   return true;
 }
@@ -126,8 +127,8 @@ int RunRecord(const RecordArgs& a) {
       std::fprintf(stderr, "coopnav record: %s: %s\n", s.topic.c_str(), s.tap->error().c_str());
       return false;
     }
-    std::fprintf(stderr, "\rrecording %s (%s, %s QoS)          \n", s.topic.c_str(), s.type->ros2_name.c_str(),
-                 std::string(transport::ToString(s.kind)).c_str());
+    std::fprintf(stderr, "\rrecording %s (%s, %s QoS)          \n", s.topic.c_str(),
+                 s.type->ros2_name.c_str(), std::string(transport::ToString(s.kind)).c_str());
     subs.push_back(std::move(s));
     return true;
   };
@@ -144,8 +145,8 @@ int RunRecord(const RecordArgs& a) {
       s.type = FindMessageType(d.dds_type);
       if (s.type == nullptr) {
         if (skipped.insert(d.topic).second) {
-          std::fprintf(stderr, "\nnot recording %s: type %s is not one of coopnav's\n", d.topic.c_str(),
-                       d.dds_type.c_str());
+          std::fprintf(stderr, "\nnot recording %s: type %s is not one of coopnav's\n",
+                       d.topic.c_str(), d.dds_type.c_str());
         }
         continue;
       }
@@ -167,7 +168,8 @@ int RunRecord(const RecordArgs& a) {
       for (const auto& sample : batch) {
         const auto t = static_cast<uint64_t>(sample.arrival.ns);
         // No DDS source timestamp reaches us, so publish_time = log_time as the spec asks.
-        if (!writer.WriteMessage(s.channel, s.sequence++, t, t, sample.cdr.data(), sample.cdr.size())) {
+        if (!writer.WriteMessage(s.channel, s.sequence++, t, t, sample.cdr.data(),
+                                 sample.cdr.size())) {
           std::fprintf(stderr, "\ncoopnav record: %s\n", writer.error().c_str());
           failed = true;
           return;
@@ -201,7 +203,8 @@ int RunRecord(const RecordArgs& a) {
   const bool closed = writer.Close();
   std::fprintf(stderr, "\n");
   for (const auto& s : subs) {
-    std::fprintf(stderr, "  %-28s %8llu messages\n", s.topic.c_str(), static_cast<unsigned long long>(s.written));
+    std::fprintf(stderr, "  %-28s %8llu messages\n", s.topic.c_str(),
+                 static_cast<unsigned long long>(s.written));
   }
   if (dropped > 0) {
     std::fprintf(stderr, "coopnav record: %llu samples dropped by full hand-over queues\n",

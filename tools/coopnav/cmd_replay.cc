@@ -50,7 +50,8 @@ int RunReplay(const ReplayArgs& a) {
   std::map<uint16_t, Publication> pubs;
   std::vector<std::string> topics;
   for (const auto& [id, channel] : reader.channels()) {
-    if (!wanted.empty() && std::find(wanted.begin(), wanted.end(), channel.topic) == wanted.end()) continue;
+    if (!wanted.empty() && std::find(wanted.begin(), wanted.end(), channel.topic) == wanted.end())
+      continue;
     const auto* schema = reader.SchemaOf(channel);
     const MessageType* type = schema != nullptr ? FindMessageType(schema->name) : nullptr;
     if (type == nullptr || channel.message_encoding != "cdr") {
@@ -69,7 +70,8 @@ int RunReplay(const ReplayArgs& a) {
     Publication p;
     p.publisher = type->advertise(*participant, channel.topic, kind);
     if (!p.publisher->ok()) {
-      std::fprintf(stderr, "coopnav replay: %s: %s\n", channel.topic.c_str(), p.publisher->error().c_str());
+      std::fprintf(stderr, "coopnav replay: %s: %s\n", channel.topic.c_str(),
+                   p.publisher->error().c_str());
       return 1;
     }
     topics.push_back(channel.topic);
@@ -89,7 +91,8 @@ int RunReplay(const ReplayArgs& a) {
   if (a.wait_subscribers_s > 0) {
     for (auto& [id, p] : pubs) {
       if (!p.publisher->WaitForReaders(1, Duration::FromSeconds(a.wait_subscribers_s))) {
-        std::fprintf(stderr, "coopnav replay: no subscriber for %s after %.1f s; publishing anyway\n",
+        std::fprintf(stderr,
+                     "coopnav replay: no subscriber for %s after %.1f s; publishing anyway\n",
                      reader.channels().at(id).topic.c_str(), a.wait_subscribers_s);
       }
     }
@@ -102,7 +105,9 @@ int RunReplay(const ReplayArgs& a) {
   recording::McapReadRange range;
   range.topics = topics;
   range.start_time = st.message_start_time + static_cast<uint64_t>(std::llround(a.start_s * 1e9));
-  const double total_s = static_cast<double>(st.message_end_time - std::min(range.start_time, st.message_end_time)) * 1e-9;
+  const double total_s =
+      static_cast<double>(st.message_end_time - std::min(range.start_time, st.message_end_time)) *
+      1e-9;
   bool read_ok = true;
   do {
     const auto wall_start = std::chrono::steady_clock::now();
@@ -117,7 +122,8 @@ int RunReplay(const ReplayArgs& a) {
       while (!StopRequested()) {
         const auto now = std::chrono::steady_clock::now();
         if (now >= due) break;
-        std::this_thread::sleep_for(std::min<std::chrono::steady_clock::duration>(due - now, std::chrono::milliseconds(50)));
+        std::this_thread::sleep_for(std::min<std::chrono::steady_clock::duration>(
+            due - now, std::chrono::milliseconds(50)));
       }
       if (StopRequested()) return false;
       Publication& p = pubs.at(m.channel->id);

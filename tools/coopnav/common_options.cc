@@ -1,8 +1,9 @@
 #include "tools/coopnav/common_options.h"
 
+#include <unistd.h>
+
 #include <csignal>
 #include <cstdio>
-#include <unistd.h>
 
 namespace coopnav::tools {
 namespace {

@@ -23,7 +23,8 @@ bool ParseCrowdFile(const std::string& path, double dt_s, CrowdTracks* tracks, s
     double frame, id, x, y;
     if (!(fields >> frame >> id >> x >> y) || !std::isfinite(frame) || !std::isfinite(x) ||
         !std::isfinite(y) || id < 0 || frame < 0) {
-      *error = path + ":" + std::to_string(line_no) + ": expected `frame ped_id x y`, got \"" + line + "\"";
+      *error = path + ":" + std::to_string(line_no) + ": expected `frame ped_id x y`, got \"" +
+               line + "\"";
       return false;
     }
     (*tracks)[static_cast<uint64_t>(id)].push_back({frame * dt_s / 10.0, x, y});
@@ -32,9 +33,10 @@ bool ParseCrowdFile(const std::string& path, double dt_s, CrowdTracks* tracks, s
     std::stable_sort(samples.begin(), samples.end(),
                      [](const CrowdSample& a, const CrowdSample& b) { return a.t_s < b.t_s; });
     // Duplicate annotations of one frame: keep the first.
-    samples.erase(std::unique(samples.begin(), samples.end(),
-                              [](const CrowdSample& a, const CrowdSample& b) { return a.t_s == b.t_s; }),
-                  samples.end());
+    samples.erase(
+        std::unique(samples.begin(), samples.end(),
+                    [](const CrowdSample& a, const CrowdSample& b) { return a.t_s == b.t_s; }),
+        samples.end());
   }
   if (tracks->empty()) {
     *error = path + ": no pedestrian samples";
@@ -91,9 +93,8 @@ State Evaluate(const Segment& s, size_t k, double t) {
   const double d01 = (-6 * u * u + 6 * u) / h, d11 = 3 * u * u - 2 * u;
   const double e00 = (12 * u - 6) / (h * h), e10 = (6 * u - 4) / h;
   const double e01 = (-12 * u + 6) / (h * h), e11 = (6 * u - 2) / h;
-  auto mix = [&](double a, double b, double c, double d, double p0, double m0, double p1, double m1) {
-    return a * p0 + b * h * m0 + c * p1 + d * h * m1;
-  };
+  auto mix = [&](double a, double b, double c, double d, double p0, double m0, double p1,
+                 double m1) { return a * p0 + b * h * m0 + c * p1 + d * h * m1; };
   State st;
   st.x = mix(h00, h10, h01, h11, s.p[k].x_m, s.vx[k], s.p[k + 1].x_m, s.vx[k + 1]);
   st.y = mix(h00, h10, h01, h11, s.p[k].y_m, s.vy[k], s.p[k + 1].y_m, s.vy[k + 1]);
@@ -128,7 +129,8 @@ std::vector<TrackedHumansMsg> InterpolateCrowd(const CrowdTracks& tracks,
     const double t = t_first + static_cast<double>(n) / o.rate_hz;
     TrackedHumansMsg msg;
     msg.header.frame_id = o.frame_id;
-    msg.header.stamp = Time{o.start_time_ns + std::llround(static_cast<double>(n) * 1e9 / o.rate_hz)};
+    msg.header.stamp =
+        Time{o.start_time_ns + std::llround(static_cast<double>(n) * 1e9 / o.rate_hz)};
     for (size_t i = 0; i < segments.size(); ++i) {
       const Segment& s = segments[i];
       if (t < s.p.front().t_s - 1e-9 || t > s.p.back().t_s + 1e-9) continue;

@@ -30,14 +30,14 @@ using CrowdTracks = std::map<uint64_t, std::vector<CrowdSample>>;
 bool ParseCrowdFile(const std::string& path, double dt_s, CrowdTracks* tracks, std::string* error);
 
 struct CrowdImportOptions {
-  double rate_hz = 10.0;       // output message rate
-  double offset_x_m = 0.0;     // applied after the rotation
+  double rate_hz = 10.0;    // output message rate
+  double offset_x_m = 0.0;  // applied after the rotation
   double offset_y_m = 0.0;
-  double rotate_rad = 0.0;     // about the file's origin
+  double rotate_rad = 0.0;  // about the file's origin
   std::string frame_id = "map";
-  int64_t start_time_ns = 0;   // stamp of the first annotated frame (UNIX epoch)
+  int64_t start_time_ns = 0;  // stamp of the first annotated frame (UNIX epoch)
   double radius_m = 0.3;
-  double dt_s = 0.4;           // annotation period, for gap detection
+  double dt_s = 0.4;  // annotation period, for gap detection
 };
 
 // One message per output tick from the first to the last annotated time, each with every

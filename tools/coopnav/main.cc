@@ -25,9 +25,8 @@ bool RegisterSubcommand(const Subcommand& subcommand) {
 
 std::vector<Subcommand> Subcommands() {
   std::vector<Subcommand> v = Table();
-  std::sort(v.begin(), v.end(), [](const Subcommand& a, const Subcommand& b) {
-    return std::string(a.name) < b.name;
-  });
+  std::sort(v.begin(), v.end(),
+            [](const Subcommand& a, const Subcommand& b) { return std::string(a.name) < b.name; });
   return v;
 }
 

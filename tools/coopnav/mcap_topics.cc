@@ -21,8 +21,9 @@ uint16_t Ros2ChannelTable::Channel(const std::string& topic, const std::string& 
     schemas_[ros2_type] = schema;
   }
   // The QoS kind lets `coopnav replay` publish the way the original publisher did.
-  const uint16_t channel = writer_->AddChannel(schema, topic, recording::kCdrMessageEncoding,
-                                               {{"coopnav_qos_kind", std::string(transport::ToString(kind))}});
+  const uint16_t channel =
+      writer_->AddChannel(schema, topic, recording::kCdrMessageEncoding,
+                          {{"coopnav_qos_kind", std::string(transport::ToString(kind))}});
   if (channel == 0) {
     *error = writer_->error();
     return 0;

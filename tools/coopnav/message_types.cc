@@ -22,9 +22,7 @@ class TypedTap final : public TopicTap {
       if (transport::SerializeCdr(r->msg, &s.cdr)) out->push_back(std::move(s));
     }
   }
-  uint64_t dropped() const override {
-    return reader_.queue().dropped();
-  }
+  uint64_t dropped() const override { return reader_.queue().dropped(); }
   int matched_writers() const override { return reader_.matched_writers(); }
 
  private:
@@ -42,7 +40,8 @@ class TypedTap final : public TopicTap {
 template <typename Msg>
 class TypedPublisher final : public TopicPublisher {
  public:
-  TypedPublisher(const transport::Participant& p, const std::string& topic, transport::TopicKind kind)
+  TypedPublisher(const transport::Participant& p, const std::string& topic,
+                 transport::TopicKind kind)
       : writer_(p, topic, kind) {}
   bool ok() const override { return writer_.ok(); }
   const std::string& error() const override { return writer_.error(); }

@@ -28,6 +28,6 @@ std::vector<Subcommand> Subcommands();
 
 }  // namespace coopnav::tools
 
-#define COOPNAV_SUBCOMMAND(name, summary, setup)                                        \
-  [[maybe_unused]] static const bool coopnav_subcommand_registered_##setup =            \
+#define COOPNAV_SUBCOMMAND(name, summary, setup)                             \
+  [[maybe_unused]] static const bool coopnav_subcommand_registered_##setup = \
       ::coopnav::tools::RegisterSubcommand({name, summary, setup})

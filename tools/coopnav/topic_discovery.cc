@@ -1,10 +1,11 @@
 #include "tools/coopnav/topic_discovery.h"
 
+#include <fastdds/rtps/builtin/data/WriterProxyData.h>
+
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
-#include <fastdds/rtps/builtin/data/WriterProxyData.h>
 #include <mutex>
 #include <set>
 
@@ -34,8 +35,8 @@ transport::TopicKind KindFor(const rtps::WriterProxyData& w) {
 struct TopicDiscovery::Impl : public dds::DomainParticipantListener {
   dds::DomainParticipant* participant = nullptr;
   std::mutex mutex;
-  std::set<std::string> seen;            // guarded by mutex
-  std::vector<DiscoveredTopic> fresh;    // guarded by mutex
+  std::set<std::string> seen;          // guarded by mutex
+  std::vector<DiscoveredTopic> fresh;  // guarded by mutex
 
   void on_publisher_discovery(dds::DomainParticipant*, rtps::WriterDiscoveryInfo&& info) override {
     if (info.status != rtps::WriterDiscoveryInfo::DISCOVERED_WRITER) return;
@@ -68,7 +69,8 @@ std::unique_ptr<TopicDiscovery> TopicDiscovery::Create(const transport::Particip
                                                     qos, impl.get(), mask);
   }
   if (impl->participant == nullptr) {
-    *error = "cannot create the DDS discovery participant on domain " + std::to_string(options.domain_id);
+    *error = "cannot create the DDS discovery participant on domain " +
+             std::to_string(options.domain_id);
     return nullptr;
   }
   return std::unique_ptr<TopicDiscovery>(new TopicDiscovery(std::move(impl)));

@@ -14,7 +14,7 @@ namespace coopnav::tools {
 
 struct DiscoveredTopic {
   std::string topic;
-  std::string dds_type;      // "sensor_msgs::msg::dds_::LaserScan_"
+  std::string dds_type;       // "sensor_msgs::msg::dds_::LaserScan_"
   transport::TopicKind kind;  // the reader kind that matches the writer's offered QoS
 };
 
