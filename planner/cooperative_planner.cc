@@ -349,13 +349,15 @@ void CooperativePlanner::FillPlanMessage(const Header& header, CooperativePlanMs
   for (int a = 1; a <= humans; ++a) {
     HumanTrajectoryMsg& h = out->humans[a - 1];
     h.human_id = terms_->band_human_id(a);
-    h.points.resize(n);
+    // A human band covers only its prediction horizon: the first num_poses(a) grid poses.
+    const int na = bands.num_poses(a);
+    h.points.resize(na);
     t = 0.0;
-    for (int i = 0; i < n; ++i) {
+    for (int i = 0; i < na; ++i) {
       TrajectoryPointMsg& p = h.points[i];
       p.pose = bands.pose2d(a, i);
       p.time_from_start = Duration::FromSeconds(t);
-      if (i + 1 < n) {
+      if (i + 1 < na) {
         const double dt = std::max(bands.dt_value(i), 1e-6);
         const double* p0 = bands.pose(a, i);
         const double* p1 = bands.pose(a, i + 1);

@@ -520,6 +520,7 @@ bool CooperativeTerms::IsFeasible(const BandSet& bands, int poses) const {
     }
     // The proposed human bands at the same time, and every human's own prediction.
     for (int a = 1; a < bands.num_agents(); ++a) {
+      if (i >= bands.num_poses(a)) continue;  // past this human band's horizon
       const double* hp = bands.pose(a, i);
       const int idx = a - 1 < static_cast<int>(human_slots_.size()) ? human_slots_[a - 1].input_index : -1;
       const double radius = idx >= 0 ? data_.humans[idx].radius_m : terms_.human_radius_m;

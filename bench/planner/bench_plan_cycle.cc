@@ -115,7 +115,7 @@ struct FixedProblem {
     bands.SetNumHumans(k);
     for (int a = 1; a <= k; ++a) {
       const PlannerHuman& human = scene.humans[a - 1];
-      bands.InitializeHuman(a, human.pose_in_map, human.predicted_path);
+      bands.InitializeHuman(a, human.pose_in_map, human.predicted_path, o.cycle.human_horizon_s);
       ids.push_back(static_cast<int64_t>(human.id));
     }
     const int n = bands.num_poses();
@@ -131,7 +131,7 @@ struct FixedProblem {
       problem.SetFixed(pose_blocks[static_cast<size_t>(a) * bands.max_poses()], true);
     }
     problem.SetFixed(pose_blocks[n - 1], true);
-    BandGraph graph(bands, ids, pose_blocks, dt_blocks);
+    BandGraph graph(bands, ids, pose_blocks, dt_blocks, WeightScaleFor(o.cycle.effort_sharing));
     CooperativeCycleData data;
     data.robot_velocity_in_base = input.robot_velocity_in_base;
     data.goal_speed_mps = o.cycle.cruise_speed_mps;

@@ -8,6 +8,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <optional>
@@ -226,7 +227,13 @@ TEST(Coopnavd, DrivesToTheGoalAndReportsGoalReached) {
   Daemon daemon;
   robot.Run(1.5);  // discovery, map, first odometry
   robot.SendGoal(2.0, 0.0);
-  robot.Run(15.0);
+  // 2 m at the PR2 profile's 0.3 m/s^2 and 0.7 m/s take about 5 s once a global path exists;
+  // the first plan includes the PRM* roadmap's warm-up, slower on a loaded machine.
+  const auto start = std::chrono::steady_clock::now();
+  for (int k = 0; k < 80 && !robot.SawState(NavState::kGoalReached); ++k) robot.Run(0.5);
+  const double took_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::printf("goal reached after %.1f s\n", took_s);
+  robot.Run(0.5);  // stays stopped at the goal
   EXPECT_TRUE(robot.SawState(NavState::kNavigating));
   EXPECT_TRUE(robot.SawState(NavState::kGoalReached)) << "robot at " << robot.pose().x << ", "
                                                        << robot.pose().y;
@@ -240,6 +247,7 @@ TEST(Coopnavd, DrivesToTheGoalAndReportsGoalReached) {
     EXPECT_LE(c.twist.vx, 0.7 + 1e-9);  // pr2 profile limit
   }
   EXPECT_GT(max_vx, 0.2);
+  EXPECT_EQ(robot.commands().back().twist, Twist2D{});  // stopped once there
   EXPECT_EQ(daemon.Stop(), 0);
 }
 

@@ -44,6 +44,7 @@ std::string Describe(const BandSet& b) {
     std::snprintf(line, sizeof(line), "t=%5.2f", t);
     s += line;
     for (int a = 0; a < b.num_agents(); ++a) {
+      if (i >= b.num_poses(a)) continue;  // human bands end at their prediction horizon
       std::snprintf(line, sizeof(line), "  [%d] %6.2f %6.2f %5.2f", a, b.pose(a, i)[0],
                     b.pose(a, i)[1], b.pose(a, i)[2]);
       s += line;
@@ -76,7 +77,7 @@ TEST(Behaviour, CorridorHeadOnRobotKeepsRightAndSlowsWhilePassing) {
   EXPECT_LT(scenarios::MinY(b, 0), -0.3);
   EXPECT_GT(scenarios::MaxY(b, 1), 0.3);
   // Same time, every pose: the surface distance respects d_s = 0.6 m.
-  for (int i = 0; i < b.num_poses(); ++i) {
+  for (int i = 0; i < b.num_poses(1); ++i) {
     EXPECT_GE(scenarios::SurfaceDistance(b, 1, i, kRobotRadius, kHumanRadius), 0.6) << "pose " << i;
   }
   // Passing (closest approach): below cruise speed.
@@ -110,8 +111,10 @@ TEST(Behaviour, ConfinedCorridorRobotYieldsWithoutBackingUp) {
   EXPECT_LT(b.pose(0, pass)[0], 1.0);
   EXPECT_LT(b.pose(0, pass)[0], 0.4 * kCruise * t_pass);
   EXPECT_LT(scenarios::MinY(b, 0), -0.25);
-  // The human band does get past the robot.
-  EXPECT_LT(b.pose(1, b.num_poses() - 1)[0], b.pose(0, pass)[0] - 1.0);
+  // The human band does get past the robot: at its last pose (its 5 s horizon) the human is
+  // well behind the robot's position at that same time.
+  const int last = b.num_poses(1) - 1;
+  EXPECT_LT(b.pose(1, last)[0], b.pose(0, last)[0] - 1.0);
 }
 
 TEST(Behaviour, DoorRobotWaitsBeforeTheDoorWhileTheHumanPasses) {
@@ -128,7 +131,7 @@ TEST(Behaviour, DoorRobotWaitsBeforeTheDoorWhileTheHumanPasses) {
   SCOPED_TRACE(Describe(b));
   // The human band goes through the door: find when it is in the doorway (x = 3).
   int human_at_door = -1;
-  for (int i = 0; i < b.num_poses() && human_at_door < 0; ++i) {
+  for (int i = 0; i < b.num_poses(1) && human_at_door < 0; ++i) {
     if (b.pose(1, i)[0] <= 3.0) human_at_door = i;
   }
   ASSERT_GE(human_at_door, 0) << "the human band never reaches the door";
@@ -139,9 +142,10 @@ TEST(Behaviour, DoorRobotWaitsBeforeTheDoorWhileTheHumanPasses) {
   EXPECT_LT(b.pose(0, human_at_door)[0], 3.0 - 0.8);
   // The robot only goes through after the human has: at every pose with the robot past the
   // wall, the human band is already through (x < 3 - 0.5).
+  // Past its horizon the human keeps walking away, so its last pose bounds where it is.
   for (int i = 0; i < b.num_poses(); ++i) {
     if (b.pose(0, i)[0] > 3.0) {
-      EXPECT_LT(b.pose(1, i)[0], 2.5) << "pose " << i;
+      EXPECT_LT(b.pose(1, std::min(i, b.num_poses(1) - 1))[0], 2.5) << "pose " << i;
     }
   }
 }

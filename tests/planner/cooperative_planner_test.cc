@@ -194,9 +194,12 @@ TEST(CooperativePlanner, PlanMessageHasEveryBandWithTimesVelocitiesAndTermCosts)
   }
   EXPECT_NEAR(msg.robot.back().time_from_start.Seconds(), b.duration_s(), 1e-6);
   EXPECT_GT(msg.robot[1].velocity.vx, 0.0);
-  for (const HumanTrajectoryMsg& h : msg.humans) {
+  for (size_t k = 0; k < msg.humans.size(); ++k) {
+    const HumanTrajectoryMsg& h = msg.humans[k];
     EXPECT_GE(h.human_id, 100u);
-    ASSERT_EQ(h.points.size(), msg.robot.size());
+    // A human band covers its prediction horizon only, never the stale storage beyond it.
+    ASSERT_EQ(static_cast<int>(h.points.size()), b.num_poses(static_cast<int>(k) + 1));
+    ASSERT_LE(h.points.size(), msg.robot.size());
     EXPECT_LT(h.points[1].velocity.vx, -0.5);  // walking towards the robot, map frame
   }
   double total = 0.0;

@@ -139,18 +139,18 @@ inline double ForwardSpeed(const BandSet& b, int i) {
 
 inline double MinY(const BandSet& b, int agent) {
   double y = b.pose(agent, 0)[1];
-  for (int i = 0; i < b.num_poses(); ++i) y = std::min(y, b.pose(agent, i)[1]);
+  for (int i = 0; i < b.num_poses(agent); ++i) y = std::min(y, b.pose(agent, i)[1]);
   return y;
 }
 inline double MaxY(const BandSet& b, int agent) {
   double y = b.pose(agent, 0)[1];
-  for (int i = 0; i < b.num_poses(); ++i) y = std::max(y, b.pose(agent, i)[1]);
+  for (int i = 0; i < b.num_poses(agent); ++i) y = std::max(y, b.pose(agent, i)[1]);
   return y;
 }
 // Largest |y - y0| of a band (lateral deviation from a straight path along y = y0).
 inline double MaxDeviation(const BandSet& b, int agent, double y0) {
   double d = 0.0;
-  for (int i = 0; i < b.num_poses(); ++i) d = std::max(d, std::abs(b.pose(agent, i)[1] - y0));
+  for (int i = 0; i < b.num_poses(agent); ++i) d = std::max(d, std::abs(b.pose(agent, i)[1] - y0));
   return d;
 }
 
@@ -162,11 +162,12 @@ inline double SurfaceDistance(const BandSet& b, int agent, int i, double robot_r
   return std::hypot(h[0] - r[0], h[1] - r[1]) - robot_radius - human_radius;
 }
 
-// Index of the pose where robot and human a are closest.
+// Index of the pose where robot and human a are closest (within the human band's horizon:
+// a human band covers only the grid poses of its prediction, band.h).
 inline int PassingIndex(const BandSet& b, int agent) {
   int best = 0;
   double best_d = 1e9;
-  for (int i = 0; i < b.num_poses(); ++i) {
+  for (int i = 0; i < b.num_poses(agent); ++i) {
     const double d = SurfaceDistance(b, agent, i, 0.0, 0.0);
     if (d < best_d) {
       best_d = d;

@@ -19,3 +19,6 @@ set_tests_properties(transport_two_process_test transport_two_process_shm_test P
   TIMEOUT 60 LABELS dds ENVIRONMENT SKIP_DEFAULT_XML_FILE=1)
 coopnav_add_test(NAME transport_cdr_test SOURCES cdr_test.cc LIBS coopnav_transport)
 target_include_directories(transport_cdr_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+coopnav_add_test(NAME transport_shm_cleanup_test DDS SOURCES shm_cleanup_test.cc LIBS coopnav_transport)
+target_include_directories(transport_shm_cleanup_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+set_tests_properties(transport_shm_cleanup_test PROPERTIES RUN_SERIAL TRUE)

@@ -163,30 +163,5 @@ TEST(Participant, TopicWithTwoTypesIsRejected) {
   EXPECT_NE(scan.error().find("already has type"), std::string::npos) << scan.error();
 }
 
-TEST(Shutdown, LeavesNoSharedMemoryFiles) {
-  auto count_shm = [] {
-    int n = 0;
-    if (!std::filesystem::exists("/dev/shm")) return 0;
-    for (const auto& e : std::filesystem::directory_iterator("/dev/shm")) {
-      if (e.path().filename().string().rfind("fastrtps_", 0) == 0) ++n;
-    }
-    return n;
-  };
-  const int before = count_shm();
-  {
-    auto a = MakeParticipant("coopnav_shm");
-    auto b = MakeParticipant("coopnav_shm");
-    Writer<OdometryMsg> w(*a, "rt/test/shm_cleanup", TopicKind::kReliableStream);
-    ReaderOptions ro;
-    ro.kind = TopicKind::kReliableStream;
-    Reader<OdometryMsg> r(*b, "rt/test/shm_cleanup", ro);
-    ASSERT_TRUE(w.WaitForReaders(1, Duration::FromSeconds(10)));
-    ASSERT_TRUE(w.Write(testing::MakeOdometry()));
-    ASSERT_TRUE(r.WaitForSamples(0, Duration::FromSeconds(10)));
-    EXPECT_GT(count_shm(), before);
-  }
-  EXPECT_EQ(count_shm(), before);
-}
-
 }  // namespace
 }  // namespace coopnav::transport
