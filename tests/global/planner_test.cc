@@ -218,7 +218,9 @@ TEST(GlobalPlannerTest, PrmRoadmapKeptOnUnchangedMapAndDroppedWhenHumansChange) 
   const size_t full = planner.roadmap_vertices();
   const GlobalPlanResult again = planner.Plan({1.0, 1.0, 0.0}, {15.0, 3.0, 0.0});
   ASSERT_TRUE(again.ok()) << again.message;
-  EXPECT_LT(planner.roadmap_vertices(), full + full / 10);  // a first query added `full`
+  // A growing query added (grown - first) vertices; against a full roadmap a query only adds
+  // what its first solution needs (PRM*'s sampling thread makes the exact count vary).
+  EXPECT_LT(planner.roadmap_vertices() - full, (grown - first) / 3);
 }
 
 TEST(GlobalPlannerTest, WarmUpGrowsTheRoadmapUsedByTheFirstQuery) {
