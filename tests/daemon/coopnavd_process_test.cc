@@ -256,8 +256,13 @@ TEST(Coopnavd, StaleOdometryStopsTheRobotWithinOneCycle) {
   Daemon daemon;
   robot.Run(1.5);
   robot.SendGoal(6.0, 0.0);
-  robot.Run(3.0);
-  ASSERT_GT(std::abs(robot.commands().back().twist.vx), 0.05) << "not moving before the fault";
+  // Wait until the robot is under way (the first global plan can take seconds on a loaded
+  // machine), then kill odometry.
+  auto moving = [&] {
+    return !robot.commands().empty() && std::abs(robot.commands().back().twist.vx) > 0.05;
+  };
+  for (int k = 0; k < 60 && !moving(); ++k) robot.Run(0.5);
+  ASSERT_TRUE(moving()) << "not moving before the fault";
   const auto fault = std::chrono::steady_clock::now();
   robot.Run(1.5, /*publish_odom=*/false);
   // Odometry timeout 0.25 s + one 0.1 s cycle + delivery: every command after 0.45 s is zero.
