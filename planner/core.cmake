@@ -4,7 +4,6 @@
 add_library(coopnav_planner STATIC
   ${CMAKE_CURRENT_LIST_DIR}/band.cc
   ${CMAKE_CURRENT_LIST_DIR}/cycle.cc
-  ${CMAKE_CURRENT_LIST_DIR}/cycle_options.cc
   ${CMAKE_CURRENT_LIST_DIR}/cooperative_terms.cc
   ${CMAKE_CURRENT_LIST_DIR}/cooperative_planner.cc)
 coopnav_common_settings(coopnav_planner)

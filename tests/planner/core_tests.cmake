@@ -4,9 +4,6 @@ coopnav_add_test(NAME planner_band_test
 coopnav_add_test(NAME planner_cycle_test
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/cycle_test.cc
   LIBS coopnav_planner)
-coopnav_add_test(NAME planner_cycle_options_test
-  SOURCES ${CMAKE_CURRENT_LIST_DIR}/cycle_options_test.cc
-  LIBS coopnav_planner)
 coopnav_add_test(NAME planner_behaviour_test
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/behaviour_test.cc
   LIBS coopnav_planner)
