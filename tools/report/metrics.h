@@ -1,0 +1,49 @@
+// Social-navigation metrics of one run, as defined in ../shared/reference/evaluation.md (the
+// definitions the public benchmarks use, with their known bugs fixed; see metrics.cc).
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "tools/report/run_log.h"
+
+namespace coopnav::report {
+
+struct Metrics {
+  std::string scenario;
+  std::string planner;
+  uint64_t seed = 0;
+
+  bool success = false;    // within goal tolerance before the time limit, no collision
+  bool collision = false;  // surface distance < 0, checked continuously between samples
+  bool timeout = false;    // goal not reached within the time limit
+  double time_to_goal_s = 0.0;       // first sample to goal (successful runs; else the run time)
+  double path_length_m = 0.0;
+  double path_length_ratio = 0.0;    // path length / straight start-goal distance
+  double min_distance_m = 0.0;       // surface to surface, min over samples and humans
+  double intimate_pct = 0.0;         // % of samples with closest person < 0.45 m
+  double personal_pct = 0.0;         // 0.45-1.2 m
+  double social_pct = 0.0;           // 1.2-3.6 m
+  double min_ttc_s = 0.0;            // closed-form disc time to collision, min over the run
+  double backward_distance_m = 0.0;  // distance travelled with forward speed < 0
+  double stalled_s = 0.0;            // time with v < 0.01 m/s and |omega| < 0.02 rad/s
+  double max_speed_mps = 0.0;
+  double mean_speed_mps = 0.0;
+  double jerk_mean = 0.0;            // mean |d a / dt| of the robot's speed, m/s^3
+  double heading_change_rad = 0.0;   // sum |normalize(theta_{i+1} - theta_i)|
+  double human_detour_m = 0.0;       // mean over humans with a nominal run
+  double human_delay_s = 0.0;        // mean over humans with a nominal run
+  double plan_ms_p50 = 0.0;
+  double plan_ms_p99 = 0.0;
+  double plan_ms_max = 0.0;
+  uint64_t cycles = 0;
+  uint64_t overruns = 0;
+};
+
+// Robot metrics use the samples up to the robot's arrival (or all of them on failure).
+Metrics ComputeMetrics(const RunLog& log);
+
+// One JSON object with the keys (metrics.json).
+std::string MetricsToJson(const Metrics& metrics);
+
+}  // namespace coopnav::report
