@@ -1,3 +1,5 @@
-foreach(dir dds_exchange coopnav)
-  add_subdirectory(${dir})
+foreach(dir dds_exchange coopnav report)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
 endforeach()

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <string>
 
 #include "tools/report/run_log.h"
@@ -38,12 +39,42 @@ struct Metrics {
   double plan_ms_max = 0.0;
   uint64_t cycles = 0;
   uint64_t overruns = 0;
+  double sample_dt_s = 0.0;          // the simulation step the numbers were sampled at
 };
+
+// Undefined values are NaN (e.g. path_length_ratio when start = goal, min_distance_m with no
+// human in the run) and min_ttc_s is +inf when no human is ever on a collision course; JSON
+// writes both as null, the summary leaves them out of its statistics.
 
 // Robot metrics use the samples up to the robot's arrival (or all of them on failure).
 Metrics ComputeMetrics(const RunLog& log);
 
 // One JSON object with the keys (metrics.json).
 std::string MetricsToJson(const Metrics& metrics);
+
+// A compact two-column table of one run's metrics for a terminal (`make demo` prints it).
+std::string FormatMetricsTable(const Metrics& metrics);
+
+// The robot's surface distance to the closest active human at `sample` (centre distance minus
+// both radii, clamped at 0); NaN when no human is active.
+double ClosestSurfaceDistance(const RunLog& log, const Sample& sample);
+
+// Closed-form time to collision of two discs with radius sum `radius_sum_m`
+// (planner-formulas.md): C = p_human - p_robot, V = v_robot - v_human; 0 when they overlap,
+// +inf when no collision lies ahead on the current velocities.
+double DiscTimeToCollision(Vec2 p_robot, Vec2 v_robot, Vec2 p_human, Vec2 v_human,
+                           double radius_sum_m);
+
+// Smallest distance between two points moving linearly from a0 to a1 and from b0 to b1 over the
+// same interval (minimum of |(b - a)(s)| for s in [0, 1]).
+double MinDistanceAlongLinearMotion(Vec2 a0, Vec2 a1, Vec2 b0, Vec2 b1);
+
+// Percentile `p` in [0, 100] of the finite entries of `values`, linearly interpolated between
+// order statistics (numpy's default); NaN if there is no finite entry.
+double Percentile(std::span<const double> values, double p);
+
+// Index of the first sample within goal tolerance no later than the time limit, or
+// samples.size() if the robot never arrives.
+size_t ArrivalIndex(const RunLog& log);
 
 }  // namespace coopnav::report
