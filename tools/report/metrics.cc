@@ -265,8 +265,13 @@ Metrics ComputeMetrics(const RunLog& log) {
     const Vec2 p_next = n.robot.pose_in_map.Position();
     const double step_m = (p_next - p_robot).Norm();
     m.path_length_m += step_m;
-    // The step is backward when the mean signed speed over it is negative.
-    if (s.robot.forward_speed_mps + n.robot.forward_speed_mps < 0.0) {
+    // The step is backward when its displacement points against the robot's mean heading over
+    // the step. Geometric rather than from the sampled speeds, so a step is never misfiled
+    // because the speed sample at one of its ends already belongs to the next phase of motion.
+    const double mean_heading = s.robot.pose_in_map.theta +
+                                0.5 * NormalizeAngle(n.robot.pose_in_map.theta -
+                                                     s.robot.pose_in_map.theta);
+    if ((p_next - p_robot).Dot({std::cos(mean_heading), std::sin(mean_heading)}) < 0.0) {
       m.backward_distance_m += step_m;
     }
     if (speed < kStalledSpeedMps && std::abs(s.robot.angular_speed_radps) < kStalledYawRateRadps) {

@@ -26,7 +26,7 @@ struct Metrics {
   double personal_pct = 0.0;         // 0.45-1.2 m
   double social_pct = 0.0;           // 1.2-3.6 m
   double min_ttc_s = 0.0;            // closed-form disc time to collision, min over the run
-  double backward_distance_m = 0.0;  // distance travelled with forward speed < 0
+  double backward_distance_m = 0.0;  // distance travelled against the robot's heading
   double stalled_s = 0.0;            // time with v < 0.01 m/s and |omega| < 0.02 rad/s
   double max_speed_mps = 0.0;
   double mean_speed_mps = 0.0;

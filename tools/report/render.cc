@@ -26,11 +26,11 @@ namespace {
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 constexpr double kPageWidthPx = 1200.0;
 constexpr double kSideMarginPx = 40.0;
-constexpr double kHeaderPx = 80.0;
+constexpr double kHeaderPx = 100.0;
 constexpr double kMaxMapHeightPx = 900.0;
 constexpr double kUnderMapPx = 60.0;  // scale bar and time colour bar
 constexpr double kPlotHeightPx = 170.0;
-constexpr double kPlotGapPx = 45.0;
+constexpr double kPlotGapPx = 70.0;
 constexpr double kPlotLeftPx = 80.0;
 constexpr double kPlotRightPx = 30.0;
 constexpr double kFooterPx = 50.0;
@@ -362,9 +362,9 @@ void DrawLegend(cairo_t* cr, const RunLog& log, const Metrics& metrics) {
   line_item(kHumanColour, false, "humans");
   line_item(kProposalColour, true, "trajectory proposed to the human");
   SetColour(cr, kText);
-  Text(cr, x, y,
-       "discs: agents every second, same colour = same time  |  triangle: robot start, "
-       "circled cross: goal  |  squares: humans' start",
+  Text(cr, kSideMarginPx, y + 22.0,
+       "discs: the agents (to scale) every second, same colour = same time  |  triangle: robot "
+       "start  |  circled cross: robot goal  |  square / cross: a human's first / last position",
        12.0);
 }
 
@@ -448,7 +448,7 @@ void DrawPlot(cairo_t* cr, double x, double y, double w, double h, double t_max,
   cairo_rectangle(cr, x, y, w, h);
   cairo_stroke(cr);
   Text(cr, x, y - 8.0, y_label, 13.0, 0.0, true);
-  Text(cr, x + w, y + h + 34.0, "time (s)", 13.0, 1.0);
+  Text(cr, x + w, y + h + 36.0, "time (s)", 13.0, 1.0);
 
   cairo_save(cr);
   cairo_rectangle(cr, x, y, w, h);
