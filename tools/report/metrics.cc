@@ -67,8 +67,8 @@ bool HumanDetourAndDelay(const RunLog& log, size_t k, double* detour_m, double* 
     last_time_s = sample.time_s;
   }
   if (points.empty()) return false;
-  const double time_s = (info.reaches_goal ? info.goal_reached_time_s : last_time_s) -
-                        info.start_time_s;
+  const double time_s =
+      (info.reaches_goal ? info.goal_reached_time_s : last_time_s) - info.start_time_s;
   *detour_m = PathLength(points) - info.nominal_path_length_m;
   *delay_s = time_s - info.nominal_time_s;
   return true;
@@ -88,11 +88,21 @@ void AppendJsonString(std::string* out, const char* key, const std::string& valu
   out->append("\"").append(key).append("\": \"");
   for (const char c : value) {
     switch (c) {
-      case '"': out->append("\\\""); break;
-      case '\\': out->append("\\\\"); break;
-      case '\n': out->append("\\n"); break;
-      case '\t': out->append("\\t"); break;
-      case '\r': out->append("\\r"); break;
+      case '"':
+        out->append("\\\"");
+        break;
+      case '\\':
+        out->append("\\\\");
+        break;
+      case '\n':
+        out->append("\\n");
+        break;
+      case '\t':
+        out->append("\\t");
+        break;
+      case '\r':
+        out->append("\\r");
+        break;
       default:
         if (static_cast<unsigned char>(c) < 0x20) {
           char buf[8];
@@ -168,8 +178,8 @@ double ClosestSurfaceDistance(const RunLog& log, const Sample& sample) {
   for (size_t k = 0; k < sample.humans.size(); ++k) {
     const AgentSample& human = sample.humans[k];
     if (!human.active) continue;
-    const double surface = (human.pose_in_map.Position() - robot).Norm() - log.robot_radius_m -
-                           log.humans[k].radius_m;
+    const double surface =
+        (human.pose_in_map.Position() - robot).Norm() - log.robot_radius_m - log.humans[k].radius_m;
     closest = std::min(closest, std::max(surface, 0.0));
   }
   return std::isfinite(closest) ? closest : kNaN;
@@ -251,9 +261,9 @@ Metrics ComputeMetrics(const RunLog& log) {
       const AgentSample& h = s.humans[k];
       if (!h.active) continue;
       const double radius_sum = log.robot_radius_m + log.humans[k].radius_m;
-      min_ttc = std::min(min_ttc, DiscTimeToCollision(p_robot, s.robot.velocity_in_map,
-                                                      h.pose_in_map.Position(),
-                                                      h.velocity_in_map, radius_sum));
+      min_ttc = std::min(
+          min_ttc, DiscTimeToCollision(p_robot, s.robot.velocity_in_map, h.pose_in_map.Position(),
+                                       h.velocity_in_map, radius_sum));
       min_center_gap =
           std::min(min_center_gap, (h.pose_in_map.Position() - p_robot).Norm() - radius_sum);
     }
@@ -268,9 +278,9 @@ Metrics ComputeMetrics(const RunLog& log) {
     // The step is backward when its displacement points against the robot's mean heading over
     // the step. Geometric rather than from the sampled speeds, so a step is never misfiled
     // because the speed sample at one of its ends already belongs to the next phase of motion.
-    const double mean_heading = s.robot.pose_in_map.theta +
-                                0.5 * NormalizeAngle(n.robot.pose_in_map.theta -
-                                                     s.robot.pose_in_map.theta);
+    const double mean_heading =
+        s.robot.pose_in_map.theta +
+        0.5 * NormalizeAngle(n.robot.pose_in_map.theta - s.robot.pose_in_map.theta);
     if ((p_next - p_robot).Dot({std::cos(mean_heading), std::sin(mean_heading)}) < 0.0) {
       m.backward_distance_m += step_m;
     }

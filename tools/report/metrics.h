@@ -15,10 +15,10 @@ struct Metrics {
   std::string planner;
   uint64_t seed = 0;
 
-  bool success = false;    // within goal tolerance before the time limit, no collision
-  bool collision = false;  // surface distance < 0, checked continuously between samples
-  bool timeout = false;    // goal not reached within the time limit
-  double time_to_goal_s = 0.0;       // first sample to goal (successful runs; else the run time)
+  bool success = false;         // within goal tolerance before the time limit, no collision
+  bool collision = false;       // surface distance < 0, checked continuously between samples
+  bool timeout = false;         // goal not reached within the time limit
+  double time_to_goal_s = 0.0;  // first sample to goal (successful runs; else the run time)
   double path_length_m = 0.0;
   double path_length_ratio = 0.0;    // path length / straight start-goal distance
   double min_distance_m = 0.0;       // surface to surface, min over samples and humans
@@ -30,16 +30,16 @@ struct Metrics {
   double stalled_s = 0.0;            // time with v < 0.01 m/s and |omega| < 0.02 rad/s
   double max_speed_mps = 0.0;
   double mean_speed_mps = 0.0;
-  double jerk_mean = 0.0;            // mean |d a / dt| of the robot's speed, m/s^3
-  double heading_change_rad = 0.0;   // sum |normalize(theta_{i+1} - theta_i)|
-  double human_detour_m = 0.0;       // mean over humans with a nominal run
-  double human_delay_s = 0.0;        // mean over humans with a nominal run
+  double jerk_mean = 0.0;           // mean |d a / dt| of the robot's speed, m/s^3
+  double heading_change_rad = 0.0;  // sum |normalize(theta_{i+1} - theta_i)|
+  double human_detour_m = 0.0;      // mean over humans with a nominal run
+  double human_delay_s = 0.0;       // mean over humans with a nominal run
   double plan_ms_p50 = 0.0;
   double plan_ms_p99 = 0.0;
   double plan_ms_max = 0.0;
   uint64_t cycles = 0;
   uint64_t overruns = 0;
-  double sample_dt_s = 0.0;          // the simulation step the numbers were sampled at
+  double sample_dt_s = 0.0;  // the simulation step the numbers were sampled at
 };
 
 // Undefined values are NaN (e.g. path_length_ratio when start = goal, min_distance_m with no

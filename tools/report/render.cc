@@ -51,10 +51,10 @@ constexpr Rgb kGrid{0.88, 0.88, 0.88};
 // time colour never reads as the robot's or the humans' path colour.
 Rgb TimeColour(double fraction) {
   static constexpr std::array<Rgb, 5> kAnchors = {{{0.267, 0.005, 0.329},
-                                                    {0.229, 0.322, 0.546},
-                                                    {0.128, 0.567, 0.551},
-                                                    {0.369, 0.789, 0.383},
-                                                    {0.993, 0.906, 0.144}}};
+                                                   {0.229, 0.322, 0.546},
+                                                   {0.128, 0.567, 0.551},
+                                                   {0.369, 0.789, 0.383},
+                                                   {0.993, 0.906, 0.144}}};
   const double f = std::clamp(std::isfinite(fraction) ? fraction : 0.0, 0.0, 1.0) * 4.0;
   const size_t i = std::min<size_t>(static_cast<size_t>(f), 3);
   const double u = f - static_cast<double>(i);
@@ -317,8 +317,8 @@ void DrawStartGoal(cairo_t* cr, const RunLog& log, const MapTransform& map) {
     SetColour(cr, kHumanColour);
     cairo_set_line_width(cr, 1.8);
     cairo_new_path(cr);
-    cairo_rectangle(cr, map.X(first->pose_in_map.x) - 5.0, map.Y(first->pose_in_map.y) - 5.0,
-                    10.0, 10.0);
+    cairo_rectangle(cr, map.X(first->pose_in_map.x) - 5.0, map.Y(first->pose_in_map.y) - 5.0, 10.0,
+                    10.0);
     cairo_stroke(cr);
     const double lx = map.X(last->pose_in_map.x);
     const double ly = map.Y(last->pose_in_map.y);
@@ -519,8 +519,8 @@ void Draw(cairo_t* cr, const RunLog& log, const Layout& l) {
   for (size_t k = 0; k < log.humans.size(); ++k) {
     DrawAgent(
         cr, log, log.samples.size(), l.map,
-        [k](const Sample& s) -> const AgentSample& { return s.humans[k]; },
-        log.humans[k].radius_m, kHumanColour, 2.0);
+        [k](const Sample& s) -> const AgentSample& { return s.humans[k]; }, log.humans[k].radius_m,
+        kHumanColour, 2.0);
   }
   DrawAgent(
       cr, log, robot_end, l.map, [](const Sample& s) -> const AgentSample& { return s.robot; },

@@ -236,8 +236,7 @@ bool WriteFile(const std::string& path, const std::string& text, std::string* er
 bool WriteSummary(std::span<const Metrics> runs, const std::string& csv_path,
                   const std::string& md_path, std::string* error) {
   const std::vector<Group> groups = GroupRuns(runs);
-  return WriteFile(csv_path, Csv(groups), error) &&
-         WriteFile(md_path, Markdown(groups), error);
+  return WriteFile(csv_path, Csv(groups), error) && WriteFile(md_path, Markdown(groups), error);
 }
 
 }  // namespace coopnav::report

@@ -82,7 +82,7 @@ TEST(MetricsTest, ArrivalAfterTheTimeLimitIsATimeoutOverTheWholeLog) {
   EXPECT_FALSE(m.collision);
   EXPECT_NEAR(m.time_to_goal_s, 6.0, 1e-9);  // the run time
   EXPECT_NEAR(m.path_length_m, 5.0, 1e-9);
-  EXPECT_NEAR(m.stalled_s, 1.0, 1e-9);       // now the standing second counts
+  EXPECT_NEAR(m.stalled_s, 1.0, 1e-9);  // now the standing second counts
 }
 
 // Robot along y = 0 at +1 m/s from x = -5, a human along y = 1.5 at -1 m/s from x = 5: centres
@@ -192,9 +192,9 @@ TEST(MetricsTest, BackwardMotionDistance) {
 
 TEST(MetricsTest, StalledTimeNeedsBothSpeedAndYawRateSmall) {
   RunLog log = RobotRun(56, 0.1, {0.0, 0.0, 0.0}, [](double t) {
-    if (t < 1.0 - 1e-9) return RobotCommand{1.0, 0.0};     // driving
-    if (t < 3.0 - 1e-9) return RobotCommand{0.0, 0.0};     // 2.0 s stalled
-    if (t < 4.0 - 1e-9) return RobotCommand{0.005, -0.03};  // turning: not stalled
+    if (t < 1.0 - 1e-9) return RobotCommand{1.0, 0.0};       // driving
+    if (t < 3.0 - 1e-9) return RobotCommand{0.0, 0.0};       // 2.0 s stalled
+    if (t < 4.0 - 1e-9) return RobotCommand{0.005, -0.03};   // turning: not stalled
     if (t < 4.5 - 1e-9) return RobotCommand{-0.005, -0.01};  // |v|, |omega| small: stalled
     return RobotCommand{1.0, 0.0};
   });
@@ -207,8 +207,9 @@ TEST(MetricsTest, JerkOfAConstantJerkProfileIsExact) {
   // v(t) = J t^2 / 2: speed differences / dt give J dt (2i + 1) / 2, their differences / dt
   // give J on every triple. One division less (HuNavSim) would give J dt; none (Arena) J dt^2.
   constexpr double kJerk = 0.6;
-  RunLog log = RobotRun(21, 0.1, {0.0, 0.0, 0.0},
-                        [](double t) { return RobotCommand{0.5 * kJerk * t * t, 0.0}; });
+  RunLog log = RobotRun(21, 0.1, {0.0, 0.0, 0.0}, [](double t) {
+    return RobotCommand{0.5 * kJerk * t * t, 0.0};
+  });
   log.robot_goal_in_map = {100.0, 0.0, 0.0};
   EXPECT_NEAR(ComputeMetrics(log).jerk_mean, kJerk, 1e-9);
 }
@@ -216,8 +217,9 @@ TEST(MetricsTest, JerkOfAConstantJerkProfileIsExact) {
 TEST(MetricsTest, JerkOfARampToCruiseIsOneStepOverTheTriples) {
   // Acceleration 1 m/s^2 for 1 s, then constant speed: one jump of the acceleration by 1 m/s^2,
   // |jerk| 1 / 0.1 = 10 m/s^3 on one triple of the 29 of 31 samples.
-  RunLog log = RobotRun(31, 0.1, {0.0, 0.0, 0.0},
-                        [](double t) { return RobotCommand{std::min(t, 1.0), 0.0}; });
+  RunLog log = RobotRun(31, 0.1, {0.0, 0.0, 0.0}, [](double t) {
+    return RobotCommand{std::min(t, 1.0), 0.0};
+  });
   log.robot_goal_in_map = {100.0, 0.0, 0.0};
   EXPECT_NEAR(ComputeMetrics(log).jerk_mean, 10.0 / 29.0, 1e-9);
 }
@@ -282,8 +284,12 @@ TEST(MetricsTest, InactiveHumansAreIgnored) {
   log.humans.clear();
   for (Sample& s : log.samples) s.humans.clear();
   // The same human, but only present for t >= 6 (after the crossing).
-  AddHuman(&log, Human(1), [](double t) { return Vec2{5.0 - t, 1.5}; },
-           [](double t) { return t >= 6.0 - 1e-9; });
+  AddHuman(
+      &log, Human(1),
+      [](double t) {
+        return Vec2{5.0 - t, 1.5};
+      },
+      [](double t) { return t >= 6.0 - 1e-9; });
   const Metrics m = ComputeMetrics(log);
   // First active at t = 6: centres (2, 1.5) apart -> 2.5 - 0.55.
   EXPECT_NEAR(m.min_distance_m, 1.95, 1e-6);
@@ -402,12 +408,34 @@ TEST(MetricsTest, JsonHasEveryKeyAndParses) {
   const std::string json = MetricsToJson(m);
   std::map<std::string, std::string> values;
   ASSERT_TRUE(FlatJson(json).Parse(&values)) << json;
-  const std::set<std::string> expected = {
-      "scenario", "planner", "seed", "success", "collision", "timeout", "time_to_goal_s",
-      "path_length_m", "path_length_ratio", "min_distance_m", "intimate_pct", "personal_pct",
-      "social_pct", "min_ttc_s", "backward_distance_m", "stalled_s", "max_speed_mps",
-      "mean_speed_mps", "jerk_mean", "heading_change_rad", "human_detour_m", "human_delay_s",
-      "plan_ms_p50", "plan_ms_p99", "plan_ms_max", "cycles", "overruns", "sample_dt_s"};
+  const std::set<std::string> expected = {"scenario",
+                                          "planner",
+                                          "seed",
+                                          "success",
+                                          "collision",
+                                          "timeout",
+                                          "time_to_goal_s",
+                                          "path_length_m",
+                                          "path_length_ratio",
+                                          "min_distance_m",
+                                          "intimate_pct",
+                                          "personal_pct",
+                                          "social_pct",
+                                          "min_ttc_s",
+                                          "backward_distance_m",
+                                          "stalled_s",
+                                          "max_speed_mps",
+                                          "mean_speed_mps",
+                                          "jerk_mean",
+                                          "heading_change_rad",
+                                          "human_detour_m",
+                                          "human_delay_s",
+                                          "plan_ms_p50",
+                                          "plan_ms_p99",
+                                          "plan_ms_max",
+                                          "cycles",
+                                          "overruns",
+                                          "sample_dt_s"};
   std::set<std::string> keys;
   for (const auto& [key, value] : values) keys.insert(key);
   EXPECT_EQ(keys, expected);

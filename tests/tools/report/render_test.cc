@@ -37,8 +37,8 @@ RunLog CorridorRun(double height_m) {
   log.scenario = "corridor";
   log.world.min_corner_in_map = {0.0, 0.0};
   log.world.max_corner_in_map = {10.0, height_m};
-  log.world.obstacles.push_back({{{0.0, height_m - 1.0}, {10.0, height_m - 1.0},
-                                  {10.0, height_m}, {0.0, height_m}}});
+  log.world.obstacles.push_back(
+      {{{0.0, height_m - 1.0}, {10.0, height_m - 1.0}, {10.0, height_m}, {0.0, height_m}}});
   HumanInfo h;
   h.track_id = 4;
   AddHuman(&log, h, [](double t) { return Vec2{9.0 - 0.8 * t, 2.5}; });

@@ -18,7 +18,8 @@ struct RobotCommand {
 // Samples at t = i * dt, i = 0..n-1. The robot starts at `start` and moves with profile(t) over
 // [t, t + dt); its sample carries that speed (forward) and yaw rate. The goal is placed by the
 // caller.
-inline RunLog RobotRun(int n, double dt, Pose2D start, const std::function<RobotCommand(double)>& profile) {
+inline RunLog RobotRun(int n, double dt, Pose2D start,
+                       const std::function<RobotCommand(double)>& profile) {
   RunLog log;
   log.scenario = "synthetic";
   log.planner = "cooperative";
@@ -46,8 +47,9 @@ inline RunLog RobotRun(int n, double dt, Pose2D start, const std::function<Robot
 }
 
 // Adds a human whose position at time t is position(t) (velocity by central difference).
-inline void AddHuman(RunLog* log, HumanInfo info, const std::function<Vec2(double)>& position,
-                     const std::function<bool(double)>& active = [](double) { return true; }) {
+inline void AddHuman(
+    RunLog* log, HumanInfo info, const std::function<Vec2(double)>& position,
+    const std::function<bool(double)>& active = [](double) { return true; }) {
   log->humans.push_back(info);
   for (Sample& s : log->samples) {
     AgentSample h;

@@ -114,7 +114,7 @@ TEST(SummaryTest, CsvHasOneRowPerGroupWithCountsMeansAndPercentiles) {
   EXPECT_EQ(reactive["success_pct"], "0");
   EXPECT_EQ(reactive["timeouts"], "1");
   EXPECT_EQ(reactive["time_to_goal_s_mean"], "");  // no successful run
-  EXPECT_EQ(reactive["human_delay_s_mean"], "");    // NaN left out
+  EXPECT_EQ(reactive["human_delay_s_mean"], "");   // NaN left out
   EXPECT_DOUBLE_EQ(std::stod(reactive["min_distance_m_mean"]), 0.2);
   std::filesystem::remove(csv);
   std::filesystem::remove(md);
