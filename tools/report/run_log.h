@@ -43,16 +43,16 @@ struct HumanInfo {
   // (they do not react, so they have neither).
   double nominal_path_length_m = 0.0;
   double nominal_time_s = 0.0;
-  bool reaches_goal = false;  // it had a goal (not a replay) and reached it in this run
+  bool reaches_goal = false;      // it had a goal (not a replay) and reached it in this run
   double goal_reached_time_s = 0.0;
-  double start_time_s = 0.0;  // when it started to move (its start delay)
+  double start_time_s = 0.0;      // when it started to move (its start delay)
 };
 
 struct Sample {
-  double time_s = 0.0;  // simulated time since the start of the run
+  double time_s = 0.0;               // simulated time since the start of the run
   AgentSample robot;
-  std::vector<AgentSample> humans;  // same order as RunLog::humans
-  double closest_surface_m = 1e9;   // closest human, surface to surface (1e9: none active)
+  std::vector<AgentSample> humans;   // same order as RunLog::humans
+  double closest_surface_m = 1e9;    // closest human, surface to surface (1e9: none active)
 };
 
 // A proposal the cooperative planner published: the human band for one human, as positions
@@ -67,12 +67,12 @@ struct Proposal {
 struct PlannerTiming {
   std::vector<double> plan_ms;  // one per planning cycle
   uint64_t cycles = 0;
-  uint64_t overruns = 0;  // cycles whose plan exceeded the loop period
+  uint64_t overruns = 0;        // cycles whose plan exceeded the loop period
 };
 
 struct RunLog {
-  std::string scenario;  // the scenario's name (file stem)
-  std::string planner;   // cooperative | reactive | social-force
+  std::string scenario;   // the scenario's name (file stem)
+  std::string planner;    // cooperative | reactive | social-force
   uint64_t seed = 0;
 
   WorldGeometry world;
@@ -81,7 +81,7 @@ struct RunLog {
   Pose2D robot_goal_in_map;
   double goal_tolerance_m = 0.2;
   double time_limit_s = 60.0;
-  double sample_dt_s = 0.05;  // simulation step; samples are every step
+  double sample_dt_s = 0.05;   // simulation step; samples are every step
 
   std::vector<HumanInfo> humans;
   std::vector<Sample> samples;  // the robot stays logged after it reaches its goal (humans go on)
