@@ -43,6 +43,15 @@ double RobotSpeed(const AgentSample& robot) {
   return std::max(std::abs(robot.forward_speed_mps), robot.velocity_in_map.Norm());
 }
 
+// An agent's map-frame velocity: the logged one, or, if that was left zero while the agent has a
+// speed, its speed along its heading (a log that only filled the scalar speeds).
+Vec2 VelocityInMap(const AgentSample& a) {
+  if (a.velocity_in_map.SquaredNorm() > 0.0 || a.forward_speed_mps == 0.0) {
+    return a.velocity_in_map;
+  }
+  return a.forward_speed_mps * Vec2{std::cos(a.pose_in_map.theta), std::sin(a.pose_in_map.theta)};
+}
+
 double PathLength(const std::vector<Vec2>& points) {
   double length = 0.0;
   for (size_t i = 1; i < points.size(); ++i) length += (points[i] - points[i - 1]).Norm();
@@ -245,6 +254,7 @@ Metrics ComputeMetrics(const RunLog& log) {
     assert(s.humans.size() == log.humans.size());
     const Vec2 p_robot = s.robot.pose_in_map.Position();
     const double speed = RobotSpeed(s.robot);
+    const Vec2 robot_velocity = VelocityInMap(s.robot);
     m.max_speed_mps = std::max(m.max_speed_mps, speed);
     speed_sum += speed;
 
@@ -261,9 +271,9 @@ Metrics ComputeMetrics(const RunLog& log) {
       const AgentSample& h = s.humans[k];
       if (!h.active) continue;
       const double radius_sum = log.robot_radius_m + log.humans[k].radius_m;
-      min_ttc = std::min(
-          min_ttc, DiscTimeToCollision(p_robot, s.robot.velocity_in_map, h.pose_in_map.Position(),
-                                       h.velocity_in_map, radius_sum));
+      min_ttc =
+          std::min(min_ttc, DiscTimeToCollision(p_robot, robot_velocity, h.pose_in_map.Position(),
+                                                VelocityInMap(h), radius_sum));
       min_center_gap =
           std::min(min_center_gap, (h.pose_in_map.Position() - p_robot).Norm() - radius_sum);
     }

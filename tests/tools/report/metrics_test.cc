@@ -174,6 +174,17 @@ TEST(MetricsTest, TimeToCollisionHeadOn) {
   EXPECT_EQ(DiscTimeToCollision({0, 0}, {1, 0}, {5, 1}, {-1, 0}, 0.55), kInf);
 }
 
+TEST(MetricsTest, TimeToCollisionFallsBackToSpeedAlongHeading) {
+  // The same run as CollisionBetweenSamplesRun, but the log only carries scalar speeds: the
+  // velocities along the headings give the same minimum.
+  RunLog log = CollisionBetweenSamplesRun();
+  for (Sample& s : log.samples) {
+    s.robot.velocity_in_map = {};
+    s.humans[0].velocity_in_map = {};
+  }
+  EXPECT_NEAR(ComputeMetrics(log).min_ttc_s, (1.0 - std::sqrt(0.57)) / 4.0, 1e-6);
+}
+
 TEST(MetricsTest, BackwardMotionDistance) {
   // 1 m forward at 0.5 m/s, 0.5 m backward at -0.25 m/s, 1.5 m forward to the goal at x = 2.
   RunLog log = RobotRun(71, 0.1, {0.0, 0.0, 0.0}, [](double t) {
