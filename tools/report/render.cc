@@ -334,9 +334,14 @@ void DrawStartGoal(cairo_t* cr, const RunLog& log, const MapTransform& map) {
 void DrawLegend(cairo_t* cr, const RunLog& log, const Metrics& metrics) {
   char title[256];
   const char* outcome = metrics.success ? "success" : (metrics.collision ? "collision" : "timeout");
-  std::snprintf(title, sizeof(title), "%s  |  planner: %s  |  seed %llu  |  %s in %.1f s",
+  const double time_s = std::isfinite(metrics.time_to_goal_s) ? metrics.time_to_goal_s : 0.0;
+  std::snprintf(title, sizeof(title),
+                "%s  |  planner: %s  |  seed %llu  |  %s after %.1f s  |  min distance %s",
                 log.scenario.c_str(), log.planner.c_str(),
-                static_cast<unsigned long long>(log.seed), outcome, metrics.time_to_goal_s);
+                static_cast<unsigned long long>(log.seed), outcome, time_s,
+                std::isfinite(metrics.min_distance_m)
+                    ? (std::to_string(std::lround(metrics.min_distance_m * 100.0)) + " cm").c_str()
+                    : "-");
   SetColour(cr, kText);
   Text(cr, kSideMarginPx, 28.0, title, 17.0, 0.0, true);
 
@@ -568,6 +573,11 @@ void Draw(cairo_t* cr, const RunLog& log, const Layout& l) {
 }
 
 }  // namespace
+
+Vec2 MapPointToPixel(const RunLog& log, Vec2 point_in_map) {
+  const Layout layout = MakeLayout(log);
+  return {layout.map.X(point_in_map.x), layout.map.Y(point_in_map.y)};
+}
 
 bool RenderRun(const RunLog& log, const std::string& svg_path, const std::string& png_path,
                std::string* error) {

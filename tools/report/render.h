@@ -14,4 +14,8 @@ namespace coopnav::report {
 bool RenderRun(const RunLog& log, const std::string& svg_path, const std::string& png_path,
                std::string* error);
 
+// Where a map point lands in the pictures RenderRun writes for `log` (pixels from the top-left
+// corner; the same in both files). For tests and for tools that annotate the picture.
+Vec2 MapPointToPixel(const RunLog& log, Vec2 point_in_map);
+
 }  // namespace coopnav::report

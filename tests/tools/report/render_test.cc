@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -145,6 +146,69 @@ TEST(RenderTest, WithoutWorldBoundsTheSceneIsFramedAroundWhatMoved) {
   EXPECT_EQ(c.width, 1200);
   EXPECT_GT(c.red, 500);
   EXPECT_GT(c.blue, 500);
+  std::filesystem::remove(svg);
+  std::filesystem::remove(png);
+}
+
+struct Rgb8 {
+  int r = -1, g = -1, b = -1;
+};
+
+Rgb8 PixelAt(const std::string& png, Vec2 pixel) {
+  Rgb8 c;
+  cairo_surface_t* image = cairo_image_surface_create_from_png(png.c_str());
+  if (cairo_surface_status(image) == CAIRO_STATUS_SUCCESS) {
+    cairo_surface_flush(image);
+    const int x = static_cast<int>(std::lround(pixel.x));
+    const int y = static_cast<int>(std::lround(pixel.y));
+    const auto* row = reinterpret_cast<const uint32_t*>(cairo_image_surface_get_data(image) +
+                                                        y * cairo_image_surface_get_stride(image));
+    c = {static_cast<int>((row[x] >> 16) & 0xff), static_cast<int>((row[x] >> 8) & 0xff),
+         static_cast<int>(row[x] & 0xff)};
+  }
+  cairo_surface_destroy(image);
+  return c;
+}
+
+int ColourDistance(Rgb8 a, Rgb8 b) {
+  return std::abs(a.r - b.r) + std::abs(a.g - b.g) + std::abs(a.b - b.b);
+}
+
+TEST(RenderTest, MarkersOfTheSameSecondHaveTheSameColourOnRobotAndHuman) {
+  const RunLog log = CorridorRun(5.0);
+  const std::string svg = TempPath("e.svg");
+  const std::string png = TempPath("e.png");
+  std::string error;
+  ASSERT_TRUE(RenderRun(log, svg, png, &error)) << error;
+  // Inside each disc, 10 px below its centre (off the path line and the proposal above it).
+  auto marker = [&](Vec2 centre_in_map) {
+    return PixelAt(png, MapPointToPixel(log, centre_in_map) + Vec2{0.0, 10.0});
+  };
+  const Rgb8 robot_2s = marker({3.0, 1.0});  // robot at t = 2 s
+  const Rgb8 human_2s = marker({7.4, 2.5});  // human at t = 2 s
+  const Rgb8 robot_4s = marker({5.0, 1.0});
+  const Rgb8 human_4s = marker({5.8, 2.5});
+  ASSERT_GE(robot_2s.r, 0);
+  EXPECT_LE(ColourDistance(robot_2s, human_2s), 6)
+      << robot_2s.r << "," << robot_2s.g << "," << robot_2s.b << " vs " << human_2s.r << ","
+      << human_2s.g << "," << human_2s.b;
+  EXPECT_LE(ColourDistance(robot_4s, human_4s), 6);
+  EXPECT_GE(ColourDistance(robot_2s, robot_4s), 40);  // another second, another colour
+  // Off the markers the floor is near white.
+  const Rgb8 floor = marker({3.5, 1.0});
+  EXPECT_GE(floor.r + floor.g + floor.b, 3 * 240);
+  std::filesystem::remove(svg);
+  std::filesystem::remove(png);
+}
+
+TEST(RenderTest, EmptyLogStillGivesAPicture) {
+  RunLog log;
+  log.robot_goal_in_map = {3.0, 0.0, 0.0};
+  const std::string svg = TempPath("f.svg");
+  const std::string png = TempPath("f.png");
+  std::string error;
+  ASSERT_TRUE(RenderRun(log, svg, png, &error)) << error;
+  EXPECT_EQ(ReadPng(png).width, 1200);
   std::filesystem::remove(svg);
   std::filesystem::remove(png);
 }
