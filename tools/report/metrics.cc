@@ -10,8 +10,9 @@
 // - jerk is the finite difference of the acceleration divided by dt, with the acceleration itself
 //   the finite difference of the speed divided by dt (HuNavSim divides only once; Arena-Rosnav
 //   never divides by dt).
-// - the three outcomes are not exclusive as in CrowdNav (whose episode ends at the first
-//   collision): our simulator goes on, so a run can collide and then still time out.
+// - the outcomes are exclusive, as in CrowdNav (success, collision, timeout add up to the runs),
+//   but a collision is a collision even if the robot still reached its goal afterwards (our
+//   simulator ends a run at the first collision; a log that goes on is judged the same way).
 #include "tools/report/metrics.h"
 
 #include <algorithm>
@@ -325,7 +326,7 @@ Metrics ComputeMetrics(const RunLog& log) {
 
   m.collision = min_center_gap < 0.0;
   m.success = arrived && !m.collision;
-  m.timeout = !arrived;
+  m.timeout = !arrived && !m.collision;
   m.time_to_goal_s = samples[used - 1].time_s - samples.front().time_s;
   m.path_length_ratio = straight_m > 1e-9 ? m.path_length_m / straight_m : kNaN;
   m.min_distance_m = std::isfinite(min_center_gap) ? std::max(min_center_gap, 0.0) : kNaN;
@@ -402,7 +403,6 @@ std::string FormatMetricsTable(const Metrics& m) {
                 m.scenario.c_str(), m.planner.c_str(), m.seed, m.sample_dt_s);
   out.append(buf);
   const char* outcome = m.success ? "success" : (m.collision ? "COLLISION" : "TIMEOUT");
-  if (m.collision && m.timeout) outcome = "COLLISION + TIMEOUT";
   std::snprintf(buf, sizeof(buf), "  %-22s %12s\n", "outcome", outcome);
   out.append(buf);
   row("time to goal", "s", m.time_to_goal_s);

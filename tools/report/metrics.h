@@ -17,7 +17,7 @@ struct Metrics {
 
   bool success = false;         // within goal tolerance before the time limit, no collision
   bool collision = false;       // surface distance < 0, checked continuously between samples
-  bool timeout = false;         // goal not reached within the time limit
+  bool timeout = false;         // goal not reached within the time limit, no collision
   double time_to_goal_s = 0.0;  // first sample to goal (successful runs; else the run time)
   double path_length_m = 0.0;
   double path_length_ratio = 0.0;    // path length / straight start-goal distance

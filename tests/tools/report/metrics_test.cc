@@ -145,6 +145,17 @@ TEST(MetricsTest, CollisionBetweenSamplesIsDetected) {
   EXPECT_NEAR(m.min_ttc_s, (1.0 - std::sqrt(0.57)) / 4.0, 1e-6);
 }
 
+TEST(MetricsTest, OutcomesAreExclusive) {
+  // A collision that ends the log before the goal is a collision, not also a timeout.
+  RunLog log = CollisionBetweenSamplesRun();
+  log.samples.resize(7);  // up to t = 6, just after the contact
+  const Metrics m = ComputeMetrics(log);
+  EXPECT_TRUE(m.collision);
+  EXPECT_FALSE(m.timeout);
+  EXPECT_FALSE(m.success);
+  EXPECT_NEAR(m.time_to_goal_s, 6.0, 1e-9);  // the run time
+}
+
 TEST(MetricsTest, LaneJustWideEnoughIsNoCollision) {
   RunLog log = CollisionBetweenSamplesRun();
   for (Sample& s : log.samples) s.humans[0].pose_in_map.y = 0.56;
