@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <limits>
 #include <numbers>
@@ -210,8 +211,9 @@ void DrawProposals(cairo_t* cr, const RunLog& log, const MapTransform& map, doub
       const double ta = proposal.times_s[i];
       const double tb = proposal.times_s[i + 1];
       if (!(tb > ta)) continue;
-      for (double t = std::ceil(ta - t0) + t0; t < tb; t += 1.0) {
-        if (t - t0 > duration + 1e-9) break;
+      for (int64_t k = static_cast<int64_t>(std::ceil(ta - t0 - 1e-9));; ++k) {
+        const double t = t0 + static_cast<double>(k);
+        if (t >= tb || t - t0 > duration + 1e-9) break;
         const double u = (t - ta) / (tb - ta);
         const Vec2 p = proposal.positions_in_map[i] +
                        u * (proposal.positions_in_map[i + 1] - proposal.positions_in_map[i]);
@@ -255,7 +257,8 @@ void DrawAgent(cairo_t* cr, const RunLog& log, size_t end, const MapTransform& m
   const double t0 = samples.front().time_s;
   const double duration = samples.back().time_s - t0;
   const double t_end = samples[end - 1].time_s;
-  for (double k = 0.0; t0 + k <= t_end + 1e-9; k += 1.0) {
+  for (int64_t second = 0; t0 + static_cast<double>(second) <= t_end + 1e-9; ++second) {
+    const double k = static_cast<double>(second);
     const size_t i = NearestSample(samples, t0 + k);
     if (i >= end) break;
     const AgentSample& a = get(samples[i]);
@@ -428,7 +431,8 @@ void DrawPlot(cairo_t* cr, double x, double y, double w, double h, double t_max,
   auto py = [&](double v) { return y + h - h * (v - y_min) / (y_max - y_min); };
   char label[32];
   cairo_set_line_width(cr, 1.0);
-  for (double t = 0.0; t <= t_max + 1e-9; t += t_step) {
+  for (int i = 0; i * t_step <= t_max + 1e-9; ++i) {
+    const double t = i * t_step;
     SetColour(cr, kGrid);
     cairo_new_path(cr);
     cairo_move_to(cr, px(t), y);
@@ -438,7 +442,9 @@ void DrawPlot(cairo_t* cr, double x, double y, double w, double h, double t_max,
     std::snprintf(label, sizeof(label), "%g", t);
     Text(cr, px(t), y + h + 16.0, label, 12.0, 0.5);
   }
-  for (double v = std::ceil(y_min / y_step) * y_step; v <= y_max + 1e-9; v += y_step) {
+  const int first_tick = static_cast<int>(std::ceil(y_min / y_step - 1e-9));
+  for (int i = first_tick; i * y_step <= y_max + 1e-9; ++i) {
+    const double v = i * y_step;
     SetColour(cr, kGrid);
     cairo_new_path(cr);
     cairo_move_to(cr, x, py(v));

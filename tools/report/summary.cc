@@ -25,7 +25,7 @@ struct NumericMetric {
 };
 
 const std::vector<NumericMetric>& NumericMetrics() {
-  static const std::vector<NumericMetric> kMetrics = {
+  static const std::vector<NumericMetric> metrics = {
       {"time_to_goal_s", true, [](const Metrics& m) { return m.time_to_goal_s; }},
       {"path_length_m", true, [](const Metrics& m) { return m.path_length_m; }},
       {"path_length_ratio", true, [](const Metrics& m) { return m.path_length_ratio; }},
@@ -48,7 +48,7 @@ const std::vector<NumericMetric>& NumericMetrics() {
       {"cycles", false, [](const Metrics& m) { return static_cast<double>(m.cycles); }},
       {"overruns", false, [](const Metrics& m) { return static_cast<double>(m.overruns); }},
   };
-  return kMetrics;
+  return metrics;
 }
 
 struct Group {

@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -76,7 +77,7 @@ PixelCounts ReadPng(const std::string& path) {
   const int stride = cairo_image_surface_get_stride(image);
   const unsigned char* data = cairo_image_surface_get_data(image);
   for (int y = 0; y < c.height; ++y) {
-    const auto* row = reinterpret_cast<const uint32_t*>(data + y * stride);
+    const auto* row = reinterpret_cast<const uint32_t*>(data + static_cast<ptrdiff_t>(y) * stride);
     for (int x = 0; x < c.width; ++x) {
       const int r = (row[x] >> 16) & 0xff;
       const int g = (row[x] >> 8) & 0xff;
@@ -161,8 +162,9 @@ Rgb8 PixelAt(const std::string& png, Vec2 pixel) {
     cairo_surface_flush(image);
     const int x = static_cast<int>(std::lround(pixel.x));
     const int y = static_cast<int>(std::lround(pixel.y));
-    const auto* row = reinterpret_cast<const uint32_t*>(cairo_image_surface_get_data(image) +
-                                                        y * cairo_image_surface_get_stride(image));
+    const ptrdiff_t offset = static_cast<ptrdiff_t>(y) * cairo_image_surface_get_stride(image);
+    const auto* row =
+        reinterpret_cast<const uint32_t*>(cairo_image_surface_get_data(image) + offset);
     c = {static_cast<int>((row[x] >> 16) & 0xff), static_cast<int>((row[x] >> 8) & 0xff),
          static_cast<int>(row[x] & 0xff)};
   }
