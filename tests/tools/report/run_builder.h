@@ -48,7 +48,7 @@ inline RunLog RobotRun(int n, double dt, Pose2D start,
 
 // Adds a human whose position at time t is position(t) (velocity by central difference).
 inline void AddHuman(
-    RunLog* log, HumanInfo info, const std::function<Vec2(double)>& position,
+    RunLog* log, const HumanInfo& info, const std::function<Vec2(double)>& position,
     const std::function<bool(double)>& active = [](double) { return true; }) {
   log->humans.push_back(info);
   for (Sample& s : log->samples) {
