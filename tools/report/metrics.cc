@@ -20,6 +20,7 @@
 #include <cinttypes>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <vector>
 
@@ -128,6 +129,21 @@ void AppendJsonString(std::string* out, const char* key, const std::string& valu
 
 }  // namespace
 
+void CheckRunLog(const RunLog& log) {
+  for (size_t i = 0; i < log.samples.size(); ++i) {
+    if (log.samples[i].humans.size() != log.humans.size()) {
+      std::fprintf(stderr, "coopnav report: sample %zu has %zu humans, the run log lists %zu\n", i,
+                   log.samples[i].humans.size(), log.humans.size());
+      std::abort();
+    }
+    if (i > 0 && !(log.samples[i].time_s >= log.samples[i - 1].time_s)) {
+      std::fprintf(stderr, "coopnav report: sample %zu goes back in time (%g s after %g s)\n", i,
+                   log.samples[i].time_s, log.samples[i - 1].time_s);
+      std::abort();
+    }
+  }
+}
+
 double DiscTimeToCollision(Vec2 p_robot, Vec2 v_robot, Vec2 p_human, Vec2 v_human,
                            double radius_sum_m) {
   const Vec2 c = p_human - p_robot;
@@ -182,10 +198,9 @@ size_t ArrivalIndex(const RunLog& log) {
 }
 
 double ClosestSurfaceDistance(const RunLog& log, const Sample& sample) {
-  assert(sample.humans.size() == log.humans.size());
   double closest = kInf;
   const Vec2 robot = sample.robot.pose_in_map.Position();
-  for (size_t k = 0; k < sample.humans.size(); ++k) {
+  for (size_t k = 0; k < std::min(sample.humans.size(), log.humans.size()); ++k) {
     const AgentSample& human = sample.humans[k];
     if (!human.active) continue;
     const double surface =
@@ -196,6 +211,7 @@ double ClosestSurfaceDistance(const RunLog& log, const Sample& sample) {
 }
 
 Metrics ComputeMetrics(const RunLog& log) {
+  CheckRunLog(log);
   Metrics m;
   m.scenario = log.scenario;
   m.planner = log.planner;
@@ -252,7 +268,6 @@ Metrics ComputeMetrics(const RunLog& log) {
 
   for (size_t i = 0; i < used; ++i) {
     const Sample& s = samples[i];
-    assert(s.humans.size() == log.humans.size());
     const Vec2 p_robot = s.robot.pose_in_map.Position();
     const double speed = RobotSpeed(s.robot);
     const Vec2 robot_velocity = VelocityInMap(s.robot);

@@ -47,7 +47,12 @@ struct Metrics {
 // writes both as null, the summary leaves them out of its statistics.
 
 // Robot metrics use the samples up to the robot's arrival (or all of them on failure).
+// Aborts with a message on a malformed log (see CheckRunLog).
 Metrics ComputeMetrics(const RunLog& log);
+
+// A programmer error in whatever filled the log aborts with a message: a sample whose humans
+// do not match RunLog::humans, or samples out of time order.
+void CheckRunLog(const RunLog& log);
 
 // One JSON object with the keys (metrics.json).
 std::string MetricsToJson(const Metrics& metrics);

@@ -587,6 +587,7 @@ Vec2 MapPointToPixel(const RunLog& log, Vec2 point_in_map) {
 
 bool RenderRun(const RunLog& log, const std::string& svg_path, const std::string& png_path,
                std::string* error) {
+  CheckRunLog(log);
   const Layout layout = MakeLayout(log);
   const int width_px = static_cast<int>(kPageWidthPx);
   const int height_px = static_cast<int>(layout.height_px);

@@ -318,6 +318,15 @@ TEST(MetricsTest, InactiveHumansAreIgnored) {
   EXPECT_TRUE(std::isnan(ClosestSurfaceDistance(log, log.samples[10])));
 }
 
+TEST(MetricsDeathTest, MalformedLogAborts) {
+  RunLog log = PassingRun();
+  log.samples[3].humans.clear();
+  EXPECT_DEATH(ComputeMetrics(log), "sample 3 has 0 humans");
+  RunLog backwards = StraightRun();
+  backwards.samples[5].time_s = 0.1;
+  EXPECT_DEATH(ComputeMetrics(backwards), "goes back in time");
+}
+
 TEST(MetricsTest, PercentilesInterpolateBetweenOrderStatistics) {
   const std::vector<double> v = {4.0, 1.0, 3.0, 2.0, std::nan(""), kInf};
   EXPECT_DOUBLE_EQ(Percentile(v, 0.0), 1.0);
