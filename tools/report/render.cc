@@ -593,6 +593,8 @@ bool RenderRun(const RunLog& log, const std::string& svg_path, const std::string
   const int height_px = static_cast<int>(layout.height_px);
 
   cairo_surface_t* svg = cairo_svg_surface_create(svg_path.c_str(), width_px, height_px);
+  // Pixels rather than Cairo's default points, so the SVG opens at the PNG's size.
+  cairo_svg_surface_set_document_unit(svg, CAIRO_SVG_UNIT_PX);
   cairo_t* cr = cairo_create(svg);
   Draw(cr, log, layout);
   cairo_destroy(cr);

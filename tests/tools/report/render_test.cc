@@ -104,7 +104,7 @@ TEST(RenderTest, WritesAnSvgAndAPngWithTheRobotRedAndTheHumansBlue) {
   EXPECT_EQ(text.rfind("<?xml", 0), 0u);
   EXPECT_NE(text.find("<svg"), std::string::npos);
   EXPECT_NE(text.find("</svg>"), std::string::npos);
-  EXPECT_NE(text.find("width=\"1200"), std::string::npos);
+  EXPECT_NE(text.find("width=\"1200px\""), std::string::npos);
   EXPECT_GT(text.size(), 10000u);
 
   const PixelCounts c = ReadPng(png);
