@@ -236,6 +236,11 @@ planner:
   # Humans beyond cycle.max_humans_in_band are moving obstacles on their predicted paths: this
   # many nearest of them at each robot pose's time get a safety term. [0, 8]
   moving_obstacles_per_pose: 2
+  # Human-human safety terms only between bands that come within this surface distance at a
+  # common time (the term is zero beyond its min_distance_m + eps; all pairs make the factor's
+  # cost cubic in the number of humans, docs/planner_solver.md). [0, 100] m
+  human_pair_relevance_m: 1.0
+  human_pair_hysteresis_m: 0.5  # a pair with terms keeps them up to relevance + this [0, 10] m
   max_tracked_humans: 64        # input buffers sized for this many humans [1, 10000]
   # A human that comes without a predicted path gets a constant-velocity one:
   prediction_horizon_s: 5.0     # [0.5, 30] s (the references' 5 s)

@@ -170,18 +170,20 @@ void BandSet::RemovePose(int i) {
 }
 
 bool BandSet::Resize(double dt_ref_s, double hysteresis_s, int min_poses) {
-  const int before = num_poses_;
+  bool changed = false;
   // One pass like the references' autoResize, but every band together.
   for (int i = 0; i + 1 < num_poses_; ++i) {
     if (dts_[i] > dt_ref_s + hysteresis_s && num_poses_ < max_poses_) {
       InsertPose(i);
+      changed = true;
       ++i;  // skip the new half interval
     } else if (dts_[i] < dt_ref_s - hysteresis_s && num_poses_ > std::max(min_poses, 2) &&
                i + 2 < num_poses_) {
       RemovePose(i + 1);
+      changed = true;
     }
   }
-  return num_poses_ != before;
+  return changed;
 }
 
 bool BandSet::PrunePassed(double elapsed_s, int min_poses) {

@@ -78,8 +78,10 @@ class BandSet {
 
   // Keeps every interval near dt_ref: splits dt_i > dt_ref + hysteresis (a new pose in every
   // band at the midpoint), merges dt_i < dt_ref - hysteresis with its successor (removes pose
-  // i+1 from every band). The first and the last pose are never removed. Returns true if the
-  // number of poses changed (a structure change for the optimiser).
+  // i+1 from every band). The first and the last pose are never removed. Returns true if any
+  // pose was inserted or removed, also when a split and a merge leave the count unchanged:
+  // the poses then moved to other indices, so the per-pose term data (via-points, nearest
+  // obstacles) must be updated even when the structure is the same.
   bool Resize(double dt_ref_s, double hysteresis_s, int min_poses);
 
   // Warm start: drops the poses the robot has passed in elapsed_s (the grid times t_i <=

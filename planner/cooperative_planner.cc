@@ -126,6 +126,8 @@ PlannerOptions ReadPlannerOptions(OptionsReader& r) {
   o.local_window_m = r.GetDouble("local_window_m", 0.5, 50.0);
   o.obstacles_per_pose = static_cast<int>(r.GetInt("obstacles_per_pose", 0, 16));
   o.moving_obstacles_per_pose = static_cast<int>(r.GetInt("moving_obstacles_per_pose", 0, 8));
+  o.human_pair_relevance_m = r.GetDouble("human_pair_relevance_m", 0.0, 100.0);
+  o.human_pair_hysteresis_m = r.GetDouble("human_pair_hysteresis_m", 0.0, 10.0);
   o.max_tracked_humans = static_cast<int>(r.GetInt("max_tracked_humans", 1, 10000));
   o.prediction_horizon_s = r.GetDouble("prediction_horizon_s", 0.5, 30.0);
   o.prediction_samples = static_cast<int>(r.GetInt("prediction_samples", 1, 100));
@@ -162,6 +164,8 @@ CooperativePlanner::CooperativePlanner(const RobotProfile& robot, const PlannerO
   CooperativeTermsOptions terms_options;
   terms_options.obstacles_per_pose = options_.obstacles_per_pose;
   terms_options.moving_obstacles_per_pose = options_.moving_obstacles_per_pose;
+  terms_options.human_pair_relevance_m = options_.human_pair_relevance_m;
+  terms_options.human_pair_hysteresis_m = options_.human_pair_hysteresis_m;
   const auto [robot_scale, human_scale] = BandScales(options_.effort, options_.effort_ratio);
   terms_options.robot_band_scale = robot_scale;
   terms_options.human_band_scale = human_scale;

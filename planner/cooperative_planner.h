@@ -54,6 +54,10 @@ struct PlannerOptions {
   double local_window_m = 4.0;        // path length of the global path used as local goal
   int obstacles_per_pose = 3;         // nearest obstacle points with a term, per band pose
   int moving_obstacles_per_pose = 2;  // nearest humans without a band, per robot pose
+  // Human-human safety terms only for pairs of bands that come within this surface distance
+  // (kept up to + hysteresis); see CooperativeTermsOptions.
+  double human_pair_relevance_m = 1.0;
+  double human_pair_hysteresis_m = 0.5;
   int max_tracked_humans = 64;        // buffers sized for this many input humans
   double prediction_horizon_s = 5.0;  // constant-velocity prediction when a human has none
   int prediction_samples = 10;

@@ -134,6 +134,7 @@ CooperativeTerms::CooperativeTerms(const TermsOptions& terms,
   nearest_index_.assign(k, -1);
   nearest_distance_.assign(k, 0.0);
   human_slots_.reserve(max_agents_);
+  pair_active_.assign(static_cast<size_t>(max_agents_) * max_agents_, 0);
 }
 
 CooperativeTerms::~CooperativeTerms() = default;
@@ -177,9 +178,22 @@ void CooperativeTerms::AddTerms(const BandGraph& graph, Problem& problem) {
     AddSocialTerms(graph, problem, a);
   }
   const auto& hh = terms_.human_human_safety;
+  std::fill(pair_active_.begin(), pair_active_.end(), 0);
+  std::vector<std::pair<uint64_t, uint64_t>> active_ids;
   if (hh.enabled) {
     for (int k = 1; k < graph.num_agents(); ++k) {
       for (int l = k + 1; l < graph.num_agents(); ++l) {
+        // Only pairs that come near each other (see CooperativeTermsOptions); a pair that had
+        // terms keeps them up to the hysteresis.
+        const uint64_t ik = human_slots_[k - 1].id;
+        const uint64_t il = human_slots_[l - 1].id;
+        const std::pair<uint64_t, uint64_t> ids{std::min(ik, il), std::max(ik, il)};
+        const bool had = std::find(active_ids_.begin(), active_ids_.end(), ids) != active_ids_.end();
+        const double limit = options_.human_pair_relevance_m +
+                             (had ? options_.human_pair_hysteresis_m : 0.0);
+        if (PairDistance(graph.bands(), k, l) > limit) continue;
+        pair_active_[static_cast<size_t>(k) * max_agents_ + l] = 1;
+        active_ids.push_back(ids);
         // Human bands cover only their prediction horizon (band.h): pair where both exist.
         const int n = std::min(graph.bands().num_poses(k), graph.bands().num_poses(l));
         auto* term = Make<HumanHumanSafetyTerm>(terms_.human_radius_m, terms_.human_radius_m,
@@ -191,6 +205,30 @@ void CooperativeTerms::AddTerms(const BandGraph& graph, Problem& problem) {
       }
     }
   }
+  active_ids_ = std::move(active_ids);
+}
+
+double CooperativeTerms::PairDistance(const BandSet& bands, int k, int l) const {
+  const int n = std::min(bands.num_poses(k), bands.num_poses(l));
+  double best = std::numeric_limits<double>::infinity();
+  for (int i = 1; i < n; ++i) {
+    const double* pk = bands.pose(k, i);
+    const double* pl = bands.pose(l, i);
+    best = std::min(best, std::hypot(pk[0] - pl[0], pk[1] - pl[1]));
+  }
+  return best - human_slots_[k - 1].radius_m - human_slots_[l - 1].radius_m;
+}
+
+bool CooperativeTerms::NeedsRebuild(const BandGraph& graph) const {
+  if (!terms_.human_human_safety.enabled) return false;
+  if (static_cast<int>(human_slots_.size()) + 1 != graph.num_agents()) return false;  // not built
+  for (int k = 1; k < graph.num_agents(); ++k) {
+    for (int l = k + 1; l < graph.num_agents(); ++l) {
+      if (pair_active_[static_cast<size_t>(k) * max_agents_ + l] != 0) continue;
+      if (PairDistance(graph.bands(), k, l) <= options_.human_pair_relevance_m) return true;
+    }
+  }
+  return false;
 }
 
 void CooperativeTerms::AddRobotTerms(const BandGraph& graph, Problem& problem) {
@@ -270,6 +308,9 @@ void CooperativeTerms::AddHumanTerms(const BandGraph& graph, Problem& problem, i
   const int n = graph.bands().num_poses(agent);
   const double eps = o.penalty_epsilon;
   HumanSlot slot;
+  slot.id = static_cast<uint64_t>(graph.human_track_id(agent));
+  const int input = FindInput(slot.id);
+  slot.radius_m = input >= 0 ? data_.humans[input].radius_m : o.human_radius_m;
   slot.start = Make<HumanStartAccelerationTerm>(o.human_acceleration.max_linear_mps2,
                                                 o.human_acceleration.max_angular_radps2, eps);
   slot.nominal = Make<HumanNominalSpeedTerm>(o.human_nominal_speed.nominal_speed_mps);
@@ -374,6 +415,7 @@ void CooperativeTerms::Update(const CycleInput& /*input*/, const BandGraph& grap
     slot.input_index = FindInput(slot.id);
     const PlannerHuman* human = slot.input_index >= 0 ? &data_.humans[slot.input_index] : nullptr;
     const double radius = human != nullptr ? human->radius_m : terms_.human_radius_m;
+    slot.radius_m = radius;
     if (slot.safety != nullptr) slot.safety->set_human_radius(radius);
     if (slot.ttc != nullptr) slot.ttc->set_human_radius(radius);
     if (human != nullptr) {

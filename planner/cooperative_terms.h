@@ -73,6 +73,15 @@ struct CooperativeTermsOptions {
   int moving_obstacles_per_pose = 2;  // nearest humans without a band per robot pose
   double robot_band_scale = 1.0;      // effort sharing, see above
   double human_band_scale = 1.0;
+  // Human-human pairs: a pair of human bands gets its safety terms only while the two bands
+  // come within this surface distance of each other at some common grid time (the terms are
+  // zero beyond min_distance + eps, so a far pair adds nothing but fill to the factor: all
+  // pairs make every time slice a clique of all humans, the cubic growth in h). A pair with
+  // terms keeps them until it is farther than relevance + hysteresis at a rebuild, so the
+  // structure does not flap; a pair without terms that comes within the relevance distance
+  // asks for a rebuild (NeedsRebuild) before the next inner solve.
+  double human_pair_relevance_m = 1.0;
+  double human_pair_hysteresis_m = 0.5;
 };
 
 // Data for one cycle, valid from SetCycleData until the cycle's Plan returns.
@@ -99,12 +108,15 @@ class CooperativeTerms final : public BandTermProvider {
 
   void AddTerms(const BandGraph& graph, Problem& problem) override;
   void Update(const CycleInput& input, const BandGraph& graph) override;
+  bool NeedsRebuild(const BandGraph& graph) const override;
   bool IsFeasible(const BandSet& bands, int poses) const override;
 
   const TermsOptions& terms_options() const { return terms_; }
   // Track id of human band agent (1..) as of the last Update.
   uint64_t band_human_id(int agent) const { return human_slots_[agent - 1].id; }
   const social::RobotFootprint& footprint() const { return *footprint_; }
+  // Human pairs with safety terms in the current structure.
+  int num_human_pairs() const { return static_cast<int>(pair_slots_.size()); }
 
  private:
   struct ObstacleSlot {
@@ -134,6 +146,7 @@ class CooperativeTerms final : public BandTermProvider {
     HumanNominalSpeedTerm* nominal = nullptr;
     int input_index = -1;                          // into data_.humans this cycle
     uint64_t id = 0;                               // the track in this slot
+    double radius_m = 0.3;
   };
   // Terms whose weight depends on the effort scales, with their base weight.
   struct ScaledTerm {
@@ -152,6 +165,8 @@ class CooperativeTerms final : public BandTermProvider {
   void UpdateObstacles(const BandSet& bands);
   void UpdateMovingObstacles(const BandGraph& graph);
   int FindInput(uint64_t id) const;
+  // Smallest surface distance of human bands k and l over their common poses 1.. .
+  double PairDistance(const BandSet& bands, int k, int l) const;
 
   TermsOptions terms_;
   CooperativeTermsOptions options_;
@@ -192,6 +207,10 @@ class CooperativeTerms final : public BandTermProvider {
     int agent_l = 0;
   };
   std::vector<PairSlot> pair_slots_;
+  // [k * max_agents + l]: pair (k, l) has terms in the current structure (sized once).
+  std::vector<uint8_t> pair_active_;
+  // Track-id pairs (smaller id first) that had terms before the last AddTerms: hysteresis.
+  std::vector<std::pair<uint64_t, uint64_t>> active_ids_;
   std::vector<ScaledTerm> scaled_;
   std::vector<double> moving_values_;  // [pose][slot][x, y, theta], sized once
   std::vector<double> grid_times_;     // t_i, sized once

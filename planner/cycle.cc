@@ -147,6 +147,7 @@ CycleResult CyclePlanner::Plan(const CycleInput& input) {
                            options_.dt_ref_s, options_.min_poses);
     structure_dirty_ = true;
     result.reinitialized = true;
+    solver_.ResetDamping();  // a new problem: the last cycle's damping says nothing about it
   } else {
     const double elapsed_s = (input.stamp - last_stamp_).Seconds();
     if (elapsed_s > 0.0 && bands_.PrunePassed(elapsed_s, options_.min_poses)) {
@@ -208,16 +209,38 @@ CycleResult CyclePlanner::Plan(const CycleInput& input) {
     ++result.structure_rebuilds;
   }
   provider_->Update(input, Graph());
+  if (provider_->NeedsRebuild(Graph())) {
+    RebuildProblem();
+    provider_->Update(input, Graph());
+    ++result.structure_rebuilds;
+  }
 
   // Outer loop: resize (every band together, on the shared grid), rebuild if the structure
   // changed, then the inner LM iterations within what is left of the budget.
   bool timed_out = false;
   for (int outer = 0; outer < options_.outer_iterations; ++outer) {
-    if (outer > 0 &&
-        bands_.Resize(options_.dt_ref_s, options_.dt_hysteresis_s, options_.min_poses)) {
-      RebuildProblem();
-      provider_->Update(input, Graph());
-      ++result.structure_rebuilds;
+    if (outer > 0) {
+      std::array<int, CycleOptions::kMaxHumansInBand + 1> before{};
+      for (int a = 0; a < bands_.num_agents(); ++a) before[a] = bands_.num_poses(a);
+      if (bands_.Resize(options_.dt_ref_s, options_.dt_hysteresis_s, options_.min_poses)) {
+        // Poses moved; the structure changed only if a band's length did (a split and a merge
+        // in one pass keep every length: then only the per-pose data is refreshed).
+        bool lengths_changed = false;
+        for (int a = 0; a < bands_.num_agents(); ++a) {
+          lengths_changed = lengths_changed || before[a] != bands_.num_poses(a);
+        }
+        if (lengths_changed) {
+          RebuildProblem();
+          ++result.structure_rebuilds;
+        }
+        provider_->Update(input, Graph());
+      }
+      // The last inner solve may have moved bands close enough to need new terms.
+      if (provider_->NeedsRebuild(Graph())) {
+        RebuildProblem();
+        provider_->Update(input, Graph());
+        ++result.structure_rebuilds;
+      }
     }
     const Duration remaining = options_.budget - (clock_->Now() - start);
     if (remaining <= Duration::Zero()) {

@@ -135,6 +135,10 @@ class BandTermProvider {
   // Every cycle, before optimising: update per-cycle data held by the terms (goal, obstacles,
   // measured velocity). Must not allocate.
   virtual void Update(const CycleInput& input, const BandGraph& graph) = 0;
+  // Before an inner solve on an unchanged structure: whether the terms' structure should be
+  // rebuilt for the current band values (e.g. a pair of bands that came close needs terms it
+  // does not have). Must not allocate.
+  virtual bool NeedsRebuild(const BandGraph& /*graph*/) const { return false; }
   // After optimising: whether the first `poses` robot poses are free of collisions.
   virtual bool IsFeasible(const BandSet& bands, int poses) const = 0;
 };

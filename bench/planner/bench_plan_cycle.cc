@@ -5,9 +5,10 @@
 //                        every iteration: the local goal alternates by 1.2 m), 4 outer x 5
 //                        inner LM iterations with resizing; the worst, structure-changing cycle.
 //   BM_PlanCycleWarm/h   a steady-state warm-started cycle on the same snapshot.
-//   BM_PlanSolve/h/e     our LM on the fixed structure of P(h)'s first outer iteration, from
+//   BM_PlanSolve/h/e/d   our LM on the fixed structure of P(h)'s first outer iteration, from
 //                        the initial bands, exactly 20 iterations (no early stop), initial
-//                        damping factor tau = 10^-e (4: the default).
+//                        damping factor tau = 10^-e (4: the default), damping d = 0 identity,
+//                        1 Marquardt's diag(H) (the default).
 //   BM_PlanCycleCeres/h  the same terms (wrapped as ceres::CostFunction), blocks, bounds and
 //                        start, solved by Ceres 2.1 LM with SPARSE_NORMAL_CHOLESKY, exactly 20
 //                        iterations, one thread: the independent reference.
@@ -40,13 +41,13 @@ PlannerOptions BenchOptions(int humans) {
   return o;
 }
 
-void BM_PlanCycle(benchmark::State& state) {
+void PlanCycle(benchmark::State& state, const PlannerOptions& options) {
   const int h = static_cast<int>(state.range(0));
   scenarios::Scene a = scenarios::StandardProblem(h);
   scenarios::Scene b = scenarios::StandardProblem(h);
   b.robot.x = 1.2;  // the local goal moves 1.2 m: re-initialisation
   for (auto& w : b.walkers) w.position.x += 1.2;
-  CooperativePlanner planner(scenarios::DiffDriveRobot(), BenchOptions(h), &kClock);
+  CooperativePlanner planner(scenarios::DiffDriveRobot(), options, &kClock);
   const PlannerInput in_a = a.Input();
   const PlannerInput in_b = b.Input();
   long iterations = 0;
@@ -68,7 +69,22 @@ void BM_PlanCycle(benchmark::State& state) {
   state.counters["final_cost"] = cost / std::max(cycles, 1L);
   state.counters["poses"] = planner.bands().num_poses();
 }
+void BM_PlanCycle(benchmark::State& state) {
+  PlanCycle(state, BenchOptions(static_cast<int>(state.range(0))));
+}
 BENCHMARK(BM_PlanCycle)->DenseRange(0, 2)->Arg(4)->Arg(8)->Arg(16)->Arg(32)->Unit(benchmark::kMillisecond);
+
+// BM_PlanCycleVariant/h/d/k: BM_PlanCycle with damping d (0 identity, 1 diagonal) and
+// keep_damping k (0, 1): the damping choices measured in docs/planner_solver.md.
+void BM_PlanCycleVariant(benchmark::State& state) {
+  PlannerOptions options = BenchOptions(static_cast<int>(state.range(0)));
+  options.cycle.solver.damping = state.range(1) == 0 ? DampingType::kIdentity : DampingType::kDiagonal;
+  options.cycle.solver.keep_damping = state.range(2) != 0;
+  PlanCycle(state, options);
+}
+BENCHMARK(BM_PlanCycleVariant)
+    ->ArgsProduct({{2, 4, 8, 16}, {0, 1}, {0, 1}})
+    ->Unit(benchmark::kMillisecond);
 
 void BM_PlanCycleWarm(benchmark::State& state) {
   const int h = static_cast<int>(state.range(0));
@@ -106,6 +122,8 @@ struct FixedProblem {
     CooperativeTermsOptions to;
     to.obstacles_per_pose = o.obstacles_per_pose;
     to.moving_obstacles_per_pose = o.moving_obstacles_per_pose;
+    to.human_pair_relevance_m = o.human_pair_relevance_m;
+    to.human_pair_hysteresis_m = o.human_pair_hysteresis_m;
     to.human_band_scale = o.effort_ratio;  // robot_takes_load
     terms = std::make_unique<CooperativeTerms>(o.terms, to, bands.max_agents(), bands.max_poses());
     local_path.assign(planner.local_path().begin(), planner.local_path().end());
@@ -167,6 +185,8 @@ void BM_PlanSolve(benchmark::State& state) {
   options.relative_cost_tolerance = 0.0;
   // Second argument: -log10 of the initial damping factor tau (4 = the solver's default).
   options.initial_damping_factor = std::pow(10.0, -static_cast<double>(state.range(1)));
+  // Third argument: 0 identity damping (mu0 = tau max diag H), 1 Marquardt's diag(H).
+  options.damping = state.range(2) == 0 ? DampingType::kIdentity : DampingType::kDiagonal;
   LevenbergMarquardt lm(options);
   SolverSummary summary;
   double linear = 0.0;
@@ -174,6 +194,7 @@ void BM_PlanSolve(benchmark::State& state) {
   long iterations = 0;
   for (auto _ : state) {
     fp.Restore();
+    lm.ResetDamping();  // every repetition from the same start, as Ceres
     summary = lm.Solve(fp.problem, kClock, Duration::Max());
     linear += summary.linear_solver_time.Seconds();
     total += summary.elapsed.Seconds();
@@ -185,6 +206,9 @@ void BM_PlanSolve(benchmark::State& state) {
   state.counters["ms_per_iteration"] = 1e3 * total / std::max(iterations, 1L);
   state.counters["linear_share"] = total > 0.0 ? linear / total : 0.0;
   state.counters["poses"] = fp.bands.num_poses();
+  state.counters["h_nnz"] = lm.normal_equations().pattern().nnz();
+  state.counters["human_pairs"] = fp.terms->num_human_pairs();
+  state.counters["l_nnz"] = lm.linear_solver().factor_nonzeros();
 }
 
 // A term of ours as a ceres::CostFunction. Ceres does not accept the same parameter block twice
@@ -297,7 +321,7 @@ void BM_PlanCycleCeres(benchmark::State& state) {
 }
 
 BENCHMARK(BM_PlanSolve)
-    ->ArgsProduct({{0, 1, 2, 4, 8, 16, 32}, {4, 8}})
+    ->ArgsProduct({{0, 1, 2, 4, 8, 16, 32}, {4, 8}, {0, 1}})
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PlanCycleCeres)->DenseRange(0, 2)->Arg(4)->Arg(8)->Arg(16)->Arg(32)->Unit(benchmark::kMillisecond);
 

@@ -40,6 +40,7 @@ bool LevenbergMarquardt::Rebuild(const Problem& problem) {
   applied_.assign(n, 0.0);
   rhs_.assign(n, 0.0);
   product_.assign(n, 0.0);
+  damped_.assign(static_cast<size_t>(equations_.pattern().nnz()), 0.0);
   return linear_solver_->Analyze(equations_.pattern());
 }
 
@@ -100,7 +101,9 @@ SolverSummary LevenbergMarquardt::Solve(Problem& problem, const Clock& clock, Du
   // Saturating: a huge budget (Duration::Max() minus something) must not wrap around.
   const int64_t max_ns = std::numeric_limits<int64_t>::max();
   const Time deadline = budget.ns >= max_ns - start.ns ? Time{max_ns} : start + budget;
+  double mu = 0.0;
   auto finish = [&](SolverStatus status, ConvergenceReason reason) {
+    if (options_.keep_damping && mu > 0.0 && mu <= options_.max_damping) carried_damping_ = mu;
     summary.status = status;
     summary.reason = reason;
     summary.elapsed = clock.Now() - start;
@@ -131,12 +134,21 @@ SolverSummary LevenbergMarquardt::Solve(Problem& problem, const Clock& clock, Du
     return finish(SolverStatus::kConverged, ConvergenceReason::kGradient);
   }
 
-  double max_diagonal = 0.0;
-  for (int i = 0; i < n; ++i) {
-    max_diagonal =
-        std::max(max_diagonal, equations_.hessian_values()[equations_.diagonal_index(i)]);
+  const bool diagonal_damping = options_.damping == DampingType::kDiagonal;
+  if (diagonal_damping) {
+    mu = options_.initial_damping_factor;
+  } else {
+    double max_diagonal = 0.0;
+    for (int i = 0; i < n; ++i) {
+      max_diagonal =
+          std::max(max_diagonal, equations_.hessian_values()[equations_.diagonal_index(i)]);
+    }
+    mu = options_.initial_damping_factor * (max_diagonal > 0.0 ? max_diagonal : 1.0);
   }
-  double mu = options_.initial_damping_factor * (max_diagonal > 0.0 ? max_diagonal : 1.0);
+  // Re-seeded: the previous solve's damping when it is lower (it learned that the problem
+  // takes larger steps), never more than a fresh start would use (a damping driven up by
+  // rejections on a collision-laden start would otherwise freeze the next solve).
+  if (options_.keep_damping && carried_damping_ > 0.0) mu = std::min(mu, carried_damping_);
   double nu = 2.0;
 
   auto reject = [&]() {
@@ -162,7 +174,7 @@ SolverSummary LevenbergMarquardt::Solve(Problem& problem, const Clock& clock, Du
       ~StepTimer() { out = clock.Now() - start; }
     } step_timer{clock, step_start, last_step};
 
-    // Solve (H + mu I) h = -g.
+    // Solve (H + mu D) h = -g (D = I or the clamped diagonal of H).
     const double* g = equations_.gradient();
     for (int i = 0; i < n; ++i) rhs_[i] = -g[i];
     const Time linear_start = clock.Now();
@@ -170,8 +182,19 @@ SolverSummary LevenbergMarquardt::Solve(Problem& problem, const Clock& clock, Du
     if (!options_.reuse_symbolic_factorisation) {
       solved = linear_solver_->Analyze(equations_.pattern());
     }
-    solved = solved && linear_solver_->Factorize(equations_.hessian_values(), mu) &&
-             linear_solver_->Solve(rhs_.data(), step_.data());
+    if (diagonal_damping) {
+      // H + mu D, D = clamped diag(H): each variable damped relative to its own curvature.
+      const double* values = equations_.hessian_values();
+      std::copy(values, values + damped_.size(), damped_.begin());
+      for (int i = 0; i < n; ++i) {
+        const int k = equations_.diagonal_index(i);
+        damped_[k] += mu * std::clamp(values[k], options_.min_diagonal, options_.max_diagonal);
+      }
+      solved = solved && linear_solver_->Factorize(damped_.data(), 0.0);
+    } else {
+      solved = solved && linear_solver_->Factorize(equations_.hessian_values(), mu);
+    }
+    solved = solved && linear_solver_->Solve(rhs_.data(), step_.data());
     summary.linear_solver_time = summary.linear_solver_time + (clock.Now() - linear_start);
     if (!solved) {
       if (!reject()) return finish(SolverStatus::kNumericalFailure, ConvergenceReason::kNone);

@@ -1,12 +1,18 @@
 // Levenberg-Marquardt over a Problem, for the real-time planning cycle.
 //
-// Damping: (H + mu I) h = -g with Nielsen's update (H. B. Nielsen, "Damping parameter in
+// Damping: (H + mu D) h = -g with Nielsen's update (H. B. Nielsen, "Damping parameter in
 // Marquardt's method", 1999; Madsen, Nielsen & Tingleff, "Methods for non-linear least squares
-// problems", 2004): mu0 = tau * max diag(H); on an accepted step mu *= max(1/3, 1 - (2 rho - 1)^3)
-// and nu = 2; on a rejected step mu *= nu, nu *= 2. A step is accepted when the gain ratio
-// rho = actual / predicted cost reduction is positive. The identity damping (not Marquardt's
-// diag(H) scaling) keeps the system positive definite even when H is singular (a variable no
-// term constrains), so singular problems still get a minimum-norm-like step instead of a failure.
+// problems", 2004): on an accepted step mu *= max(1/3, 1 - (2 rho - 1)^3) and nu = 2; on a
+// rejected step mu *= nu, nu *= 2. A step is accepted when the gain ratio rho = actual /
+// predicted cost reduction is positive. D is the identity by default (mu0 = tau * max diag(H)),
+// or Marquardt's clamped diag(H) (mu0 = tau). Measured on the planning cycle: the identity
+// damping, sized on the stiffest variable, keeps the shared intervals (low curvature) from
+// jumping, which the per-outer-iteration re-targeting of the via-points rewards; Marquardt's
+// scaling reaches lower costs on one long fixed solve but longer, costlier bands in the cycle
+// (docs/planner_solver.md). Either keeps the system positive definite when H is singular (a
+// variable no term constrains: the identity, or the floor of D), so singular problems still get
+// a minimum-norm-like step instead of a failure. With keep_damping (off by default), a Solve
+// starts from min(mu0, the damping the previous Solve ended with).
 //
 // Stops (status kConverged) on ||g||_inf <= gradient_tolerance, on a step
 // ||h|| <= step_tolerance (||x|| + step_tolerance), or on an accepted step whose relative cost
@@ -49,13 +55,30 @@ enum class ConvergenceReason : uint8_t {
   kCostChange = 3,
 };
 
+enum class DampingType : uint8_t {
+  kIdentity = 0,
+  kDiagonal = 1,
+};
+
 struct SolverOptions {
   int max_iterations = 5;                 // attempted steps per Solve (the paper's inner loop)
   double gradient_tolerance = 1e-10;      // on ||J^T W r||_inf
   double step_tolerance = 1e-9;           // relative to ||x||
   double relative_cost_tolerance = 1e-9;  // on (cost_old - cost_new) / cost_old
-  double initial_damping_factor = 1e-4;   // tau in mu0 = tau * max diag(H)
-  double max_damping = 1e32;              // beyond this the problem is numerically hopeless
+  // kIdentity: (H + mu I), mu0 = tau * max diag(H). kDiagonal: (H + mu D) with D = diag(H)
+  // clamped to [min_diagonal, max_diagonal] (Marquardt's scaling, as Ceres), mu0 = tau. The
+  // default by measurement in the planning cycle (docs/planner_solver.md).
+  DampingType damping = DampingType::kIdentity;
+  double initial_damping_factor = 1e-4;  // tau
+  double min_diagonal = 1e-6;            // kDiagonal: floor of D (keeps H + mu D definite)
+  double max_diagonal = 1e32;
+  double max_damping = 1e32;  // beyond this the problem is numerically hopeless
+  // Start a Solve with min(mu0, the damping the previous Solve ended with): the outer loop's
+  // next inner solve sees nearly the same problem. ResetDamping() forgets it. Off by default:
+  // measured, it barely changes the cycle's cost (the identity mu0 is re-seeded from the
+  // current H, which already falls as collisions resolve) and it changed the confined-corridor
+  // behaviour (a backward creep; docs/planner_solver.md).
+  bool keep_damping = false;
   LinearSolverType linear_solver = LinearSolverType::kEigenSimplicialLdlt;
   // Defaults chosen by measurement (docs/planner_solver.md): Eigen LDLT on the block-AMD order.
   VariableOrdering ordering = VariableOrdering::kAmd;
@@ -87,8 +110,13 @@ class LevenbergMarquardt {
   // clock. A budget of Duration::Max() means unbounded.
   SolverSummary Solve(Problem& problem, const Clock& clock, Duration budget);
 
+  // The next Solve starts from mu0 again (a new problem, e.g. bands initialised afresh).
+  void ResetDamping() { carried_damping_ = 0.0; }
+  double damping() const { return carried_damping_; }  // mu at the end of the last Solve
+
   const SolverOptions& options() const { return options_; }
   const NormalEquations& normal_equations() const { return equations_; }
+  const LinearSolver& linear_solver() const { return *linear_solver_; }
 
  private:
   bool Rebuild(const Problem& problem);
@@ -108,6 +136,8 @@ class LevenbergMarquardt {
   std::vector<double> applied_;   // step actually applied (after projection)
   std::vector<double> rhs_;       // -g
   std::vector<double> product_;   // H * applied
+  std::vector<double> damped_;    // kDiagonal: H + mu D (values in H's pattern)
+  double carried_damping_ = 0.0;  // 0: none
 };
 
 }  // namespace coopnav::planner

@@ -85,6 +85,20 @@ TEST(BandSetTest, ResizeMergesShortIntervalsButKeepsFirstAndLastPose) {
   EXPECT_FALSE(BandSet(bands).Resize(0.3, 10.0, 3));                 // inside hysteresis
 }
 
+TEST(BandSetTest, ResizeReportsASplitAndAMergeThatKeepTheCount) {
+  BandSet bands(2, 50);
+  bands.InitializeRobot({0.0, 0.0, 0.0}, {1.8, 0.0, 0.0}, 1.0, 0.3, 3);  // 7 poses, dt 0.3
+  bands.SetNumHumans(1);
+  for (int i = 0; i < bands.num_poses(); ++i) bands.SetPose(1, i, {5.0, 1.0 * i, 0.0});
+  *bands.dt(0) = 0.6;   // split: a pose inserted after pose 0
+  *bands.dt(4) = 0.05;  // merge: a pose removed further on
+  const double moved = bands.pose(0, 1)[0];
+  ASSERT_TRUE(bands.Resize(0.3, 0.1, 3));
+  EXPECT_EQ(bands.num_poses(), 7);  // the same count, but poses moved to other indices
+  EXPECT_NE(bands.pose(0, 1)[0], moved);
+  EXPECT_NEAR(bands.pose(0, 1)[0], 0.5 * moved, 1e-12);
+}
+
 TEST(BandSetTest, PruneDropsTheElapsedPosesFromEveryBand) {
   BandSet bands(2, 50);
   bands.InitializeRobot({0.0, 0.0, 0.0}, {3.0, 0.0, 0.0}, 0.5, 0.3, 3);  // 21 poses

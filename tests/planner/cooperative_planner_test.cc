@@ -40,6 +40,8 @@ TEST(PlannerOptions, ShippedConfigEqualsTheStructDefaults) {
   EXPECT_EQ(o.local_window_m, d.local_window_m);
   EXPECT_EQ(o.obstacles_per_pose, d.obstacles_per_pose);
   EXPECT_EQ(o.moving_obstacles_per_pose, d.moving_obstacles_per_pose);
+  EXPECT_EQ(o.human_pair_relevance_m, d.human_pair_relevance_m);
+  EXPECT_EQ(o.human_pair_hysteresis_m, d.human_pair_hysteresis_m);
   EXPECT_EQ(o.max_tracked_humans, d.max_tracked_humans);
   EXPECT_EQ(o.prediction_horizon_s, d.prediction_horizon_s);
   EXPECT_EQ(o.prediction_samples, d.prediction_samples);
@@ -160,6 +162,48 @@ TEST(CooperativePlanner, HumansBeyondTheBandSlotsAreAvoidedAsMovingObstacles) {
     blind_closest = std::min(blind_closest, std::hypot(p[0] - 2.0, p[1]) - 0.25 - 0.3);
   }
   EXPECT_LT(blind_closest, 0.0);
+}
+
+// Human-human safety terms in the structure between human bands k < l.
+int HumanPairTerms(const CooperativePlanner& planner) {
+  int count = 0;
+  for (Problem::TermId t = 0; t < planner.problem().num_terms(); ++t) {
+    count += std::string(planner.problem().term(t).term->name()) == "human_human_safety";
+  }
+  return count;
+}
+
+TEST(CooperativePlanner, HumanPairsGetSafetyTermsOnlyWhenTheirBandsComeNear) {
+  PlannerOptions o = TestOptions();
+  o.human_pair_relevance_m = 1.0;
+  // Side by side, 0.9 m between centres (0.3 m surface distance): within reach.
+  Scene near;
+  near.walkers.push_back({1, {6.0, 0.45}, {-1.0, 0.0}, 0.3});
+  near.walkers.push_back({2, {6.0, -0.45}, {-1.0, 0.0}, 0.3});
+  CooperativePlanner a(scenarios::DiffDriveRobot(), o, &kClock);
+  ASSERT_TRUE(IsUsable(a.Plan(near.Input()).status));
+  EXPECT_EQ(a.bands().num_agents(), 3);
+  EXPECT_GT(HumanPairTerms(a), 0);
+  // 4 m apart and walking in parallel: never within 1 m, no pair terms.
+  Scene far;
+  far.walkers.push_back({1, {6.0, 2.0}, {-1.0, 0.0}, 0.3});
+  far.walkers.push_back({2, {6.0, -2.0}, {-1.0, 0.0}, 0.3});
+  CooperativePlanner b(scenarios::DiffDriveRobot(), o, &kClock);
+  ASSERT_TRUE(IsUsable(b.Plan(far.Input()).status));
+  EXPECT_EQ(b.bands().num_agents(), 3);
+  EXPECT_EQ(HumanPairTerms(b), 0);
+  // Apart now but converging within the prediction: the pair is relevant.
+  Scene converging;
+  converging.walkers.push_back({1, {6.0, 2.0}, {-1.0, -0.8}, 0.3});
+  converging.walkers.push_back({2, {6.0, -2.0}, {-1.0, 0.8}, 0.3});
+  CooperativePlanner c(scenarios::DiffDriveRobot(), o, &kClock);
+  ASSERT_TRUE(IsUsable(c.Plan(converging.Input()).status));
+  EXPECT_GT(HumanPairTerms(c), 0);
+  // Every pair, whatever the distance, with a relevance beyond the scene.
+  o.human_pair_relevance_m = 100.0;
+  CooperativePlanner d(scenarios::DiffDriveRobot(), o, &kClock);
+  ASSERT_TRUE(IsUsable(d.Plan(far.Input()).status));
+  EXPECT_GT(HumanPairTerms(d), 0);
 }
 
 TEST(CooperativePlanner, ObstacleInsideTheFootprintIsInfeasibleWithZeroCommand) {
