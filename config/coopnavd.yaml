@@ -250,6 +250,10 @@ planner:
     max_humans_in_band: 8       # the K nearest humans get bands [0, 32]
     max_poses: 100              # per band [3, 1000]
     min_poses: 3                # [2, 100]
+    # Resizing splits the robot band only up to this many times the poses a straight drive to
+    # the local goal at cruise speed needs; without it a steady state grows to max_poses (the
+    # time-optimal sum dt^2 = T^2 / n weakens with every split). [1, 100]
+    reach_pose_factor: 2.0
     dt_ref_s: 0.3               # target interval of the shared time grid [0.05, 2] s
     dt_hysteresis_s: 0.1        # resize outside dt_ref +- this [0, dt_ref) s
     min_dt_s: 0.01              # lower bound of every interval [0.001, dt_ref - hysteresis) s

@@ -169,11 +169,12 @@ void BandSet::RemovePose(int i) {
   --num_poses_;
 }
 
-bool BandSet::Resize(double dt_ref_s, double hysteresis_s, int min_poses) {
+bool BandSet::Resize(double dt_ref_s, double hysteresis_s, int min_poses, int max_poses) {
+  const int cap = max_poses < 0 ? max_poses_ : std::min(max_poses, max_poses_);
   bool changed = false;
   // One pass like the references' autoResize, but every band together.
   for (int i = 0; i + 1 < num_poses_; ++i) {
-    if (dts_[i] > dt_ref_s + hysteresis_s && num_poses_ < max_poses_) {
+    if (dts_[i] > dt_ref_s + hysteresis_s && num_poses_ < cap) {
       InsertPose(i);
       changed = true;
       ++i;  // skip the new half interval

@@ -82,7 +82,8 @@ class BandSet {
   // pose was inserted or removed, also when a split and a merge leave the count unchanged:
   // the poses then moved to other indices, so the per-pose term data (via-points, nearest
   // obstacles) must be updated even when the structure is the same.
-  bool Resize(double dt_ref_s, double hysteresis_s, int min_poses);
+  // No split beyond max_poses (at most the capacity; -1: the capacity).
+  bool Resize(double dt_ref_s, double hysteresis_s, int min_poses, int max_poses = -1);
 
   // Warm start: drops the poses the robot has passed in elapsed_s (the grid times t_i <=
   // elapsed_s, keeping at least min_poses), in every band, so the next cycle starts where time

@@ -51,6 +51,7 @@ CycleOptions ReadCycleOptions(OptionsReader& r) {
       static_cast<int>(r.GetInt("max_humans_in_band", 0, CycleOptions::kMaxHumansInBand));
   o.max_poses = static_cast<int>(r.GetInt("max_poses", 3, 1000));
   o.min_poses = static_cast<int>(r.GetInt("min_poses", 2, 100));
+  o.reach_pose_factor = r.GetDouble("reach_pose_factor", 1.0, 100.0);
   if (o.min_poses > o.max_poses) r.AddError("min_poses", "is above max_poses");
   o.dt_ref_s = r.GetDouble("dt_ref_s", 0.05, 2.0);
   o.dt_hysteresis_s = r.GetDouble("dt_hysteresis_s", 0.0, 1.0);

@@ -105,6 +105,15 @@ void CyclePlanner::RebuildProblem() {
   structure_dirty_ = false;
 }
 
+int CyclePlanner::ReachPoseCap() const {
+  const int n = bands_.num_poses();
+  const double distance = (bands_.pose2d(0, n - 1).Position() - bands_.pose2d(0, 0).Position()).Norm();
+  const double step = std::max(options_.cruise_speed_mps * options_.dt_ref_s, 1e-3);
+  const double cap = std::ceil(options_.reach_pose_factor * distance / step) + 1.0;
+  return static_cast<int>(std::clamp(cap, static_cast<double>(std::max(options_.min_poses, 2)),
+                                     static_cast<double>(options_.max_poses)));
+}
+
 VelocityCommand CyclePlanner::CommandFromBand() const {
   const Pose2D p0 = bands_.pose2d(0, 0);
   const Pose2D p1 = bands_.pose2d(0, 1);
@@ -222,7 +231,8 @@ CycleResult CyclePlanner::Plan(const CycleInput& input) {
     if (outer > 0) {
       std::array<int, CycleOptions::kMaxHumansInBand + 1> before{};
       for (int a = 0; a < bands_.num_agents(); ++a) before[a] = bands_.num_poses(a);
-      if (bands_.Resize(options_.dt_ref_s, options_.dt_hysteresis_s, options_.min_poses)) {
+      if (bands_.Resize(options_.dt_ref_s, options_.dt_hysteresis_s, options_.min_poses,
+                        ReachPoseCap())) {
         // Poses moved; the structure changed only if a band's length did (a split and a merge
         // in one pass keep every length: then only the per-pose data is refreshed).
         bool lengths_changed = false;

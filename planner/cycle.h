@@ -74,7 +74,13 @@ struct CycleOptions {
   static constexpr int kMaxHumansInBand = 32;  // capacity of the band set (storage is static)
 
   int max_humans_in_band = 8;  // K nearest humans get bands (issue: no hard cap below this)
-  int max_poses = 100;         // per band
+  int max_poses = 100;         // per band (capacity)
+  // Resizing does not split the robot band beyond this many times the poses a straight drive
+  // to the local goal at cruise speed needs (dt_ref apart). Without the cap the band grows to
+  // max_poses in a steady state: the time-optimal cost sum dt^2 of a band of duration T over n
+  // equal intervals is T^2 / n, so every split weakens it, the band slows, intervals grow past
+  // dt_ref + hysteresis and split again (docs/planner_solver.md).
+  double reach_pose_factor = 2.0;
   int min_poses = 3;
   double dt_ref_s = 0.3;
   double dt_hysteresis_s = 0.1;
@@ -172,6 +178,8 @@ class CyclePlanner {
   void RebuildProblem();
   BandGraph Graph() const;
   VelocityCommand CommandFromBand() const;
+  // Poses the robot band may be split up to (CycleOptions::reach_pose_factor).
+  int ReachPoseCap() const;
 
   CycleOptions options_;
   BandTermProvider* provider_;

@@ -50,6 +50,7 @@ TEST(PlannerOptions, ShippedConfigEqualsTheStructDefaults) {
   EXPECT_EQ(c.max_humans_in_band, dc.max_humans_in_band);
   EXPECT_EQ(c.max_poses, dc.max_poses);
   EXPECT_EQ(c.min_poses, dc.min_poses);
+  EXPECT_EQ(c.reach_pose_factor, dc.reach_pose_factor);
   EXPECT_EQ(c.dt_ref_s, dc.dt_ref_s);
   EXPECT_EQ(c.dt_hysteresis_s, dc.dt_hysteresis_s);
   EXPECT_EQ(c.min_dt_s, dc.min_dt_s);
