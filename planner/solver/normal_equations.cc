@@ -228,7 +228,14 @@ bool NormalEquations::AssembleInto(const Problem& problem, int set, double* cost
     }
     total += squared;
     const int jsize = term_layout_[t].jacobian_size;
-    for (int k = 0; k < jsize; ++k) jacobian_scratch_[k] *= sqrt_weight;
+    bool any_slope = false;
+    for (int k = 0; k < jsize; ++k) {
+      jacobian_scratch_[k] *= sqrt_weight;
+      any_slope = any_slope || jacobian_scratch_[k] != 0.0;
+    }
+    // An inactive penalty (a hinge below its threshold: most obstacle, safety and limit terms
+    // at any time) has J = 0 and adds exactly nothing to H or g: skip the accumulation.
+    if (!any_slope) continue;
 
     // g += J_i^T r for every free block i.
     for (int i = 0; i < entry.num_blocks; ++i) {
