@@ -5,10 +5,11 @@
 //                        every iteration: the local goal alternates by 1.2 m), 4 outer x 5
 //                        inner LM iterations with resizing; the worst, structure-changing cycle.
 //   BM_PlanCycleWarm/h   a steady-state warm-started cycle on the same snapshot.
-//   BM_PlanSolve/h/e/d   our LM on the fixed structure of P(h)'s first outer iteration, from
+//   BM_PlanSolve/h/e/d/s our LM on the fixed structure of P(h)'s first outer iteration, from
 //                        the initial bands, exactly 20 iterations (no early stop), initial
 //                        damping factor tau = 10^-e (4: the default), damping d = 0 identity,
-//                        1 Marquardt's diag(H) (the default).
+//                        1 Marquardt's diag(H); s the linear solver (-1: the default
+//                        Eigen LDLT, 1 CHOLMOD simplicial, 2 CHOLMOD supernodal).
 //   BM_PlanCycleCeres/h  the same terms (wrapped as ceres::CostFunction), blocks, bounds and
 //                        start, solved by Ceres 2.1 LM with SPARSE_NORMAL_CHOLESKY, exactly 20
 //                        iterations, one thread: the independent reference.
@@ -187,6 +188,8 @@ void BM_PlanSolve(benchmark::State& state) {
   options.initial_damping_factor = std::pow(10.0, -static_cast<double>(state.range(1)));
   // Third argument: 0 identity damping (mu0 = tau max diag H), 1 Marquardt's diag(H).
   options.damping = state.range(2) == 0 ? DampingType::kIdentity : DampingType::kDiagonal;
+  // Optional fourth argument: the linear solver (LinearSolverType), default Eigen LDLT.
+  if (state.range(3) >= 0) options.linear_solver = static_cast<LinearSolverType>(state.range(3));
   LevenbergMarquardt lm(options);
   SolverSummary summary;
   double linear = 0.0;
@@ -321,7 +324,8 @@ void BM_PlanCycleCeres(benchmark::State& state) {
 }
 
 BENCHMARK(BM_PlanSolve)
-    ->ArgsProduct({{0, 1, 2, 4, 8, 16, 32}, {4, 8}, {0, 1}})
+    ->ArgsProduct({{0, 1, 2, 4, 8, 16, 32}, {4, 8}, {0, 1}, {-1}})
+    ->ArgsProduct({{8, 16, 32}, {4}, {0}, {1, 2}})
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PlanCycleCeres)->DenseRange(0, 2)->Arg(4)->Arg(8)->Arg(16)->Arg(32)->Unit(benchmark::kMillisecond);
 
