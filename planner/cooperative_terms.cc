@@ -188,9 +188,10 @@ void CooperativeTerms::AddTerms(const BandGraph& graph, Problem& problem) {
         const uint64_t ik = human_slots_[k - 1].id;
         const uint64_t il = human_slots_[l - 1].id;
         const std::pair<uint64_t, uint64_t> ids{std::min(ik, il), std::max(ik, il)};
-        const bool had = std::find(active_ids_.begin(), active_ids_.end(), ids) != active_ids_.end();
-        const double limit = options_.human_pair_relevance_m +
-                             (had ? options_.human_pair_hysteresis_m : 0.0);
+        const bool had =
+            std::find(active_ids_.begin(), active_ids_.end(), ids) != active_ids_.end();
+        const double limit =
+            options_.human_pair_relevance_m + (had ? options_.human_pair_hysteresis_m : 0.0);
         if (PairDistance(graph.bands(), k, l) > limit) continue;
         pair_active_[static_cast<size_t>(k) * max_agents_ + l] = 1;
         active_ids.push_back(ids);

@@ -107,7 +107,8 @@ void CyclePlanner::RebuildProblem() {
 
 int CyclePlanner::ReachPoseCap() const {
   const int n = bands_.num_poses();
-  const double distance = (bands_.pose2d(0, n - 1).Position() - bands_.pose2d(0, 0).Position()).Norm();
+  const double distance =
+      (bands_.pose2d(0, n - 1).Position() - bands_.pose2d(0, 0).Position()).Norm();
   const double step = std::max(options_.cruise_speed_mps * options_.dt_ref_s, 1e-3);
   const double cap = std::ceil(options_.reach_pose_factor * distance / step) + 1.0;
   return static_cast<int>(std::clamp(cap, static_cast<double>(std::max(options_.min_poses, 2)),

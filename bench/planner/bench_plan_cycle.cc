@@ -79,7 +79,8 @@ BENCHMARK(BM_PlanCycle)->DenseRange(0, 2)->Arg(4)->Arg(8)->Arg(16)->Arg(32)->Uni
 // keep_damping k (0, 1): the damping choices measured in docs/planner_solver.md.
 void BM_PlanCycleVariant(benchmark::State& state) {
   PlannerOptions options = BenchOptions(static_cast<int>(state.range(0)));
-  options.cycle.solver.damping = state.range(1) == 0 ? DampingType::kIdentity : DampingType::kDiagonal;
+  options.cycle.solver.damping =
+      state.range(1) == 0 ? DampingType::kIdentity : DampingType::kDiagonal;
   options.cycle.solver.keep_damping = state.range(2) != 0;
   PlanCycle(state, options);
 }
