@@ -78,9 +78,12 @@ class BandSet {
 
   // Keeps every interval near dt_ref: splits dt_i > dt_ref + hysteresis (a new pose in every
   // band at the midpoint), merges dt_i < dt_ref - hysteresis with its successor (removes pose
-  // i+1 from every band). The first and the last pose are never removed. Returns true if the
-  // number of poses changed (a structure change for the optimiser).
-  bool Resize(double dt_ref_s, double hysteresis_s, int min_poses);
+  // i+1 from every band). The first and the last pose are never removed. Returns true if any
+  // pose was inserted or removed, also when a split and a merge leave the count unchanged:
+  // the poses then moved to other indices, so the per-pose term data (via-points, nearest
+  // obstacles) must be updated even when the structure is the same.
+  // No split beyond max_poses (at most the capacity; -1: the capacity).
+  bool Resize(double dt_ref_s, double hysteresis_s, int min_poses, int max_poses = -1);
 
   // Warm start: drops the poses the robot has passed in elapsed_s (the grid times t_i <=
   // elapsed_s, keeping at least min_poses), in every band, so the next cycle starts where time
