@@ -43,6 +43,11 @@ foreach(dir planner perception_bridge global recording daemon tools)
   endif()
 endforeach()
 
+# install() rules and the Debian package (`make package`, docs/deployment.md).
+if(TARGET coopnavd AND TARGET coopnav)
+  include(CoopnavPackaging)
+endif()
+
 if(COOPNAV_BUILD_TESTS)
   add_subdirectory(tests)
 endif()

@@ -3,7 +3,7 @@ BUILD_DIR ?= build
 JOBS ?= 2
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=RelWithDebInfo
 
-.PHONY: demo test deps configure build bench clean
+.PHONY: demo test deps configure build bench package clean
 
 demo: build
 	./scripts/demo
@@ -22,6 +22,11 @@ build: configure
 
 bench: build
 	./scripts/run-bench
+
+# The Debian package build/coopnav_<version>_<arch>.deb (docs/deployment.md).
+package: configure
+	cmake --build $(BUILD_DIR) -j$(JOBS) --target coopnavd coopnav
+	cd $(BUILD_DIR) && cpack -G DEB
 
 clean:
 	rm -rf $(BUILD_DIR)

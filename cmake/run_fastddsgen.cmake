@@ -7,7 +7,10 @@ foreach(rel ${idls})
   file(REMOVE_RECURSE ${scratch})
   file(MAKE_DIRECTORY ${scratch} ${OUT_DIR}/${dir})
   execute_process(
-    COMMAND ${FASTDDSGEN} -replace -typeros2 -cs -d ${scratch} -I ${IDL_ROOT} ${IDL_ROOT}/${rel}
+    # -t: fastddsgen's preprocessor output otherwise goes to /tmp/<Name>.idl.cc, shared by every
+    # build on the machine; concurrent builds then generate each other's files.
+    COMMAND ${FASTDDSGEN} -replace -typeros2 -cs -t ${scratch} -d ${scratch} -I ${IDL_ROOT}
+            ${IDL_ROOT}/${rel}
     RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
   if(NOT rc EQUAL 0 OR err MATCHES "ERROR")
     message(FATAL_ERROR "fastddsgen failed on ${rel}:\n${out}\n${err}")
