@@ -12,6 +12,35 @@ std::string FormatNumber(double v) {
   return os.str();
 }
 
+std::string FormatRange(double min, double max) {
+  return "[" + FormatNumber(min) + ", " + FormatNumber(max) + "]";
+}
+
+// "a.goals[3].x_m" -> "a.goals[].x_m": one schema entry for every item of a list of maps.
+std::string WithoutListIndices(const std::string& path) {
+  std::string out;
+  bool in_index = false;
+  for (char c : path) {
+    if (c == '[') {
+      in_index = true;
+      out += "[]";
+    } else if (c == ']') {
+      in_index = false;
+    } else if (!in_index) {
+      out += c;
+    }
+  }
+  return out;
+}
+
+std::string ValueText(const YAML::Node& n) {
+  if (!n.IsDefined() || n.IsNull()) return "";
+  if (n.IsScalar()) return n.Scalar();
+  YAML::Emitter out;
+  out << YAML::Flow << n;
+  return out.c_str();
+}
+
 }  // namespace
 
 OptionsReader OptionsReader::FromFile(const std::string& path) {
@@ -85,8 +114,19 @@ YAML::Node OptionsReader::Fetch(const std::string& key) {
   return node_[key];
 }
 
+void OptionsReader::RecordSchema() { shared_->record_schema = true; }
+
+void OptionsReader::Record(const std::string& key, const std::string& type,
+                           const std::string& allowed, const YAML::Node& value) {
+  if (!shared_->record_schema) return;
+  const std::string path = WithoutListIndices(KeyPath(key));
+  if (!shared_->schema_paths.insert(path).second) return;
+  shared_->schema.push_back({path, type, allowed, ValueText(value)});
+}
+
 double OptionsReader::GetDouble(const std::string& key, double min, double max) {
   YAML::Node n = Fetch(key);
+  Record(key, "number", FormatRange(min, max), n);
   if (!n.IsDefined() || n.IsNull()) return min;
   double v = 0.0;
   if (!n.IsScalar() || !YAML::convert<double>::decode(n, v)) {
@@ -103,6 +143,7 @@ double OptionsReader::GetDouble(const std::string& key, double min, double max) 
 
 int64_t OptionsReader::GetInt(const std::string& key, int64_t min, int64_t max) {
   YAML::Node n = Fetch(key);
+  Record(key, "integer", "[" + std::to_string(min) + ", " + std::to_string(max) + "]", n);
   if (!n.IsDefined() || n.IsNull()) return min;
   int64_t v = 0;
   if (!n.IsScalar() || !YAML::convert<int64_t>::decode(n, v)) {
@@ -119,6 +160,7 @@ int64_t OptionsReader::GetInt(const std::string& key, int64_t min, int64_t max) 
 
 bool OptionsReader::GetBool(const std::string& key) {
   YAML::Node n = Fetch(key);
+  Record(key, "boolean", "true | false", n);
   if (!n.IsDefined() || n.IsNull()) return false;
   bool v = false;
   if (!n.IsScalar() || !YAML::convert<bool>::decode(n, v)) {
@@ -129,8 +171,21 @@ bool OptionsReader::GetBool(const std::string& key) {
   return v;
 }
 
+std::string OptionsReader::GetEnumName(const std::string& key,
+                                       const std::vector<std::string>& names) {
+  std::string allowed;
+  for (const auto& name : names) allowed += (allowed.empty() ? "" : " | ") + name;
+  Record(key, "enum", allowed, Has(key) ? node_[key] : YAML::Node());
+  const bool recording = shared_->record_schema;
+  shared_->record_schema = false;  // not a second entry as a plain string
+  std::string value = GetString(key);
+  shared_->record_schema = recording;
+  return value;
+}
+
 std::string OptionsReader::GetString(const std::string& key, bool allow_empty) {
   YAML::Node n = Fetch(key);
+  Record(key, "string", allow_empty ? "any, may be empty" : "any, not empty", n);
   if (!n.IsDefined()) return "";
   if (n.IsNull()) {
     if (!allow_empty) AddError(key, "must not be empty");
@@ -147,6 +202,10 @@ std::string OptionsReader::GetString(const std::string& key, bool allow_empty) {
 std::vector<double> OptionsReader::GetDoubleList(const std::string& key, double min, double max,
                                                  size_t min_size, size_t max_size) {
   YAML::Node n = Fetch(key);
+  Record(key, "list of numbers",
+         std::to_string(min_size) + " to " + std::to_string(max_size) + " numbers in " +
+             FormatRange(min, max),
+         n);
   std::vector<double> out;
   if (!n.IsDefined()) return out;
   if (!n.IsSequence()) {
@@ -175,6 +234,7 @@ std::vector<double> OptionsReader::GetDoubleList(const std::string& key, double 
 
 std::vector<std::string> OptionsReader::GetStringList(const std::string& key) {
   YAML::Node n = Fetch(key);
+  Record(key, "list of strings", "any", n);
   std::vector<std::string> out;
   if (!n.IsDefined()) return out;
   if (!n.IsSequence()) {
@@ -202,6 +262,7 @@ OptionsReader OptionsReader::Child(const std::string& key) {
 
 std::vector<OptionsReader> OptionsReader::ChildList(const std::string& key) {
   YAML::Node n = Fetch(key);
+  Record(key, "list of maps", "see the item keys", n);
   std::vector<OptionsReader> out;
   if (!n.IsDefined()) return out;
   if (!n.IsSequence()) {

@@ -26,6 +26,16 @@ class ConfigError : public std::runtime_error {
   explicit ConfigError(const std::string& what) : std::runtime_error(what) {}
 };
 
+// One key as a component read it: what the parameter reference (docs/parameters.md, generated
+// by tools/config_doc) says about it. Recorded only when the root reader's RecordSchema() was
+// called, so the reference is whatever the code checks, never a copy that can drift.
+struct OptionSchemaEntry {
+  std::string path;     // full dotted path; list items as "a.goals[].x_m"
+  std::string type;     // number, integer, boolean, string, enum, list of numbers, ...
+  std::string allowed;  // "[0, 232]", "auto | manual", "0 to 64 numbers in [-3, 3]", ...
+  std::string value;    // the value in the file that was read, as YAML text
+};
+
 class OptionsReader {
  public:
   // Parses a YAML file or text; a syntax error throws ConfigError naming the file and line.
@@ -48,7 +58,9 @@ class OptionsReader {
   // One of a fixed set of names mapped to values: GetEnum<Mode>("mode", {{"a", Mode::kA}}).
   template <typename E>
   E GetEnum(const std::string& key, const std::vector<std::pair<std::string, E>>& choices) {
-    const std::string value = GetString(key);
+    std::vector<std::string> names;
+    for (const auto& choice : choices) names.push_back(choice.first);
+    const std::string value = GetEnumName(key, names);
     for (const auto& [name, e] : choices) {
       if (name == value) return e;
     }
@@ -79,6 +91,11 @@ class OptionsReader {
   // The raw node (for tools that re-emit configuration).
   const YAML::Node& node() const { return node_; }
 
+  // From now on every typed read anywhere in this reader's tree records an OptionSchemaEntry
+  // (each path once, in reading order). Values and errors are unaffected.
+  void RecordSchema();
+  const std::vector<OptionSchemaEntry>& schema() const { return shared_->schema; }
+
  private:
   struct Shared {
     std::string source;
@@ -90,12 +107,19 @@ class OptionsReader {
       std::shared_ptr<std::set<std::string>> consumed;
     };
     std::vector<Visited> visited;
+    bool record_schema = false;
+    std::vector<OptionSchemaEntry> schema;
+    std::set<std::string> schema_paths;
   };
 
   OptionsReader(YAML::Node node, std::string path, std::shared_ptr<Shared> shared);
   std::string KeyPath(const std::string& key) const;
   // Fetches a required key, marking it consumed; returns a null node after recording an error.
   YAML::Node Fetch(const std::string& key);
+  // GetEnum's non-template part: reads the name and records the key as an enum.
+  std::string GetEnumName(const std::string& key, const std::vector<std::string>& names);
+  void Record(const std::string& key, const std::string& type, const std::string& allowed,
+              const YAML::Node& value);
 
   YAML::Node node_;
   std::string path_;

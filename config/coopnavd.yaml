@@ -7,8 +7,13 @@ dds:
   domain_id: 0                              # 0..232
   profiles_file: dds/coopnav_profiles.xml   # Fast DDS XML profiles; "" = Fast DDS defaults
   profile: coopnav_default                  # coopnav_default | coopnav_localhost | coopnav_shm
+                                            # | coopnav_discovery_client (docs/multi_robot.md)
 
 topics:                                     # DDS topic names (ROS 2 topic /x is DDS rt/x)
+  # Several robots on one DDS domain: a namespace per robot ("robot1" or "fleet/robot1";
+  # letters, digits, '_', tokens separated by '/') is inserted after rt/ in every topic below:
+  # rt/cmd_vel -> rt/robot1/cmd_vel, like a ROS 2 node namespace. "" = none (docs/multi_robot.md).
+  namespace: ""
   scan: rt/scan                             # sensor_msgs/LaserScan in
   odom: rt/odom                             # nav_msgs/Odometry in
   human_tracks: rt/humans/tracks            # coopnav_msgs/TrackedHumans in

@@ -12,6 +12,34 @@ std::string Resolve(const std::string& path, const std::string& base) {
 
 }  // namespace
 
+std::string TopicNamespaceError(const std::string& ns) {
+  if (ns.empty()) return "";
+  if (ns.size() > 100) return "longer than 100 characters";
+  size_t token_start = 0;
+  for (size_t i = 0; i <= ns.size(); ++i) {
+    if (i == ns.size() || ns[i] == '/') {
+      if (i == token_start) return "'" + ns + "' has an empty token (leading, trailing or double '/')";
+      token_start = i + 1;
+      continue;
+    }
+    const char c = ns[i];
+    const bool alnum = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9');
+    if (!alnum && c != '_') {
+      return "'" + ns + "': '" + std::string(1, c) + "' is not allowed (letters, digits, '_', '/')";
+    }
+    if (i == token_start && c >= '0' && c <= '9') {
+      return "'" + ns + "': a token must not start with a digit";
+    }
+  }
+  return "";
+}
+
+std::string NamespacedTopic(const std::string& ns, const std::string& topic) {
+  if (ns.empty()) return topic;
+  if (topic.rfind("rt/", 0) == 0) return "rt/" + ns + "/" + topic.substr(3);
+  return ns + "/" + topic;
+}
+
 DaemonOptions ReadDaemonOptions(OptionsReader& root, const std::string& config_dir) {
   DaemonOptions o;
 
@@ -22,6 +50,7 @@ DaemonOptions ReadDaemonOptions(OptionsReader& root, const std::string& config_d
   o.dds.name = "coopnavd";
 
   OptionsReader t = root.Child("topics");
+  o.topics.ns = t.GetString("namespace", true);
   o.topics.scan = t.GetString("scan");
   o.topics.odom = t.GetString("odom");
   o.topics.human_tracks = t.GetString("human_tracks");
@@ -33,6 +62,16 @@ DaemonOptions ReadDaemonOptions(OptionsReader& root, const std::string& config_d
   o.topics.global_plan = t.GetString("global_plan");
   o.topics.local_plan = t.GetString("local_plan");
   o.topics.status = t.GetString("status");
+  if (const std::string e = TopicNamespaceError(o.topics.ns); !e.empty()) {
+    t.AddError("namespace", e);
+  } else {
+    for (std::string* name : {&o.topics.scan, &o.topics.odom, &o.topics.human_tracks,
+                              &o.topics.goal_pose, &o.topics.cancel, &o.topics.map,
+                              &o.topics.cmd_vel, &o.topics.global_plan, &o.topics.local_plan,
+                              &o.topics.status}) {
+      *name = NamespacedTopic(o.topics.ns, *name);
+    }
+  }
 
   OptionsReader loop = root.Child("loop");
   o.loop.rate_hz = loop.GetDouble("rate_hz", 1.0, 50.0);

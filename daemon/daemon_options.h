@@ -13,6 +13,10 @@
 namespace coopnav::daemon {
 
 struct TopicNames {
+  // topics.namespace: "" or ROS 2 name tokens ("robot1", "fleet/robot1"); inserted after the
+  // rt/ prefix of every topic below (rt/cmd_vel -> rt/robot1/cmd_vel), so several robots share
+  // one DDS domain. The names below are the final, namespaced ones.
+  std::string ns;
   std::string scan = "rt/scan";
   std::string odom = "rt/odom";
   std::string human_tracks = "rt/humans/tracks";
@@ -44,6 +48,13 @@ struct DaemonOptions {
   std::string robot_profiles_dir = "robots";
   RobotProfile robot;
 };
+
+// "" if `ns` is a valid topics.namespace, else why not: tokens of [A-Za-z0-9_] not starting
+// with a digit, separated by single '/', no leading or trailing '/', at most 100 characters.
+std::string TopicNamespaceError(const std::string& ns);
+// Applies a namespace to one DDS topic name: "rt/x" -> "rt/<ns>/x"; a name without the ROS 2
+// "rt/" prefix gets "<ns>/" in front. An empty namespace returns the name unchanged.
+std::string NamespacedTopic(const std::string& ns, const std::string& topic);
 
 // Reads the daemon's sections from the root reader. Relative paths (DDS profiles file, robot
 // profiles directory) are resolved against `config_dir`, the directory of coopnavd.yaml. The

@@ -1,3 +1,3 @@
-foreach(dir dds_exchange coopnav)
+foreach(dir dds_exchange coopnav config_doc)
   add_subdirectory(${dir})
 endforeach()

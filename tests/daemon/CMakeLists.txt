@@ -9,3 +9,8 @@ add_test(NAME daemon_systemd_unit_test
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/systemd_unit_test.sh ${PROJECT_SOURCE_DIR}
                  ${CMAKE_BINARY_DIR}/bin)
 set_tests_properties(daemon_systemd_unit_test PROPERTIES TIMEOUT 60)
+# topics.namespace and several daemons on one domain (docs/multi_robot.md).
+coopnav_add_test(NAME daemon_topic_namespace_test SOURCES topic_namespace_test.cc LIBS coopnav_daemon_core)
+coopnav_add_test(NAME daemon_multi_robot_test DDS TIMEOUT 300
+                 SOURCES multi_robot_test.cc LIBS coopnav_transport)
+add_dependencies(daemon_multi_robot_test coopnavd)
