@@ -9,6 +9,10 @@
 # The configuration's relative paths (dds.profiles_file, robot.profiles_dir) resolve against
 # the directory of coopnavd.yaml, so the shipped file works unchanged from /etc/coopnav.
 
+# `cmake --install` and cpack install what is built; they do not build the whole tree (tests,
+# benchmarks) first. `make package` builds the two programs, then runs cpack.
+set(CMAKE_SKIP_INSTALL_ALL_DEPENDENCY TRUE)
+
 set(COOPNAV_SYSCONF_DIR /etc/coopnav CACHE PATH "Where the configuration is installed")
 set(COOPNAV_SYSTEMD_UNIT_DIR /lib/systemd/system CACHE PATH "Where the systemd unit is installed")
 

@@ -42,13 +42,16 @@ version=$(sed -n 's/^project(coopnav VERSION \([0-9.]*\).*/\1/p' "$src/CMakeList
 [[ "$(field Architecture)" == "$(dpkg --print-architecture)" ]] || fail "Architecture '$(field Architecture)'"
 depends=$(field Depends)
 echo "Depends: $depends"
+# The package names in Depends, one a line (alternatives and version constraints dropped).
+depends_names=$(tr ',|' '\n\n' <<<"$depends" | awk 'NF {print $1}' | sort -u)
+in_depends() { grep -qxF -- "$1" <<<"$depends_names"; }
 # Libraries the daemon links: dpkg-shlibdeps must have turned each into its Debian package.
-for pkg in libc6 libstdc++6 libfastrtps2.9 libfastcdr1 libyaml-cpp0.7 libsystemd0 libompl17 \
+for pkg in libc6 libstdc++6 libfastrtps2.9 libfastcdr1 libyaml-cpp0.7 libsystemd0 libompl16 \
            liboctomap1.9 libcholmod3 adduser; do
-  grep -Eq "(^|, |\| )$pkg( |,|$)" <<<"$depends" || fail "Depends lacks $pkg"
+  in_depends "$pkg" || fail "Depends lacks $pkg"
 done
 # Nothing a robot does not need at run time: no -dev package, no build tools.
-if grep -Eq -- '-dev( |,|$)|cmake|fastddsgen|googletest|libgtest' <<<"$depends"; then
+if grep -Eq -- '-dev$|^cmake|^fastddsgen|^googletest|^libgtest|^libgmock|^libbenchmark' <<<"$depends_names"; then
   fail "Depends names build-time packages: $depends"
 fi
 
@@ -82,11 +85,14 @@ if stray=$(awk '{print $2}' "$tmp/contents" | grep -Ev '^/(usr/bin|usr/share/doc
 fi
 if grep -Eq '/usr/bin/(bench_|.*_test)' "$tmp/contents"; then fail "test or benchmark binaries packaged"; fi
 
+echo "metadata and layout checked at $((SECONDS - start)) s"
 # ------------------------------------------------------------------ extract and resolve
 root=$tmp/root
 dpkg -x "$deb" "$root"
 # Every Depends entry (each "a | b" group: one of them) is installed here, so ldd below checks
 # the libraries a robot with these packages gets.
+# A name may be a virtual package (libspdlog1.10-fmt9 is provided by libspdlog1.10).
+dpkg-query -W -f='${db:Status-Abbrev}|${Package}|${Version}|${Provides}\n' >"$tmp/installed"
 IFS=',' read -ra groups <<<"$depends"
 for group in "${groups[@]}"; do
   ok=0
@@ -94,13 +100,19 @@ for group in "${groups[@]}"; do
   for alt in "${alternatives[@]}"; do
     name=$(awk '{print $1}' <<<"$alt")
     constraint=$(sed -n 's/.*(\(.*\)).*/\1/p' <<<"$alt")
-    installed=$(dpkg-query -W -f='${Status} ${Version}' "$name" 2>/dev/null || true)
-    [[ "$installed" == "install ok installed "* ]] || continue
+    installed=$(awk -F'|' -v n="$name" '$1 ~ /^ii/ && $2 == n {print $3}' "$tmp/installed")
+    if [[ -z "$installed" && -z "$constraint" ]] &&
+       awk -F'|' -v n="$name" '$1 ~ /^ii/ {k = split($4, p, ", "); for (i = 1; i <= k; i++) {
+           split(p[i], w, " "); if (w[1] == n) found = 1 }} END {exit !found}' "$tmp/installed"; then
+      ok=1
+      continue
+    fi
+    [[ -n "$installed" ]] || continue
     if [[ -n "$constraint" ]]; then
       op=$(awk '{print $1}' <<<"$constraint")
       want=$(awk '{print $2}' <<<"$constraint")
       case $op in '>=') op=ge ;; '<=') op=le ;; '>>') op=gt ;; '<<') op=lt ;; '=') op=eq ;; esac
-      dpkg --compare-versions "${installed##* }" "$op" "$want" || continue
+      dpkg --compare-versions "$installed" "$op" "$want" || continue
     fi
     ok=1
   done
@@ -116,12 +128,17 @@ ldd "$root/usr/bin/coopnavd" >"$tmp/ldd"
 while read -r soname; do
   lib=$(awk -v n="$soname" '$1 == n && $3 ~ /^\// {print $3}' "$tmp/ldd")
   [[ -n "$lib" ]] || { fail "$soname not resolved by ldd"; continue; }
-  owner=$(dpkg -S "$lib" 2>/dev/null | head -1 | cut -d: -f1 || true)
-  [[ -n "$owner" ]] || owner=$(dpkg -S "$(readlink -f "$lib")" 2>/dev/null | head -1 | cut -d: -f1 || true)
+  # Debian 12 registers libraries under /lib or /usr/lib; ldd may print either.
+  owner=
+  for candidate in "$lib" "${lib/#\/lib\//\/usr\/lib\/}" "${lib/#\/usr\/lib\//\/lib\/}" "$(readlink -f "$lib")"; do
+    owner=$(dpkg -S "$candidate" 2>/dev/null | head -1 | cut -d: -f1 || true)
+    [[ -n "$owner" ]] && break
+  done
   [[ -n "$owner" ]] || { fail "$lib belongs to no package"; continue; }
-  grep -Eq "(^|, |\| )$owner( |,|$)" <<<"$depends" ||
-    # libgcc-s1 is required by libstdc++6 and dpkg-shlibdeps omits it as such.
-    [[ "$owner" == libgcc-s1 ]] || fail "$lib ($owner) is not in Depends"
+  provided=$(awk -F'|' -v n="$owner" '$2 == n {print $4}' "$tmp/installed" | tr ',' '\n' | awk 'NF {print $1}')
+  ok=0
+  for name in "$owner" $provided; do in_depends "$name" && ok=1; done
+  ((ok)) || fail "$lib ($owner) is not in Depends"
 done < <(readelf -d "$root/usr/bin/coopnavd" | sed -n 's/.*(NEEDED).*\[\(.*\)\]/\1/p')
 
 # The unit the package installs starts what the package installs.
@@ -155,6 +172,7 @@ set -e
 grep -q "$tmp/etc-broken/robots/pr2.yaml does not exist" <<<"$out" ||
   fail "check-config without the profile did not name it: $out"
 
+echo "dependencies and configuration checked at $((SECONDS - start)) s"
 # The extracted daemon starts (the DDS profiles file resolves under the root), reports ready
 # and stops cleanly on SIGTERM, as systemd would run it.
 run_daemon() {  # config-file log-file -> sets daemon_pid
@@ -186,6 +204,7 @@ rc=$?
 set -e
 [[ $rc == 3 ]] || fail "daemon without its DDS profiles file exited $rc, expected 3: $(cat "$tmp/nodds.log")"
 
+echo "extracted daemon run at $((SECONDS - start)) s"
 # ------------------------------------------------------------------ maintainer scripts
 # postinst with command doubles on PATH: it creates the system user when it is missing, does not
 # when it exists, and never enables or starts the service.

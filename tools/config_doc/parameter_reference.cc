@@ -59,20 +59,35 @@ std::string RenderParameterReference(const std::vector<OptionSchemaEntry>& daemo
   md << "## coopnavd.yaml\n\n";
   const std::string file_comment = CommentOf(daemon_comments, "");
   if (!file_comment.empty()) md << file_comment << "\n\n";
-  std::string section = "\x01";
+  // One table per map, in reading order, each map after the maps that contain it (a section's
+  // heading and comment come before its sub-sections even when its own keys are read later).
+  std::vector<std::string> parents;
+  std::map<std::string, std::vector<const OptionSchemaEntry*>> by_parent;
   for (const auto& e : daemon_schema) {
     const std::string parent = Parent(e.path);
-    if (parent != section) {
-      section = parent;
-      md << "\n### `" << (parent.empty() ? "(top level)" : parent) << "`\n\n";
-      // The comments of the enclosing maps that have not had a heading of their own.
-      const std::string comment = CommentOf(daemon_comments, parent);
-      if (!comment.empty()) md << Cell(comment) << "\n\n";
-      md << "| key | type | allowed | shipped value | description |\n"
-            "| --- | --- | --- | --- | --- |\n";
+    if (by_parent.find(parent) == by_parent.end()) parents.push_back(parent);
+    by_parent[parent].push_back(&e);
+  }
+  std::set<std::string> emitted;
+  auto emit = [&](const std::string& section) {
+    if (!emitted.insert(section).second) return;
+    md << "\n### `" << (section.empty() ? "(top level)" : section) << "`\n\n";
+    const std::string comment = CommentOf(daemon_comments, section);
+    if (!comment.empty()) md << Cell(comment) << "\n\n";
+    const auto it = by_parent.find(section);
+    if (it == by_parent.end()) return;
+    md << "| key | type | allowed | shipped value | description |\n"
+          "| --- | --- | --- | --- | --- |\n";
+    for (const OptionSchemaEntry* e : it->second) {
+      md << "| `" << Leaf(e->path) << "` | " << e->type << " | " << Cell(e->allowed) << " | "
+         << Code(e->value) << " | " << Cell(CommentOf(daemon_comments, e->path)) << " |\n";
     }
-    md << "| `" << Leaf(e.path) << "` | " << e.type << " | " << Cell(e.allowed) << " | "
-       << Code(e.value) << " | " << Cell(CommentOf(daemon_comments, e.path)) << " |\n";
+  };
+  for (const auto& parent : parents) {
+    for (size_t dot = parent.find('.'); dot != std::string::npos; dot = parent.find('.', dot + 1)) {
+      emit(parent.substr(0, dot));
+    }
+    emit(parent);
   }
 
   md << "\n## Robot profiles (`robots/<robot.profile>.yaml`)\n\n"
