@@ -125,13 +125,23 @@ for exe in coopnavd coopnav; do
 done
 # Every library the daemon links directly (ELF NEEDED) comes from a package named in Depends.
 ldd "$root/usr/bin/coopnavd" >"$tmp/ldd"
+readelf -d "$root/usr/bin/coopnavd" | sed -n 's/.*(NEEDED).*\[\(.*\)\]/\1/p' >"$tmp/needed"
+# Debian 12 registers libraries under /lib or /usr/lib, ldd may print either: ask dpkg about
+# both spellings and the resolved file, all in one (slow) query.
+declare -A lib_of=()
+candidates=()
 while read -r soname; do
   lib=$(awk -v n="$soname" '$1 == n && $3 ~ /^\// {print $3}' "$tmp/ldd")
   [[ -n "$lib" ]] || { fail "$soname not resolved by ldd"; continue; }
-  # Debian 12 registers libraries under /lib or /usr/lib; ldd may print either.
+  lib_of[$soname]=$lib
+  candidates+=("$lib" "${lib/#\/lib\//\/usr\/lib\/}" "${lib/#\/usr\/lib\//\/lib\/}" "$(readlink -f "$lib")")
+done <"$tmp/needed"
+dpkg -S "${candidates[@]}" 2>/dev/null >"$tmp/owners" || true
+for soname in "${!lib_of[@]}"; do
+  lib=${lib_of[$soname]}
   owner=
   for candidate in "$lib" "${lib/#\/lib\//\/usr\/lib\/}" "${lib/#\/usr\/lib\//\/lib\/}" "$(readlink -f "$lib")"; do
-    owner=$(dpkg -S "$candidate" 2>/dev/null | head -1 | cut -d: -f1 || true)
+    owner=$(awk -v f="$candidate" '{path = $0; sub(/^.*: /, "", path); if (path == f) {sub(/:.*/, "", $1); print $1; exit}}' "$tmp/owners")
     [[ -n "$owner" ]] && break
   done
   [[ -n "$owner" ]] || { fail "$lib belongs to no package"; continue; }
@@ -139,7 +149,8 @@ while read -r soname; do
   ok=0
   for name in "$owner" $provided; do in_depends "$name" && ok=1; done
   ((ok)) || fail "$lib ($owner) is not in Depends"
-done < <(readelf -d "$root/usr/bin/coopnavd" | sed -n 's/.*(NEEDED).*\[\(.*\)\]/\1/p')
+done
+((${#lib_of[@]} >= 10)) || fail "only ${#lib_of[@]} NEEDED libraries found: $(cat "$tmp/needed")"
 
 # The unit the package installs starts what the package installs.
 unit=$root/lib/systemd/system/coopnavd.service
