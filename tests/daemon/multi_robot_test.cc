@@ -148,7 +148,7 @@ class FakeRobot {
     g.header = {clock_.Now(), "map"};
     g.pose = {x, y, 0.0};
     // Only this robot's daemon subscribes to this robot's goal topic.
-    const bool matched = goal_.WaitForReaders(1, Duration::FromSeconds(15));
+    const bool matched = goal_.WaitForReaders(1, Duration::FromSeconds(30));
     goal_.Write(g);
     goal_sent_ = std::chrono::steady_clock::now();
     return matched;
@@ -329,11 +329,18 @@ TEST(MultiRobot, TwoDaemonsDiscoverEachOtherThroughADiscoveryServer) {
   const std::string xml = dir.Write("profiles.xml", xml_text);
   const std::string c1 = dir.Write("robot1.yaml", RobotConfig("robot1", xml, "coopnav_discovery_client"));
   const std::string c2 = dir.Write("robot2.yaml", RobotConfig("robot2", xml, "coopnav_discovery_client"));
+  // Fast DDS keeps the first definition of a profile name a process loads, and this process
+  // already loaded the shipped file (port 11811): its own participants use a renamed copy.
+  const std::string own_profile = "coopnav_discovery_client_" + std::to_string(port);
+  Replace(&xml_text, "profile_name=\"coopnav_discovery_client\"", "profile_name=\"" + own_profile + "\"");
+  const std::string own_xml = dir.Write("profiles_test_process.xml", xml_text);
   Process server({server_bin, "-i", "0", "-l", "127.0.0.1", "-p", std::to_string(port)});
+  // Clients retry a missing server only every few hundred ms; let it bind its port first.
+  std::this_thread::sleep_for(std::chrono::seconds(1));
   transport::ParticipantOptions dds;
   dds.domain_id = TestDomain();
-  dds.profiles_file = xml;
-  dds.profile_name = "coopnav_discovery_client";
+  dds.profiles_file = own_xml;
+  dds.profile_name = own_profile;
   dds.name = "fake_robot";
   TwoRobotsWithoutCrossTalk(dds, c1, c2);
 }

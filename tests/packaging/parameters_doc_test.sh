@@ -14,6 +14,6 @@ if ! diff -u "$src/docs/parameters.md" "$tmp"; then
 fi
 # The reference covers every key of the shipped file: a sample of keys from each section.
 for key in '`domain_id`' '`namespace`' '`rate_hz`' '`odom_timeout_s`' '`output_rate_hz`' \
-           '`inscribed_radius_m`' '`effort_ratio`' '`threshold_s`' '`max_forward_mps`'; do
+           '`inscribed_radius_m`' '`effort_ratio`' '`threshold_s`' '`limits.max_forward_mps`'; do
   grep -qF "$key" "$tmp" || { echo "generated reference lacks $key" >&2; exit 1; }
 done
