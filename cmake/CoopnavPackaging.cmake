@@ -45,10 +45,11 @@ install(FILES ${PROJECT_SOURCE_DIR}/README.md ${_coopnav_docs}
 set(_coopnav_deb_control ${CMAKE_BINARY_DIR}/packaging/control)
 file(MAKE_DIRECTORY ${_coopnav_deb_control})
 file(WRITE ${_coopnav_deb_control}/conffiles "${_coopnav_conffiles}")
+# configure_file: an edited maintainer script re-runs the configure step before the next cpack.
 foreach(script postinst prerm postrm)
-  file(COPY ${PROJECT_SOURCE_DIR}/packaging/${script} DESTINATION ${_coopnav_deb_control}
-       FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE
-                        WORLD_READ WORLD_EXECUTE)
+  configure_file(${PROJECT_SOURCE_DIR}/packaging/${script} ${_coopnav_deb_control}/${script}
+                 COPYONLY FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ
+                 GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
 endforeach()
 
 set(CPACK_GENERATOR DEB)

@@ -248,5 +248,27 @@ done
 PATH="$tmp/fakebin:$PATH" sh "$tmp/control/postinst" bogus >/dev/null 2>&1 &&
   fail "postinst accepted an unknown action"
 
+# postrm purge inside a scratch root (DPKG_ROOT, as dpkg --root sets it): it removes what is
+# left of /etc/coopnav and the enablement an administrator made, and nothing else.
+fake=$tmp/purge-root
+mkdir -p "$fake/etc/coopnav/robots" "$fake/etc/systemd/system/multi-user.target.wants" \
+         "$fake/etc/systemd/system/coopnavd.service.d" "$fake/etc/systemd/system/other.service.d"
+touch "$fake/etc/coopnav/robots/my_robot.yaml" "$fake/etc/coopnav/coopnavd.yaml.dpkg-old" \
+      "$fake/etc/systemd/system/coopnavd.service.d/override.conf" \
+      "$fake/etc/systemd/system/other.service.d/override.conf"
+ln -s /lib/systemd/system/coopnavd.service "$fake/etc/systemd/system/multi-user.target.wants/coopnavd.service"
+ln -s /lib/systemd/system/ssh.service "$fake/etc/systemd/system/multi-user.target.wants/ssh.service"
+: >"$tmp/calls"
+DPKG_ROOT=$fake PATH="$tmp/fakebin:$PATH" sh "$tmp/control/postrm" purge || fail "postrm purge failed"
+[[ ! -e "$fake/etc/coopnav" ]] || fail "postrm purge left $fake/etc/coopnav"
+[[ ! -L "$fake/etc/systemd/system/multi-user.target.wants/coopnavd.service" ]] || fail "postrm purge left the enablement symlink"
+[[ ! -e "$fake/etc/systemd/system/coopnavd.service.d" ]] || fail "postrm purge left the drop-in directory"
+[[ -L "$fake/etc/systemd/system/multi-user.target.wants/ssh.service" &&
+   -e "$fake/etc/systemd/system/other.service.d/override.conf" ]] || fail "postrm purge removed other services' files"
+mkdir -p "$fake/etc/coopnav"
+DPKG_ROOT=$fake PATH="$tmp/fakebin:$PATH" sh "$tmp/control/postrm" remove || fail "postrm remove failed"
+[[ -d "$fake/etc/coopnav" ]] || fail "postrm remove deleted the configuration"
+grep -Eq '(^| )(enable|start)( |$)' "$tmp/calls" && fail "postrm enabled or started something: $(cat "$tmp/calls")"
+
 echo "package test: $failures failure(s), $((SECONDS - start)) s"
 ((failures == 0))
