@@ -18,7 +18,9 @@ std::string TopicNamespaceError(const std::string& ns) {
   size_t token_start = 0;
   for (size_t i = 0; i <= ns.size(); ++i) {
     if (i == ns.size() || ns[i] == '/') {
-      if (i == token_start) return "'" + ns + "' has an empty token (leading, trailing or double '/')";
+      if (i == token_start) {
+        return "'" + ns + "' has an empty token (leading, trailing or double '/')";
+      }
       token_start = i + 1;
       continue;
     }
@@ -65,10 +67,10 @@ DaemonOptions ReadDaemonOptions(OptionsReader& root, const std::string& config_d
   if (const std::string e = TopicNamespaceError(o.topics.ns); !e.empty()) {
     t.AddError("namespace", e);
   } else {
-    for (std::string* name : {&o.topics.scan, &o.topics.odom, &o.topics.human_tracks,
-                              &o.topics.goal_pose, &o.topics.cancel, &o.topics.map,
-                              &o.topics.cmd_vel, &o.topics.global_plan, &o.topics.local_plan,
-                              &o.topics.status}) {
+    for (std::string* name :
+         {&o.topics.scan, &o.topics.odom, &o.topics.human_tracks, &o.topics.goal_pose,
+          &o.topics.cancel, &o.topics.map, &o.topics.cmd_vel, &o.topics.global_plan,
+          &o.topics.local_plan, &o.topics.status}) {
       *name = NamespacedTopic(o.topics.ns, *name);
     }
   }

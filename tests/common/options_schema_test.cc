@@ -25,7 +25,8 @@ TEST(OptionsSchema, RecordsPathTypeRangeAndValueOfEveryRead) {
   EXPECT_DOUBLE_EQ(loop.GetDouble("rate_hz", 1.0, 50.0), 10.5);
   EXPECT_EQ(loop.GetInt("priority", 0, 99), 3);
   EXPECT_TRUE(loop.GetBool("enabled"));
-  EXPECT_EQ(loop.GetEnum<Mode>("mode", {{"fast", Mode::kFast}, {"slow", Mode::kSlow}}), Mode::kSlow);
+  EXPECT_EQ(loop.GetEnum<Mode>("mode", {{"fast", Mode::kFast}, {"slow", Mode::kSlow}}),
+            Mode::kSlow);
   EXPECT_EQ(loop.GetString("name"), "pr2");
   auto fp = r.Child("footprint");
   EXPECT_EQ(fp.GetDoubleList("polygon_xy_m", -3.0, 3.0, 0, 64).size(), 6u);

@@ -211,7 +211,9 @@ class FakeRobot {
   bool navigating_seen() const { return navigating_seen_; }
   bool goal_reached_seen() const { return goal_reached_seen_; }
   // Whether any non-zero command arrived after `t`.
-  bool MovedAfter(std::chrono::steady_clock::time_point t) const { return moved_ && last_motion_ > t; }
+  bool MovedAfter(std::chrono::steady_clock::time_point t) const {
+    return moved_ && last_motion_ > t;
+  }
 
  private:
   SystemClock clock_;
@@ -249,11 +251,12 @@ void RunAll(const std::vector<FakeRobot*>& robots, double seconds, Done done) {
 
 // The scenario both tests run. `dds` is what the robots' participants use; the daemons use the
 // profile named in their configuration files.
-void TwoRobotsWithoutCrossTalk(const transport::ParticipantOptions& dds,
-                               const std::string& config1, const std::string& config2) {
+void TwoRobotsWithoutCrossTalk(const transport::ParticipantOptions& dds, const std::string& config1,
+                               const std::string& config2) {
   // A listener on the shared, un-namespaced names: with namespaces, nobody publishes there.
   auto spy = MakeParticipant(dds);
-  transport::Reader<TwistMsg> spy_cmd(*spy, "rt/cmd_vel", Queue(transport::TopicKind::kCommand, 64));
+  transport::Reader<TwistMsg> spy_cmd(*spy, "rt/cmd_vel",
+                                      Queue(transport::TopicKind::kCommand, 64));
   transport::Reader<PlannerStatusMsg> spy_status(*spy, "rt/coopnav/status",
                                                  Queue(transport::TopicKind::kLatched, 64));
 
@@ -299,7 +302,8 @@ void TwoRobotsWithoutCrossTalk(const transport::ParticipantOptions& dds,
 
   // Nothing on the shared names: every endpoint of both daemons is in its namespace.
   EXPECT_FALSE(spy_cmd.queue().TryPop().has_value()) << "a daemon published on rt/cmd_vel";
-  EXPECT_FALSE(spy_status.queue().TryPop().has_value()) << "a daemon published on rt/coopnav/status";
+  EXPECT_FALSE(spy_status.queue().TryPop().has_value())
+      << "a daemon published on rt/coopnav/status";
   EXPECT_EQ(daemon1.Stop(), 0);
   EXPECT_EQ(daemon2.Stop(), 0);
 }
@@ -327,12 +331,15 @@ TEST(MultiRobot, TwoDaemonsDiscoverEachOtherThroughADiscoveryServer) {
   std::string xml_text = ReadText(Source("config/dds/coopnav_profiles.xml"));
   Replace(&xml_text, "<port>11811</port>", "<port>" + std::to_string(port) + "</port>");
   const std::string xml = dir.Write("profiles.xml", xml_text);
-  const std::string c1 = dir.Write("robot1.yaml", RobotConfig("robot1", xml, "coopnav_discovery_client"));
-  const std::string c2 = dir.Write("robot2.yaml", RobotConfig("robot2", xml, "coopnav_discovery_client"));
+  const std::string c1 =
+      dir.Write("robot1.yaml", RobotConfig("robot1", xml, "coopnav_discovery_client"));
+  const std::string c2 =
+      dir.Write("robot2.yaml", RobotConfig("robot2", xml, "coopnav_discovery_client"));
   // Fast DDS keeps the first definition of a profile name a process loads, and this process
   // already loaded the shipped file (port 11811): its own participants use a renamed copy.
   const std::string own_profile = "coopnav_discovery_client_" + std::to_string(port);
-  Replace(&xml_text, "profile_name=\"coopnav_discovery_client\"", "profile_name=\"" + own_profile + "\"");
+  Replace(&xml_text, "profile_name=\"coopnav_discovery_client\"",
+          "profile_name=\"" + own_profile + "\"");
   const std::string own_xml = dir.Write("profiles_test_process.xml", xml_text);
   Process server({server_bin, "-i", "0", "-l", "127.0.0.1", "-p", std::to_string(port)});
   // Clients retry a missing server only every few hundred ms; let it bind its port first.

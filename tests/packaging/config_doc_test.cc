@@ -59,22 +59,25 @@ TEST(YamlComments, ShippedConfigHasACommentForDocumentedKeys) {
 }
 
 TEST(ParameterReference, OneTablePerMapWithEscapedCellsAndAProfileColumnEach) {
-  const std::vector<OptionSchemaEntry> daemon = {
-      {"dds.domain_id", "integer", "[0, 232]", "0"},
-      {"dds.profile", "enum", "a | b", "a"},
-      {"loop.rate_hz", "number", "[1, 50]", "10.0"}};
+  const std::vector<OptionSchemaEntry> daemon = {{"dds.domain_id", "integer", "[0, 232]", "0"},
+                                                 {"dds.profile", "enum", "a | b", "a"},
+                                                 {"loop.rate_hz", "number", "[1, 50]", "10.0"}};
   const std::map<std::string, std::string> comments = {
       {"", "Whole file."}, {"dds", "DDS things"}, {"dds.profile", "a | b | c"}};
-  RobotProfileSchema r1{"alpha", "First robot.", {{"limits.v_mps", "number", "[0, 5]", "0.5"}},
+  RobotProfileSchema r1{"alpha",
+                        "First robot.",
+                        {{"limits.v_mps", "number", "[0, 5]", "0.5"}},
                         {{"limits.v_mps", "top speed"}}};
   RobotProfileSchema r2{"beta", "Second robot.", {{"limits.v_mps", "number", "[0, 5]", "0.7"}}, {}};
   const std::string md = RenderParameterReference(daemon, comments, {r1, r2});
   EXPECT_NE(md.find("Whole file."), std::string::npos);
-  EXPECT_NE(md.find("### `dds`\n\nDDS things\n\n| key | type | allowed | shipped value | description |"),
-            std::string::npos)
+  EXPECT_NE(
+      md.find("### `dds`\n\nDDS things\n\n| key | type | allowed | shipped value | description |"),
+      std::string::npos)
       << md;
   EXPECT_NE(md.find("| `domain_id` | integer | [0, 232] | `0` |  |"), std::string::npos) << md;
-  EXPECT_NE(md.find("| `profile` | enum | a \\| b | `a` | a \\| b \\| c |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| `profile` | enum | a \\| b | `a` | a \\| b \\| c |"), std::string::npos)
+      << md;
   EXPECT_NE(md.find("### `loop`"), std::string::npos);
   EXPECT_NE(md.find("| key | type | allowed | alpha | beta | description |"), std::string::npos);
   EXPECT_NE(md.find("| `limits.v_mps` | number | [0, 5] | `0.5` | `0.7` | top speed |"),

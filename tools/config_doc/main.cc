@@ -60,8 +60,9 @@ RobotProfileSchema ReadProfileSchema(const std::filesystem::path& file) {
 }
 
 int Main(int argc, char** argv) {
-  CLI::App app{"coopnav_config_doc: writes the parameter reference (docs/parameters.md) from the "
-               "configuration schema the components record while reading the shipped files."};
+  CLI::App app{
+      "coopnav_config_doc: writes the parameter reference (docs/parameters.md) from the "
+      "configuration schema the components record while reading the shipped files."};
   std::string config;
   std::string robots;
   std::string output = "-";
@@ -81,7 +82,8 @@ int Main(int argc, char** argv) {
     if (files.empty()) throw ConfigError(robots + ": no robot profiles (*.yaml)");
     std::vector<RobotProfileSchema> profiles;
     for (const auto& f : files) profiles.push_back(ReadProfileSchema(f));
-    markdown = RenderParameterReference(daemon_schema, ReadYamlComments(ReadText(config)), profiles);
+    markdown =
+        RenderParameterReference(daemon_schema, ReadYamlComments(ReadText(config)), profiles);
   } catch (const ConfigError& e) {
     std::cerr << "coopnav_config_doc: " << e.what() << "\n";
     return 2;

@@ -45,8 +45,8 @@ bool IsSeparator(const std::string& text) {
 std::map<std::string, std::string> ReadYamlComments(const std::string& text) {
   std::map<std::string, std::string> comments;
   std::vector<std::pair<size_t, std::string>> parents;  // (indent, key) of enclosing maps
-  std::string pending;         // comment lines waiting for the next key
-  std::string last_path;       // key whose end-of-line comment may continue
+  std::string pending;                                  // comment lines waiting for the next key
+  std::string last_path;  // key whose end-of-line comment may continue
   size_t last_column = std::string::npos;
   bool seen_key = false;
   std::istringstream in(text);
