@@ -150,7 +150,6 @@ class FakeRobot {
     // Only this robot's daemon subscribes to this robot's goal topic.
     const bool matched = goal_.WaitForReaders(1, Duration::FromSeconds(30));
     goal_.Write(g);
-    goal_sent_ = std::chrono::steady_clock::now();
     return matched;
   }
 
@@ -190,8 +189,10 @@ class FakeRobot {
       cmd_now_ = c->msg.twist;
       const double speed = std::hypot(cmd_now_.vx, cmd_now_.vy) + std::abs(cmd_now_.omega);
       ++commands_;
-      if (speed > 0.0) last_motion_ = std::chrono::steady_clock::now();
-      if (speed > 0.0 && !moved_) moved_ = true;
+      if (speed > 0.0) {
+        last_motion_ = std::chrono::steady_clock::now();
+        moved_ = true;
+      }
     }
     while (auto s = status_.queue().TryPop()) {
       if (s->msg.state == NavState::kNavigating) navigating_seen_ = true;
@@ -232,7 +233,6 @@ class FakeRobot {
   bool moved_ = false;
   bool navigating_seen_ = false;
   bool goal_reached_seen_ = false;
-  std::chrono::steady_clock::time_point goal_sent_;
   std::chrono::steady_clock::time_point last_motion_;
 };
 
