@@ -34,7 +34,9 @@ endforeach()
 install(FILES ${PROJECT_SOURCE_DIR}/systemd/coopnavd.service
         DESTINATION ${COOPNAV_SYSTEMD_UNIT_DIR} COMPONENT coopnav)
 
-file(GLOB _coopnav_docs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/docs/*.md)
+# The documents and the pictures they show.
+file(GLOB _coopnav_docs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/docs/*.md ${PROJECT_SOURCE_DIR}/docs/*.svg
+     ${PROJECT_SOURCE_DIR}/docs/*.png)
 install(FILES ${PROJECT_SOURCE_DIR}/README.md ${_coopnav_docs}
               ${PROJECT_SOURCE_DIR}/packaging/copyright
         DESTINATION share/doc/coopnav COMPONENT coopnav)

@@ -78,6 +78,10 @@ has '-rw-r--r--' /lib/systemd/system/coopnavd.service
 has '-rw-r--r--' /usr/share/doc/coopnav/copyright
 has '-rw-r--r--' /usr/share/doc/coopnav/README.md
 has '-rw-r--r--' /usr/share/doc/coopnav/deployment.md
+# Every document and every picture a document shows.
+for f in "$src"/docs/*.md "$src"/docs/*.svg "$src"/docs/*.png; do
+  [[ -e "$f" ]] && has '-rw-r--r--' "/usr/share/doc/coopnav/$(basename "$f")"
+done
 # Only the layout above: no /usr/local, no headers, static libraries, tests or benchmarks.
 if stray=$(awk '{print $2}' "$tmp/contents" | grep -Ev '^/(usr/bin|usr/share/doc/coopnav|etc/coopnav|lib/systemd/system)(/|$)' |
            grep -Ev '^/(usr|usr/share|usr/share/doc|etc|lib|lib/systemd)/?$'); then
