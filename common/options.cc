@@ -262,7 +262,7 @@ OptionsReader OptionsReader::Child(const std::string& key) {
 
 std::vector<OptionsReader> OptionsReader::ChildList(const std::string& key) {
   YAML::Node n = Fetch(key);
-  Record(key, "list of maps", "see the item keys", n);
+  Record(key, "list of maps", "any number of items", n);
   std::vector<OptionsReader> out;
   if (!n.IsDefined()) return out;
   if (!n.IsSequence()) {
