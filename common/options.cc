@@ -124,6 +124,14 @@ void OptionsReader::Record(const std::string& key, const std::string& type,
   shared_->schema.push_back({path, type, allowed, ValueText(value)});
 }
 
+void OptionsReader::DescribeAllowed(const std::string& key, const std::string& allowed) {
+  if (!shared_->record_schema) return;
+  const std::string path = WithoutListIndices(KeyPath(key));
+  for (auto& e : shared_->schema) {
+    if (e.path == path) e.allowed = allowed;
+  }
+}
+
 double OptionsReader::GetDouble(const std::string& key, double min, double max) {
   YAML::Node n = Fetch(key);
   Record(key, "number", FormatRange(min, max), n);

@@ -95,6 +95,9 @@ class OptionsReader {
   // (each path once, in reading order). Values and errors are unaffected.
   void RecordSchema();
   const std::vector<OptionSchemaEntry>& schema() const { return shared_->schema; }
+  // Replaces the recorded "allowed" text of a key already read, for checks the typed getter
+  // cannot express (a string's syntax). No effect unless recording.
+  void DescribeAllowed(const std::string& key, const std::string& allowed);
 
  private:
   struct Shared {

@@ -53,6 +53,8 @@ DaemonOptions ReadDaemonOptions(OptionsReader& root, const std::string& config_d
 
   OptionsReader t = root.Child("topics");
   o.topics.ns = t.GetString("namespace", true);
+  t.DescribeAllowed("namespace",
+                    "\"\" or tokens [A-Za-z_][A-Za-z0-9_]* joined by '/', at most 100 characters");
   o.topics.scan = t.GetString("scan");
   o.topics.odom = t.GetString("odom");
   o.topics.human_tracks = t.GetString("human_tracks");

@@ -78,6 +78,23 @@ TEST(OptionsSchema, ListItemsAreOneEntryPerKeyWhateverTheirCount) {
   EXPECT_EQ(r.schema()[2].path, "goals[].y_m");
 }
 
+TEST(OptionsSchema, DescribeAllowedReplacesTheTextOfAKeyAlreadyRead) {
+  auto r = OptionsReader::FromString("topics: {namespace: robot1, scan: rt/scan}\n");
+  r.RecordSchema();
+  auto t = r.Child("topics");
+  t.GetString("namespace", true);
+  t.GetString("scan");
+  t.DescribeAllowed("namespace", "ROS 2 name tokens");
+  r.Finish();
+  EXPECT_EQ(Find(r, "topics.namespace")->allowed, "ROS 2 name tokens");
+  EXPECT_EQ(Find(r, "topics.scan")->allowed, "any, not empty");
+
+  auto plain = OptionsReader::FromString("a: x\n");
+  plain.GetString("a");
+  plain.DescribeAllowed("a", "anything");  // not recording: nothing to describe
+  EXPECT_TRUE(plain.schema().empty());
+}
+
 TEST(OptionsSchema, NothingIsRecordedUnlessAskedAndErrorsAreUnchanged) {
   auto plain = OptionsReader::FromString("a: 2000\n");
   plain.GetDouble("a", 0.0, 1000.0);
