@@ -1,4 +1,4 @@
-foreach(dir dds_exchange coopnav report)
+foreach(dir dds_exchange coopnav report config_doc)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
