@@ -2,6 +2,11 @@
 # structs in the code equal these values; each component has a test that checks it).
 # Every key is required and range checked; unknown keys are rejected (coopnavd --check-config).
 # Relative paths are resolved against the directory of this file.
+# Keys marked [dynamic] are applied at run time: edit the file and send SIGHUP (systemctl reload
+# coopnavd); the daemon validates the whole file and applies them at the next cycle boundary.
+# Outside the daemon's sections two more keys are dynamic: planner.effort and
+# perception.prediction.mode. Every other key is static (restart to change it); a reload that
+# changes a static key applies nothing at all (docs/daemon.md).
 
 dds:
   domain_id: 0                              # 0..232
@@ -24,17 +29,21 @@ topics:                                     # DDS topic names (ROS 2 topic /x is
 loop:
   rate_hz: 10.0                             # planning loop rate, 1..50 Hz
   planning_budget_fraction: 0.7             # share of the period the optimiser may use, 0.1..0.95
-  status_summary_hz: 1.0                    # periodic status summaries
+  status_summary_hz: 1.0                    # periodic status summaries [dynamic]
   realtime_priority: 0                      # SCHED_FIFO priority for the loop, 1..99; 0 = off
   cpu_affinity: -1                          # pin the loop thread to this CPU; -1 = no pinning
 
-safety:                                     # the robot stops within one cycle if an input is older
+safety:                                     # [dynamic] every key of this section
+  # the robot stops within one cycle if an input is older than its timeout
   odom_timeout_s: 0.25
   scan_timeout_s: 0.5
   tracks_timeout_s: 0.5
   tracks_required: true                     # false: run without a people tracker
+  max_stamp_lead_s: 0.5                     # samples stamped more than this ahead of their arrival,
+                                            # or older than their timeout on arrival, are dropped
+  max_speed_scale: 1.0                      # command velocity limits = the profile's x this, 0.05..1
 
-navigation:
+navigation:                                 # [dynamic] every key of this section
   goal_tolerance_m: 0.2
   goal_yaw_tolerance_rad: 0.3
   check_goal_yaw: false

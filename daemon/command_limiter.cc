@@ -7,8 +7,18 @@
 namespace coopnav::daemon {
 
 CommandLimiter::CommandLimiter(DriveType drive, const VelocityLimits& limits)
-    : drive_(drive), limits_(limits) {
+    : drive_(drive), profile_limits_(limits), limits_(limits) {
   assert(limits_.max_forward_mps > 0.0 && limits_.max_angular_radps > 0.0);
+}
+
+void CommandLimiter::SetSpeedScale(double scale) {
+  assert(scale > 0.0 && scale <= 1.0);
+  speed_scale_ = scale;
+  limits_ = profile_limits_;
+  limits_.max_forward_mps *= scale;
+  limits_.max_backward_mps *= scale;
+  limits_.max_lateral_mps *= scale;
+  limits_.max_angular_radps *= scale;
 }
 
 CommandLimiter::Result CommandLimiter::Limit(const Twist2D& desired, const Twist2D& previous,

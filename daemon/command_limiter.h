@@ -29,9 +29,16 @@ class CommandLimiter {
 
   static Twist2D Stop() { return Twist2D{}; }
 
+  // Velocity limits = the profile's times `scale` (0 < scale <= 1; acceleration limits stay):
+  // the run-time slow mode (safety.max_speed_scale). Call between cycles.
+  void SetSpeedScale(double scale);
+  double speed_scale() const { return speed_scale_; }
+
  private:
   DriveType drive_;
-  VelocityLimits limits_;
+  VelocityLimits profile_limits_;  // as in the robot profile
+  VelocityLimits limits_;          // in force: velocity limits scaled by speed_scale_
+  double speed_scale_ = 1.0;
 };
 
 }  // namespace coopnav::daemon

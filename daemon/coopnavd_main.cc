@@ -15,14 +15,19 @@
 #include <CLI/CLI.hpp>
 #include <atomic>
 #include <cerrno>
+#include <chrono>
 #include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <thread>
 
+#include "common/mailbox.h"
 #include "common/options.h"
+#include "daemon/config_loader.h"
 #include "daemon/fixed_rate_loop.h"
 #include "daemon/navigator.h"
+#include "daemon/replay.h"
+#include "daemon/runtime_parameters.h"
 #include "daemon/signals.h"
 #include "daemon/systemd_notify.h"
 #include "global/ompl_log.h"
@@ -34,23 +39,6 @@ namespace {
 
 constexpr int kExitConfig = 2;
 constexpr int kExitDds = 3;
-
-// Reads and validates the whole configuration; throws ConfigError listing every problem.
-NavigatorOptions LoadConfig(const std::string& path, YAML::Node* effective) {
-  OptionsReader root = OptionsReader::FromFile(path);
-  const std::string dir = std::filesystem::absolute(path).parent_path().string();
-  NavigatorOptions o;
-  o.daemon = ReadDaemonOptions(root, dir);
-  OptionsReader perception = root.Child("perception");
-  o.perception = perception::ReadPerceptionOptions(perception);
-  OptionsReader global = root.Child("global_planner");
-  o.global_planner = global::ReadGlobalPlannerOptions(global);
-  OptionsReader planner_section = root.Child("planner");
-  o.planner = planner::ReadPlannerOptions(planner_section);
-  root.Finish();
-  if (effective != nullptr) *effective = YAML::Clone(root.node());
-  return o;
-}
 
 void SetUpRealtime(const LoopOptions& loop) {
   if (loop.cpu_affinity >= 0) {
@@ -142,7 +130,8 @@ struct Endpoints {
 
 // The planning loop thread's body.
 void RunLoop(const NavigatorOptions& options, Endpoints& io, Navigator& nav, const Clock& stamps,
-             SystemdNotifier& notifier, std::atomic<bool>& stop) {
+             const LatestValueMailbox<RuntimeParameters>& runtime, SystemdNotifier& notifier,
+             std::atomic<bool>& stop) {
   SetUpRealtime(options.daemon.loop);
   SteadyClock steady;
   RealSleeper sleeper;
@@ -150,12 +139,19 @@ void RunLoop(const NavigatorOptions& options, Endpoints& io, Navigator& nav, con
   uint64_t odom_seen = 0, map_seen = 0;
   transport::Received<OdometryMsg> odom;
   transport::Received<OccupancyGridMsg> map;
-  Time last_watchdog;
+  uint64_t runtime_seen = 0;
+  RuntimeParameters params;
+  Time last_watchdog;  // steady clock: a system clock jump must not starve the watchdog
   uint64_t reported_overruns = 0;
   Time last_overrun_log;
   NavState last_state = NavState::kIdle;
   while (!stop.load(std::memory_order_acquire)) {
-    loop.WaitForNextTick();
+    const FixedRateLoop::Tick tick = loop.WaitForNextTick();
+    // The cycle's stamp is taken when its inputs are: the command's stamp says how old the data
+    // it was computed from is (bench_daemon_process measures stamp -> arrival).
+    const Time now = stamps.Now();
+    // Run-time parameters change only here, between two cycles.
+    if (runtime.CopyIfNewer(&runtime_seen, &params)) nav.ApplyRuntime(params);
     // One consistent snapshot of the inputs; no lock is held while planning.
     if (io.map.latest().CopyIfNewer(&map_seen, &map)) nav.OnMap(map.msg);
     if (io.odom.latest().CopyIfNewer(&odom_seen, &odom)) nav.OnOdometry(odom.msg, odom.arrival);
@@ -164,7 +160,6 @@ void RunLoop(const NavigatorOptions& options, Endpoints& io, Navigator& nav, con
     while (io.cancel.queue().TryPop()) nav.OnCancel();
     while (auto g = io.goal.queue().TryPop()) nav.OnGoal(g->msg);
 
-    const Time now = stamps.Now();
     const TickOutput& out = nav.Tick(now);
     io.PublishCommand(out.command, now);
     if (out.publish_local_plan) io.local_plan.Write(out.local_plan);
@@ -187,12 +182,51 @@ void RunLoop(const NavigatorOptions& options, Endpoints& io, Navigator& nav, con
       last_overrun_log = now;
     }
     const Duration ping = notifier.watchdog_ping_interval();
-    if (ping.ns > 0 && (now - last_watchdog) >= ping) {
+    // Pinged from the first cycle whose start is at least `ping` after the last ping: the
+    // interval is the ping interval rounded up to a whole number of loop periods.
+    if (ping.ns > 0 && (last_watchdog.IsZero() || (tick.started - last_watchdog) >= ping)) {
       notifier.Watchdog();
-      last_watchdog = now;
+      last_watchdog = tick.started;
     }
   }
   io.PublishCommand(CommandLimiter::Stop(), stamps.Now());
+}
+
+// SIGHUP: re-read and validate the whole file; hand the dynamic parameters to the loop (which
+// applies them at its next cycle boundary) only if nothing static changed. All or nothing.
+void Reload(const std::string& path, LoadedConfig* running,
+            LatestValueMailbox<RuntimeParameters>* runtime, uint64_t* reloads) {
+  LoadedConfig next;
+  try {
+    next = LoadConfig(path);
+  } catch (const ConfigError& e) {
+    spdlog::error("SIGHUP: {} is invalid, keeping the running configuration: {}", path, e.what());
+    return;
+  }
+  // --domain overrides the file at start-up; it is not a change of the file.
+  next.options.daemon.dds.domain_id = running->options.daemon.dds.domain_id;
+  const std::vector<ConfigChange> changes = DiffConfig(*running, next);
+  switch (Decide(changes)) {
+    case ReloadDecision::kUnchanged:
+      spdlog::info("SIGHUP: {} is valid and unchanged", path);
+      return;
+    case ReloadDecision::kRestartRequired: {
+      const std::string dynamic = Describe(changes, /*dynamic=*/true);
+      spdlog::warn("SIGHUP: static parameters changed ({}); they need a restart: nothing applied{}",
+                   Describe(changes, /*dynamic=*/false),
+                   dynamic.empty() ? "" : ", not even the run-time ones (" + dynamic + ")");
+      return;
+    }
+    case ReloadDecision::kApply: {
+      RuntimeParameters params = RuntimeParametersOf(next.options);
+      params.generation = ++*reloads;
+      runtime->Put(params);
+      spdlog::info("SIGHUP: reload {}: applying at the next cycle: {}", params.generation,
+                   Describe(changes, /*dynamic=*/true));
+      *running = std::move(next);
+      return;
+    }
+  }
 }
 
 int Main(int argc, char** argv) {
@@ -202,36 +236,65 @@ int Main(int argc, char** argv) {
   bool print_config = false;
   int domain_override = -1;
   bool inject_failure = false;
+  ReplayOptions replay;
   app.add_option("-c,--config", config, "configuration file");
   app.add_option("--check-config", check_config, "validate FILE and exit (0 = valid)");
   app.add_flag("--print-config", print_config, "print the effective configuration and exit");
   app.add_option("--domain", domain_override, "override dds.domain_id")->check(CLI::Range(0, 232));
   app.add_flag("--inject-planner-failure", inject_failure,
                "testing: treat every optimiser result as a failure (the robot must stay still)");
+  auto* replay_opt = app.add_option("--replay", replay.input_path,
+                                    "deterministic replay: run the navigator on the input topics "
+                                    "of this MCAP recording instead of DDS, then exit")
+                        ->check(CLI::ExistingFile);
+  app.add_option("--replay-out", replay.output_path,
+                 "with --replay: write cmd_vel, status, local_plan and plan to this MCAP file")
+      ->needs(replay_opt);
+  app.add_flag("--rate-free", replay.rate_free,
+               "with --replay: as fast as possible instead of at the recording's speed")
+      ->needs(replay_opt);
   CLI11_PARSE(app, argc, argv);
 
   spdlog::set_default_logger(spdlog::stderr_logger_st("coopnavd"));
   spdlog::set_pattern("%l: %v");
   global::InstallOmplLogToSpdlog();  // OMPL's Debian build logs at DEBUG on stdout otherwise
 
-  YAML::Node effective;
-  NavigatorOptions options;
+  LoadedConfig running;
   const std::string file = check_config.empty() ? config : check_config;
   try {
-    options = LoadConfig(file, &effective);
+    running = LoadConfig(file);
   } catch (const ConfigError& e) {
     std::cerr << "coopnavd: invalid configuration: " << e.what() << "\n";
     return kExitConfig;
   }
+  NavigatorOptions& options = running.options;
   if (!check_config.empty()) {
     std::cout << file << ": configuration is valid (robot " << options.daemon.robot.name << ")\n";
     return 0;
   }
   if (print_config) {
-    std::cout << "# effective configuration from " << file << "\n" << effective << "\n";
+    std::cout << "# effective configuration from " << file << "\n" << running.effective << "\n";
     return 0;
   }
   if (domain_override >= 0) options.daemon.dds.domain_id = domain_override;
+  if (!replay.input_path.empty()) {
+    ReplaySummary summary;
+    std::string error;
+    const auto wall_start = std::chrono::steady_clock::now();
+    const bool ok = RunReplay(options, replay, nullptr, &summary, &error);
+    const double wall_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    spdlog::info("replay: {:.1f} s of recording in {:.1f} s: {} input messages ({} skipped), {} "
+                 "cycles, {} output messages{}",
+                 summary.duration_s, wall_s, summary.input_messages, summary.skipped_messages,
+                 summary.ticks, summary.output_messages,
+                 replay.output_path.empty() ? "" : " to " + replay.output_path);
+    if (!ok) {
+      std::cerr << "coopnavd: replay: " << error << "\n";
+      return 1;
+    }
+    return 0;
+  }
 
   // Before any thread exists, so only the main thread ever receives these signals.
   BlockDaemonSignals();
@@ -252,7 +315,12 @@ int Main(int argc, char** argv) {
   nav->InjectPlannerFailure(inject_failure);
 
   std::atomic<bool> stop{false};
-  std::thread loop([&] { RunLoop(options, *io, *nav, stamps, notifier, stop); });
+  LatestValueMailbox<RuntimeParameters> runtime;
+  uint64_t reloads = 0;
+  // The loop gets its own copy: a reload replaces `running` on this thread.
+  std::thread loop([&, loop_options = options] {
+    RunLoop(loop_options, *io, *nav, stamps, runtime, notifier, stop);
+  });
   spdlog::info("ready: robot {}, loop {:.0f} Hz, DDS domain {}", options.daemon.robot.name,
                options.daemon.loop.rate_hz, participant->domain_id());
   notifier.Ready("planning at " + std::to_string(static_cast<int>(options.daemon.loop.rate_hz)) + " Hz");
@@ -260,15 +328,7 @@ int Main(int argc, char** argv) {
   while (true) {
     const SignalEvent ev = WaitForSignal(Duration::FromSeconds(1.0));
     if (ev == SignalEvent::kShutdown) break;
-    if (ev == SignalEvent::kReload) {
-      // Re-validate so an operator learns of a broken file now, not at the next restart.
-      try {
-        LoadConfig(config, nullptr);
-        spdlog::info("SIGHUP: {} is valid; static parameters apply at the next restart", config);
-      } catch (const ConfigError& e) {
-        spdlog::error("SIGHUP: {} is invalid, keeping the running configuration: {}", config, e.what());
-      }
-    }
+    if (ev == SignalEvent::kReload) Reload(config, &running, &runtime, &reloads);
   }
   notifier.Stopping();
   spdlog::info("shutting down");

@@ -46,6 +46,8 @@ DaemonOptions ReadDaemonOptions(OptionsReader& root, const std::string& config_d
   o.freshness.scan_timeout_s = s.GetDouble("scan_timeout_s", 0.01, 5.0);
   o.freshness.tracks_timeout_s = s.GetDouble("tracks_timeout_s", 0.01, 5.0);
   o.freshness.tracks_required = s.GetBool("tracks_required");
+  o.freshness.max_stamp_lead_s = s.GetDouble("max_stamp_lead_s", 0.0, 10.0);
+  o.max_speed_scale = s.GetDouble("max_speed_scale", 0.05, 1.0);
 
   OptionsReader n = root.Child("navigation");
   o.navigation.goal_tolerance_m = n.GetDouble("goal_tolerance_m", 0.01, 5.0);

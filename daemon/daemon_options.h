@@ -39,6 +39,9 @@ struct DaemonOptions {
   TopicNames topics;
   LoopOptions loop;
   FreshnessOptions freshness;
+  // safety.max_speed_scale: the command limiter's velocity limits are the robot profile's times
+  // this factor (0.05..1), e.g. a slow mode near a crowd, switchable at run time (SIGHUP).
+  double max_speed_scale = 1.0;
   NavStateOptions navigation;
   std::string robot_profile_name = "pr2";
   std::string robot_profiles_dir = "robots";

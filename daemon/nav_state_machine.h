@@ -30,6 +30,10 @@ class NavStateMachine {
  public:
   explicit NavStateMachine(const NavStateOptions& options) : options_(options) {}
 
+  // Run-time parameter change (tolerances, blocked timing); the state and its history stay.
+  void SetOptions(const NavStateOptions& options) { options_ = options; }
+  const NavStateOptions& options() const { return options_; }
+
   void OnGoal(const Pose2D& goal, Time now);
   void OnCancel();
   void OnNoGlobalPath(const std::string& why);

@@ -18,6 +18,15 @@ bool IsDefinitiveFailure(global::GlobalPlanStatus s) {
 
 constexpr double kWorkerUpdatePeriodS = 0.2;  // robot pose and static humans to the planner
 
+// loop.planning_budget_fraction bounds the optimiser's budget to that share of the loop period
+// (planner.cycle.budget_ms is the planner's own bound; the smaller one applies).
+planner::PlannerOptions WithLoopBudget(planner::PlannerOptions p, const LoopOptions& loop) {
+  const Duration share =
+      Duration::FromSeconds(loop.planning_budget_fraction / loop.rate_hz);
+  if (share < p.cycle.budget) p.cycle.budget = share;
+  return p;
+}
+
 }  // namespace
 
 Navigator::Navigator(const NavigatorOptions& options, const Clock* clock, bool worker_threaded)
@@ -26,11 +35,13 @@ Navigator::Navigator(const NavigatorOptions& options, const Clock* clock, bool w
       worker_threaded_(worker_threaded),
       perception_(options.perception),
       worker_(options.global_planner, clock),
-      planner_(std::make_unique<planner::CooperativePlanner>(options.daemon.robot, options.planner,
-                                                             clock)),
+      planner_(std::make_unique<planner::CooperativePlanner>(
+          options.daemon.robot, WithLoopBudget(options.planner, options.daemon.loop), clock)),
       limiter_(options.daemon.robot.drive, options.daemon.robot.limits),
       freshness_(options.daemon.freshness),
-      state_(options.daemon.navigation) {
+      state_(options.daemon.navigation),
+      runtime_(RuntimeParametersOf(options)) {
+  limiter_.SetSpeedScale(runtime_.max_speed_scale);
   if (worker_threaded_) worker_.Start(Duration::FromSeconds(0.1));
   predictions_.reserve(64);
   planner_humans_.reserve(64);
@@ -41,6 +52,9 @@ Navigator::~Navigator() { worker_.Stop(); }
 
 void Navigator::OnOdometry(const OdometryMsg& msg, Time arrival) {
   if (!IsFinite(msg.pose) || !IsFinite(msg.twist)) return;  // never let NaN reach the planner
+  // A future stamp would also lock every later sample out of the odometry history (it only
+  // accepts increasing stamps), an old one is no measurement of where the robot is now.
+  if (!freshness_.StampUsable(msg.header.stamp, arrival, freshness_.options().odom_timeout_s)) return;
   if (perception_.OnOdometry(msg) != CycleStatus::kOk) return;
   robot_pose_ = msg.pose;
   robot_velocity_ = msg.twist;
@@ -49,12 +63,16 @@ void Navigator::OnOdometry(const OdometryMsg& msg, Time arrival) {
 }
 
 void Navigator::OnScan(const LaserScanMsg& msg, Time arrival) {
+  if (!freshness_.StampUsable(msg.header.stamp, arrival, freshness_.options().scan_timeout_s)) return;
   const auto result = perception_.OnScan(msg);
   // A scan that could not be placed (no pose at its stamp) does not count as fresh.
   if (result.status == CycleStatus::kOk) freshness_.ScanArrived(arrival);
 }
 
 void Navigator::OnTrackedHumans(const TrackedHumansMsg& msg, Time arrival) {
+  if (!freshness_.StampUsable(msg.header.stamp, arrival, freshness_.options().tracks_timeout_s)) {
+    return;
+  }
   if (perception_.OnTrackedHumans(msg) == CycleStatus::kOk) freshness_.TracksArrived(arrival);
 }
 
@@ -74,6 +92,17 @@ void Navigator::OnCancel() {
   ++goal_sequence_;
   state_.OnCancel();
   worker_.ClearGoal(goal_sequence_);
+}
+
+void Navigator::ApplyRuntime(const RuntimeParameters& params) {
+  runtime_ = params;
+  planner_->SetEffort(params.effort);
+  perception_.SetPredictionMode(params.prediction_mode);
+  freshness_.SetOptions(params.freshness);
+  limiter_.SetSpeedScale(params.max_speed_scale);
+  state_.SetOptions(params.navigation);
+  options_.daemon.loop.status_summary_hz = params.status_summary_hz;
+  runtime_applied_ = true;
 }
 
 void Navigator::FillStatus(Time now, const std::string& reason) {
@@ -187,9 +216,16 @@ const TickOutput& Navigator::Tick(Time now) {
 
   const bool changed = state_.TakeChanged();
   const double summary_period = 1.0 / options_.daemon.loop.status_summary_hz;
-  if (changed || last_summary_.IsZero() || (now - last_summary_).Seconds() >= summary_period) {
+  if (changed || runtime_applied_ || last_summary_.IsZero() ||
+      (now - last_summary_).Seconds() >= summary_period) {
     last_summary_ = now;
     out_.publish_status = true;
+    if (runtime_applied_) {
+      // Once per reload (not the steady state): says which parameter generation is in force.
+      runtime_applied_ = false;
+      reason = "run-time parameters applied (reload " + std::to_string(runtime_.generation) + ")" +
+               (reason.empty() ? "" : "; " + reason);
+    }
     FillStatus(now, reason.empty() ? state_.reason() : reason);
   }
   return out_;

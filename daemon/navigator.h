@@ -20,17 +20,12 @@
 #include "daemon/global_worker.h"
 #include "daemon/input_freshness.h"
 #include "daemon/nav_state_machine.h"
+#include "daemon/navigator_options.h"
+#include "daemon/runtime_parameters.h"
 #include "perception_bridge/perception_bridge.h"
 #include "planner/cooperative_planner.h"
 
 namespace coopnav::daemon {
-
-struct NavigatorOptions {
-  DaemonOptions daemon;
-  perception::PerceptionOptions perception;
-  global::GlobalPlannerOptions global_planner;
-  planner::PlannerOptions planner;
-};
 
 struct TickOutput {
   Twist2D command;                 // what to publish on cmd_vel (robot base frame)
@@ -66,6 +61,12 @@ class Navigator {
   const std::string& reason() const { return state_.reason(); }
   const perception::PerceptionBridge& perception() const { return perception_; }
   const planner::CooperativePlanner& planner() const { return *planner_; }
+  // Applies run-time parameters (daemon/runtime_parameters.h) between two cycles. The next
+  // Tick publishes a status whose reason names the reload generation.
+  void ApplyRuntime(const RuntimeParameters& params);
+  const RuntimeParameters& runtime() const { return runtime_; }
+  const CommandLimiter& limiter() const { return limiter_; }
+
   // Test hook: force the optimiser's result to fail (the daemon's fault-injection option).
   void InjectPlannerFailure(bool on) { inject_failure_ = on; }
 
@@ -96,6 +97,8 @@ class Navigator {
   Time last_worker_update_;
   uint64_t cycles_ = 0;
   bool inject_failure_ = false;
+  RuntimeParameters runtime_;
+  bool runtime_applied_ = false;  // a reload happened since the last status
 
   // Buffers reused every cycle.
   std::vector<perception::HumanPrediction> predictions_;

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "common/options.h"
+#include "daemon/config_loader.h"
 #include "daemon/navigator.h"
 #include "global/ompl_log.h"
 #include "transport/participant.h"
@@ -28,18 +29,7 @@ namespace {
 constexpr double kHallX0 = -2.0, kHallX1 = 18.0, kHallY0 = -5.0, kHallY1 = 5.0;
 
 NavigatorOptions LoadOptions() {
-  const std::string dir = std::string(COOPNAV_SOURCE_DIR) + "/config";
-  OptionsReader root = OptionsReader::FromFile(dir + "/coopnavd.yaml");
-  NavigatorOptions o;
-  o.daemon = ReadDaemonOptions(root, dir);
-  OptionsReader p = root.Child("perception");
-  o.perception = perception::ReadPerceptionOptions(p);
-  OptionsReader g = root.Child("global_planner");
-  o.global_planner = global::ReadGlobalPlannerOptions(g);
-  OptionsReader pl = root.Child("planner");
-  o.planner = planner::ReadPlannerOptions(pl);
-  root.Finish();
-  return o;
+  return LoadConfig(std::string(COOPNAV_SOURCE_DIR) + "/config/coopnavd.yaml").options;
 }
 
 OccupancyGridMsg Hall() {

@@ -2,9 +2,16 @@ foreach(t command_limiter fixed_rate_loop nav_state_machine input_freshness syst
           daemon_options)
   coopnav_add_test(NAME daemon_${t}_test SOURCES ${t}_test.cc LIBS coopnav_daemon_core)
 endforeach()
+coopnav_add_test(NAME daemon_runtime_parameters_test SOURCES runtime_parameters_test.cc
+                 LIBS coopnav_navigator)
+coopnav_add_test(NAME daemon_navigator_property_test SOURCES navigator_property_test.cc
+                 LIBS coopnav_navigator)
 coopnav_add_test(NAME daemon_coopnavd_process_test DDS TIMEOUT 200
                  SOURCES coopnavd_process_test.cc LIBS coopnav_transport)
 add_dependencies(daemon_coopnavd_process_test coopnavd)
+coopnav_add_test(NAME daemon_coopnavd_runtime_test DDS SOURCES coopnavd_runtime_test.cc
+                 LIBS coopnav_transport)
+add_dependencies(daemon_coopnavd_runtime_test coopnavd)
 add_test(NAME daemon_systemd_unit_test
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/systemd_unit_test.sh ${PROJECT_SOURCE_DIR}
                  ${CMAKE_BINARY_DIR}/bin)

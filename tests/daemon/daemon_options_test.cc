@@ -43,6 +43,8 @@ TEST(DaemonOptions, ShippedConfigEqualsDocumentedDefaults) {
   EXPECT_EQ(o.loop.planning_budget_fraction, d.loop.planning_budget_fraction);
   EXPECT_EQ(o.freshness.odom_timeout_s, d.freshness.odom_timeout_s);
   EXPECT_EQ(o.freshness.tracks_required, d.freshness.tracks_required);
+  EXPECT_EQ(o.max_speed_scale, d.max_speed_scale);
+  EXPECT_EQ(o.loop.status_summary_hz, d.loop.status_summary_hz);
   EXPECT_EQ(o.navigation.goal_tolerance_m, d.navigation.goal_tolerance_m);
   EXPECT_EQ(o.navigation.blocked_after_s, d.navigation.blocked_after_s);
   EXPECT_EQ(o.robot.name, "pr2");

@@ -8,7 +8,7 @@ add_library(coopnav_crowd_import STATIC crowd_import.cc)
 coopnav_common_settings(coopnav_crowd_import)
 target_link_libraries(coopnav_crowd_import PUBLIC coopnav_common)
 
-add_executable(coopnav main.cc common_options.cc message_types.cc mcap_topics.cc topic_discovery.cc
+add_executable(coopnav main.cc common_options.cc message_types.cc mcap_topics.cc
                        ${_coopnav_commands})
 coopnav_common_settings(coopnav)
 target_link_libraries(coopnav PRIVATE coopnav_crowd_import coopnav_recording coopnav_transport

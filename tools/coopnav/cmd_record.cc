@@ -13,7 +13,7 @@
 #include "tools/coopnav/mcap_topics.h"
 #include "tools/coopnav/message_types.h"
 #include "tools/coopnav/subcommand.h"
-#include "tools/coopnav/topic_discovery.h"
+#include "transport/topic_discovery.h"
 
 namespace coopnav::tools {
 namespace {
@@ -95,9 +95,9 @@ int RunRecord(const RecordArgs& a) {
     std::fprintf(stderr, "coopnav record: %s\n", error.c_str());
     return 1;
   }
-  std::unique_ptr<TopicDiscovery> discovery;
+  std::unique_ptr<transport::TopicDiscovery> discovery;
   if (a.all || !awaited.empty()) {
-    discovery = TopicDiscovery::Create(a.participant, &error);
+    discovery = transport::TopicDiscovery::Create(a.participant, &error);
     if (!discovery) {
       std::fprintf(stderr, "coopnav record: %s\n", error.c_str());
       return 1;

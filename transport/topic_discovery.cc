@@ -1,4 +1,4 @@
-#include "tools/coopnav/topic_discovery.h"
+#include "transport/topic_discovery.h"
 
 #include <fastdds/rtps/builtin/data/WriterProxyData.h>
 
@@ -9,7 +9,7 @@
 #include <mutex>
 #include <set>
 
-namespace coopnav::tools {
+namespace coopnav::transport {
 
 namespace dds = eprosima::fastdds::dds;
 namespace rtps = eprosima::fastrtps::rtps;
@@ -19,15 +19,15 @@ namespace {
 // The reader kind that matches what a writer offers and loses the least: transient-local
 // writers (maps, status) need transient-local readers to get the last sample, reliable ones a
 // reliable reader with a deep history, best-effort ones the sensor kind.
-transport::TopicKind KindFor(const rtps::WriterProxyData& w) {
+TopicKind KindFor(const rtps::WriterProxyData& w) {
   if (w.m_qos.m_durability.kind != dds::VOLATILE_DURABILITY_QOS &&
       w.m_qos.m_reliability.kind == dds::RELIABLE_RELIABILITY_QOS) {
-    return transport::TopicKind::kLatched;
+    return TopicKind::kLatched;
   }
   if (w.m_qos.m_reliability.kind == dds::RELIABLE_RELIABILITY_QOS) {
-    return transport::TopicKind::kReliableStream;
+    return TopicKind::kReliableStream;
   }
-  return transport::TopicKind::kSensor;
+  return TopicKind::kSensor;
 }
 
 }  // namespace
@@ -47,7 +47,7 @@ struct TopicDiscovery::Impl : public dds::DomainParticipantListener {
   }
 };
 
-std::unique_ptr<TopicDiscovery> TopicDiscovery::Create(const transport::ParticipantOptions& options,
+std::unique_ptr<TopicDiscovery> TopicDiscovery::Create(const ParticipantOptions& options,
                                                        std::string* error) {
   auto impl = std::make_unique<Impl>();
   auto* factory = dds::DomainParticipantFactory::get_instance();
@@ -92,4 +92,4 @@ std::vector<DiscoveredTopic> TopicDiscovery::TakeNew() {
   return out;
 }
 
-}  // namespace coopnav::tools
+}  // namespace coopnav::transport

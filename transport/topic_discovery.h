@@ -1,6 +1,6 @@
 // Which topics are being published, by name, type and offered QoS: a discovery-only DDS
-// participant whose listener collects every remote writer. transport/ has no discovery API yet,
-// so this uses Fast DDS directly (public API only); it belongs in transport/ once it grows one.
+// participant whose listener collects every remote writer (coopnav record --all, and bare
+// topic names whose type is learnt from their publisher).
 #pragma once
 
 #include <memory>
@@ -10,18 +10,18 @@
 #include "transport/participant.h"
 #include "transport/qos.h"
 
-namespace coopnav::tools {
+namespace coopnav::transport {
 
 struct DiscoveredTopic {
   std::string topic;
   std::string dds_type;       // "sensor_msgs::msg::dds_::LaserScan_"
-  transport::TopicKind kind;  // the reader kind that matches the writer's offered QoS
+  TopicKind kind;  // the reader kind that matches the writer's offered QoS
 };
 
 class TopicDiscovery {
  public:
   // Null with *error on failure. Same domain and profile as the recording participant.
-  static std::unique_ptr<TopicDiscovery> Create(const transport::ParticipantOptions& options,
+  static std::unique_ptr<TopicDiscovery> Create(const ParticipantOptions& options,
                                                 std::string* error);
   ~TopicDiscovery();
   TopicDiscovery(const TopicDiscovery&) = delete;
@@ -36,4 +36,4 @@ class TopicDiscovery {
   std::unique_ptr<Impl> impl_;
 };
 
-}  // namespace coopnav::tools
+}  // namespace coopnav::transport

@@ -1,0 +1,282 @@
+// coopnavd --replay on the recordings of tests/replay/data/ (made by make_recordings.cc; see
+// docs/replay.md): each is replayed twice in two processes and the two output files must be
+// byte-identical; then the commands and statuses are checked for behaviour (limits, the stop
+// after an odometry dropout, the stop in front of a blocking person, status transitions) and
+// against the stored expectations in data/expectations.txt (command statistics, with
+// tolerances).
+//
+// Refreshing the expectations after an intended behaviour change:
+//   build/bin/tests/replay_daemon_test --refresh
+// rewrites data/expectations.txt in the source tree (keeping each value's tolerance); review
+// the diff before committing it.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "common/messages.h"
+#include "recording/mcap_reader.h"
+#include "transport/typed.h"
+
+namespace coopnav {
+namespace {
+
+bool g_refresh = false;
+
+const std::string kData = std::string(COOPNAV_SOURCE_DIR) + "/tests/replay/data";
+const std::string kExpectations = kData + "/expectations.txt";
+// The PR2 profile of the shipped configuration.
+constexpr double kMaxForward = 0.7, kMaxBackward = 0.2, kMaxLateral = 0.4, kMaxAngular = 1.2;
+constexpr double kMaxForwardAccel = 0.3, kMaxLateralAccel = 0.3, kMaxAngularAccel = 0.4;
+
+std::string ReadBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// Runs coopnavd --replay; returns its exit code.
+int Replay(const std::string& in, const std::string& out) {
+  const std::string cmd = std::string("'") + COOPNAV_BIN_DIR + "/coopnavd' --config '" +
+                          COOPNAV_SOURCE_DIR + "/config/coopnavd.yaml' --replay '" + in +
+                          "' --replay-out '" + out + "' --rate-free 2>/dev/null";
+  const int rc = std::system(cmd.c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+struct Timed {
+  double t_s;  // from the recording's first message
+  Twist2D twist;
+};
+
+struct Output {
+  std::vector<Timed> commands;
+  std::vector<std::pair<double, PlannerStatusMsg>> statuses;
+  std::vector<double> odom_times_s;  // from the input recording
+};
+
+bool ReadOutput(const std::string& in, const std::string& out, Output* o) {
+  recording::McapReader input;
+  if (!input.Open(in)) return false;
+  const uint64_t t0 = input.statistics().message_start_time;
+  input.ReadMessages({{"rt/odom"}}, [&](const recording::McapMessageView& m) {
+    o->odom_times_s.push_back(static_cast<double>(m.log_time - t0) * 1e-9);
+    return true;
+  });
+  recording::McapReader r;
+  if (!r.Open(out)) return false;
+  bool ok = true;
+  r.ReadMessages([&](const recording::McapMessageView& m) {
+    const double t = static_cast<double>(m.log_time - t0) * 1e-9;
+    if (m.channel->topic == "rt/cmd_vel") {
+      TwistMsg msg;
+      ok = ok && transport::DeserializeCdr(m.data.data(), m.data.size(), &msg);
+      o->commands.push_back({t, msg.twist});
+    } else if (m.channel->topic == "rt/coopnav/status") {
+      PlannerStatusMsg msg;
+      ok = ok && transport::DeserializeCdr(m.data.data(), m.data.size(), &msg);
+      o->statuses.push_back({t, msg});
+    }
+    return true;
+  });
+  return ok;
+}
+
+// Runs the recording twice, checks determinism and the limits every command must respect.
+Output ReplayTwiceAndCheck(const std::string& name) {
+  const std::string in = kData + "/" + name + ".mcap";
+  const std::string tmp = "/tmp/coopnav_replay_" + std::to_string(getpid()) + "_" + name;
+  Output o;
+  EXPECT_EQ(Replay(in, tmp + "_a.mcap"), 0) << in;
+  EXPECT_EQ(Replay(in, tmp + "_b.mcap"), 0) << in;
+  const std::string a = ReadBytes(tmp + "_a.mcap"), b = ReadBytes(tmp + "_b.mcap");
+  EXPECT_GT(a.size(), 1000u);
+  EXPECT_TRUE(a == b) << "two replays of " << name << " differ (" << a.size() << " vs " << b.size()
+                      << " bytes)";
+  EXPECT_TRUE(ReadOutput(in, tmp + "_a.mcap", &o));
+  std::remove((tmp + "_a.mcap").c_str());
+  std::remove((tmp + "_b.mcap").c_str());
+  EXPECT_GT(o.commands.size(), 50u);
+  Twist2D prev;
+  double prev_t = 0.0;
+  for (size_t k = 0; k < o.commands.size(); ++k) {
+    const Twist2D& v = o.commands[k].twist;
+    SCOPED_TRACE(name + " command " + std::to_string(k));
+    EXPECT_TRUE(IsFinite(v));
+    EXPECT_LE(v.vx, kMaxForward + 1e-9);
+    EXPECT_GE(v.vx, -kMaxBackward - 1e-9);
+    EXPECT_LE(std::abs(v.vy), kMaxLateral + 1e-9);
+    EXPECT_LE(std::abs(v.omega), kMaxAngular + 1e-9);
+    const double dt = k == 0 ? 0.0 : o.commands[k].t_s - prev_t;
+    auto accel_ok = [&](double now, double before, double limit) {
+      const bool slowing = std::abs(now) <= std::abs(before) && now * before >= 0.0;
+      return slowing || std::abs(now - before) <= limit * dt + 1e-9;
+    };
+    EXPECT_TRUE(accel_ok(v.vx, prev.vx, kMaxForwardAccel));
+    EXPECT_TRUE(accel_ok(v.vy, prev.vy, kMaxLateralAccel));
+    EXPECT_TRUE(accel_ok(v.omega, prev.omega, kMaxAngularAccel));
+    prev = v;
+    prev_t = o.commands[k].t_s;
+  }
+  return o;
+}
+
+bool SawState(const Output& o, NavState s) {
+  return std::any_of(o.statuses.begin(), o.statuses.end(),
+                     [&](const auto& st) { return st.second.state == s; });
+}
+
+// Command statistics compared with data/expectations.txt (or written there with --refresh).
+std::map<std::string, double> Statistics(const Output& o) {
+  double sum_vx = 0, max_vx = 0, sum_w = 0, sum_vy = 0;
+  int moving = 0;
+  for (const auto& c : o.commands) {
+    sum_vx += c.twist.vx;
+    max_vx = std::max(max_vx, c.twist.vx);
+    sum_vy += std::abs(c.twist.vy);
+    sum_w += std::abs(c.twist.omega);
+    if (std::abs(c.twist.vx) + std::abs(c.twist.vy) + std::abs(c.twist.omega) > 0.01) ++moving;
+  }
+  const double n = std::max<double>(1.0, static_cast<double>(o.commands.size()));
+  return {{"mean_vx", sum_vx / n},
+          {"max_vx", max_vx},
+          {"mean_abs_vy", sum_vy / n},
+          {"mean_abs_omega", sum_w / n},
+          {"moving_fraction", moving / n},
+          {"final_state", o.statuses.empty() ? -1.0 : static_cast<double>(o.statuses.back().second.state)}};
+}
+
+struct Expectation {
+  double value = 0.0;
+  double tolerance = 0.0;
+};
+using Expectations = std::map<std::string, std::map<std::string, Expectation>>;
+
+Expectations ReadExpectations() {
+  Expectations e;
+  std::ifstream in(kExpectations);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream s(line);
+    std::string scenario, key;
+    Expectation x;
+    if (s >> scenario >> key >> x.value >> x.tolerance) e[scenario][key] = x;
+  }
+  return e;
+}
+
+void WriteExpectations(const Expectations& e) {
+  std::ofstream out(kExpectations);
+  out << "# Expected command statistics of each replay (tests/replay/replay_test.cc).\n"
+         "# scenario key value tolerance (absolute). Regenerate the values, keeping the\n"
+         "# tolerances: build/bin/tests/replay_daemon_test --refresh\n";
+  for (const auto& [scenario, keys] : e) {
+    for (const auto& [key, x] : keys) {
+      char buf[160];
+      std::snprintf(buf, sizeof(buf), "%s %s %.4f %.4f\n", scenario.c_str(), key.c_str(), x.value,
+                    x.tolerance);
+      out << buf;
+    }
+  }
+}
+
+void CheckOrRefresh(const std::string& scenario, const Output& o) {
+  const auto stats = Statistics(o);
+  Expectations e = ReadExpectations();
+  if (g_refresh) {
+    for (const auto& [key, value] : stats) {
+      Expectation& x = e[scenario][key];
+      if (x.tolerance == 0.0 && key != "final_state") x.tolerance = key == "moving_fraction" ? 0.1 : 0.03;
+      x.value = value;
+    }
+    WriteExpectations(e);
+    std::printf("refreshed the expectations of %s\n", scenario.c_str());
+    return;
+  }
+  ASSERT_TRUE(e.contains(scenario)) << "no expectations for " << scenario << " in " << kExpectations
+                                    << " (run with --refresh)";
+  for (const auto& [key, value] : stats) {
+    ASSERT_TRUE(e[scenario].contains(key)) << scenario << " " << key;
+    const Expectation& x = e[scenario][key];
+    EXPECT_NEAR(value, x.value, x.tolerance + 1e-9) << scenario << " " << key;
+  }
+}
+
+TEST(Replay, CorridorCrossing) {
+  const Output o = ReplayTwiceAndCheck("corridor_crossing");
+  EXPECT_TRUE(SawState(o, NavState::kNavigating));
+  // The robot is commanded forward along the corridor at some point.
+  double max_vx = 0.0;
+  for (const auto& c : o.commands) max_vx = std::max(max_vx, c.twist.vx);
+  EXPECT_GT(max_vx, 0.1);
+  CheckOrRefresh("corridor_crossing", o);
+}
+
+TEST(Replay, OdometryDropoutStopsWithinOneCycle) {
+  const Output o = ReplayTwiceAndCheck("odom_dropout");
+  // The last odometry before the gap, and the first after it.
+  double gap_start = 0.0, gap_end = 0.0;
+  for (size_t k = 1; k < o.odom_times_s.size(); ++k) {
+    if (o.odom_times_s[k] - o.odom_times_s[k - 1] > 1.0) {
+      gap_start = o.odom_times_s[k - 1];
+      gap_end = o.odom_times_s[k];
+    }
+  }
+  ASSERT_GT(gap_end, gap_start + 1.0) << "the recording has no odometry gap";
+  // Moving before the gap ...
+  double moving_before = 0.0;
+  for (const auto& c : o.commands) {
+    if (c.t_s < gap_start) moving_before = std::max(moving_before, std::abs(c.twist.vx));
+  }
+  EXPECT_GT(moving_before, 0.05);
+  // ... zero from the first cycle after the 0.25 s timeout until odometry is back.
+  int stopped = 0;
+  for (const auto& c : o.commands) {
+    if (c.t_s > gap_start + 0.25 + 0.1 && c.t_s < gap_end) {
+      EXPECT_EQ(c.twist, Twist2D{}) << "at " << c.t_s << " s";
+      ++stopped;
+    }
+  }
+  EXPECT_GE(stopped, 10);
+  const bool reported = std::any_of(o.statuses.begin(), o.statuses.end(), [&](const auto& s) {
+    return s.first > gap_start && s.first < gap_end &&
+           s.second.reason.find("odometry stale") != std::string::npos;
+  });
+  EXPECT_TRUE(reported) << "no status naming the stale odometry during the gap";
+  CheckOrRefresh("odom_dropout", o);
+}
+
+TEST(Replay, StopsWhereAPersonBlocksTheCorridor) {
+  const Output o = ReplayTwiceAndCheck("human_blocking");
+  EXPECT_FALSE(SawState(o, NavState::kGoalReached));
+  // A person stands 1.2 m ahead in a 1.6 m corridor: the robot must not drive at them.
+  for (const auto& c : o.commands) {
+    EXPECT_LE(c.twist.vx, 0.05) << "at " << c.t_s << " s";
+  }
+  CheckOrRefresh("human_blocking", o);
+}
+
+TEST(Replay, CrowdSegment) {
+  const Output o = ReplayTwiceAndCheck("crowd_students003");
+  EXPECT_TRUE(SawState(o, NavState::kNavigating));
+  CheckOrRefresh("crowd_students003", o);
+}
+
+}  // namespace
+}  // namespace coopnav
+
+int main(int argc, char** argv) {
+  ::testing::InitGoogleTest(&argc, argv);
+  for (int i = 1; i < argc; ++i) {
+    if (std::string(argv[i]) == "--refresh") coopnav::g_refresh = true;
+  }
+  return RUN_ALL_TESTS();
+}
