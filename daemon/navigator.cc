@@ -9,9 +9,14 @@
 namespace coopnav::daemon {
 namespace {
 
-// Outcomes after which trying again cannot help until the goal or the map changes.
-bool IsDefinitiveFailure(global::GlobalPlanStatus s) {
+// Outcomes after which trying again cannot help until the goal or the map changes. With static
+// people in the costmap (their bodies are lethal there), "unreachable" and "goal in collision"
+// may only mean someone stands in the way: people move, so the worker keeps retrying and the
+// robot waits (no path: zero command; BLOCKED after navigation.blocked_after_s) instead of
+// failing the goal for good.
+bool IsDefinitiveFailure(global::GlobalPlanStatus s, bool static_people_in_costmap) {
   using S = global::GlobalPlanStatus;
+  if (static_people_in_costmap && (s == S::kUnreachable || s == S::kGoalInCollision)) return false;
   return s == S::kUnreachable || s == S::kGoalInCollision || s == S::kGoalOffMap ||
          s == S::kStartOffMap || s == S::kInvalidInput;
 }
@@ -84,6 +89,7 @@ void Navigator::OnMap(const OccupancyGridMsg& msg) {
 void Navigator::OnGoal(const PoseStampedMsg& msg) {
   if (!IsFinite(msg.pose)) return;
   ++goal_sequence_;
+  static_people_handed_over_ = false;
   state_.OnGoal(msg.pose, clock_->Now());
   worker_.SetGoal(msg.pose, goal_sequence_);
 }
@@ -127,7 +133,8 @@ const TickOutput& Navigator::Tick(Time now) {
 
   // The newest global path; a definitive failure for the current goal fails navigation.
   if (worker_.paths().CopyIfNewer(&path_seen_, &path_) && path_.goal_sequence == goal_sequence_) {
-    if (path_.has_result && IsDefinitiveFailure(path_.status) && path_.path.empty()) {
+    if (path_.has_result && IsDefinitiveFailure(path_.status, static_people_handed_over_) &&
+        path_.path.empty()) {
       state_.OnNoGlobalPath(path_.message);
     }
     if (!path_.path.empty()) {
@@ -140,6 +147,7 @@ const TickOutput& Navigator::Tick(Time now) {
   if (have_odom_ && (now - last_worker_update_).Seconds() >= kWorkerUpdatePeriodS) {
     last_worker_update_ = now;
     std::vector<global::PlanningHuman> humans;  // 5 Hz, off the hot path of the optimiser
+    bool static_people = false;
     for (const auto& t : perception_.tracks()) {
       HumanTrack h;
       h.id = t.id;
@@ -147,8 +155,11 @@ const TickOutput& Navigator::Tick(Time now) {
       h.velocity = {t.velocity_mps.x, t.velocity_mps.y, t.turn_rate_radps};
       h.radius_m = t.radius_m;
       humans.push_back({h, t.is_static});
+      static_people = static_people || t.is_static;
     }
     worker_.UpdateRobot(robot_pose_, std::move(humans));
+    // Sticky for the goal: a path result may come from the costmap of an earlier hand-over.
+    static_people_handed_over_ = static_people_handed_over_ || static_people;
   }
 
   Twist2D desired;

@@ -90,6 +90,7 @@ class Navigator {
   uint64_t path_seen_ = 0;
   GlobalPathSnapshot path_;
   bool global_plan_dirty_ = false;
+  bool static_people_handed_over_ = false;  // since the goal was set (see IsDefinitiveFailure)
 
   Twist2D last_command_;
   Time last_tick_;

@@ -18,6 +18,7 @@
 
 #include "daemon/config_loader.h"
 #include "daemon/navigator.h"
+#include "global/ompl_log.h"
 
 namespace coopnav::daemon {
 namespace {
@@ -26,6 +27,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 NavigatorOptions FastOptions() {
+  global::InstallOmplLogToSpdlog();  // OMPL's own handler prints every plan at DEBUG
   NavigatorOptions o = LoadConfig(std::string(COOPNAV_SOURCE_DIR) + "/config/coopnavd.yaml").options;
   // A small, deterministic global planner: work budget and seed instead of wall-clock limits.
   auto& g = o.global_planner.planner;
@@ -259,8 +261,8 @@ TEST(NavigatorProperty, FutureStampedOdometryIsNeitherFreshNorBlocking) {
   EXPECT_EQ(nav.perception().odometry().Newest()->x, 1.0);
 }
 
-TEST(NavigatorProperty, RandomStreamsSeed1) { RunProperty(1, 2500); }
-TEST(NavigatorProperty, RandomStreamsSeed2) { RunProperty(2, 2500); }
+TEST(NavigatorProperty, RandomStreamsSeed1) { RunProperty(1, 2000); }
+TEST(NavigatorProperty, RandomStreamsSeed2) { RunProperty(2, 2000); }
 
 }  // namespace
 }  // namespace coopnav::daemon

@@ -11,7 +11,7 @@
 //   corridor_crossing  3 m wide corridor, robot creeping forward, a person walking towards it
 //   odom_dropout       open room, robot moving, odometry silent from 4.0 s to 5.5 s
 //   human_blocking     1.6 m wide corridor, a person standing 1.2 m in front of a still robot
-//   crowd_students003  10 s of the students003 crowd (ETH/UCY) around a slowly moving robot
+//   crowd_students003  5 s of the students003 crowd (ETH/UCY) around a slowly moving robot
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -230,7 +230,7 @@ std::vector<Scenario> Scenarios(const std::string& pedestrians_dir, bool* ok) {
     out.push_back(s);
   }
   {
-    // students003: 10 s from 60 s in, the scene moved so the robot's line y = 7 crosses it.
+    // students003: 5 s from 60 s in, the scene moved so the robot's line y = 7 crosses it.
     tools::CrowdTracks tracks;
     std::string error;
     if (!tools::ParseCrowdFile(pedestrians_dir + "/students003.txt", 0.4, &tracks, &error)) {
@@ -244,6 +244,7 @@ std::vector<Scenario> Scenarios(const std::string& pedestrians_dir, bool* ok) {
     auto crowd = std::make_shared<std::vector<TrackedHumansMsg>>(tools::InterpolateCrowd(tracks, o));
     Scenario s;
     s.name = "crowd_students003";
+    s.duration_s = 5.0;  // dozens of people: keeps the file small and the replay quick
     s.map = Box(-1.0, -1.0, 16.0, 15.0);
     s.goal = {14.0, 7.0, 0.0};
     s.robot = [](double t) { return Pose2D{1.0 + 0.2 * std::max(t - 1.0, 0.0), 7.0, 0.0}; };

@@ -104,6 +104,12 @@ Output ReplayTwiceAndCheck(const std::string& name) {
   std::remove((tmp + "_a.mcap").c_str());
   std::remove((tmp + "_b.mcap").c_str());
   EXPECT_GT(o.commands.size(), 50u);
+  std::string last;
+  for (const auto& [t, st] : o.statuses) {  // the state transitions, for whoever reads the log
+    const std::string line = std::to_string(static_cast<int>(st.state)) + " " + st.reason;
+    if (line != last) std::printf("%s %5.1f s: state %s\n", name.c_str(), t, line.c_str());
+    last = line;
+  }
   Twist2D prev;
   double prev_t = 0.0;
   for (size_t k = 0; k < o.commands.size(); ++k) {
@@ -256,11 +262,21 @@ TEST(Replay, OdometryDropoutStopsWithinOneCycle) {
 
 TEST(Replay, StopsWhereAPersonBlocksTheCorridor) {
   const Output o = ReplayTwiceAndCheck("human_blocking");
+  // A person stands 1.2 m ahead in a 1.6 m corridor. Before they count as standing (1 s) the
+  // robot may only creep; once they do, no path exists and the robot stands still, waiting
+  // (people move: not FAILED, and no GOAL_REACHED).
   EXPECT_FALSE(SawState(o, NavState::kGoalReached));
-  // A person stands 1.2 m ahead in a 1.6 m corridor: the robot must not drive at them.
+  EXPECT_FALSE(SawState(o, NavState::kFailed));
+  EXPECT_TRUE(SawState(o, NavState::kNavigating));
+  int still = 0;
   for (const auto& c : o.commands) {
-    EXPECT_LE(c.twist.vx, 0.05) << "at " << c.t_s << " s";
+    EXPECT_LE(c.twist.vx, 0.1) << "at " << c.t_s << " s";
+    if (c.t_s >= 3.0) {
+      EXPECT_EQ(c.twist, Twist2D{}) << "at " << c.t_s << " s";
+      ++still;
+    }
   }
+  EXPECT_GE(still, 60);
   CheckOrRefresh("human_blocking", o);
 }
 
