@@ -24,6 +24,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <string>
@@ -54,6 +55,20 @@ std::string WriteConfig() {
   set("profiles_dir: ", "profiles_dir: " + dir);
   set("cmd_vel_stamped: false", "cmd_vel_stamped: true");
   set("status_summary_hz: 1.0", "status_summary_hz: 10.0");
+  // Investigations: COOPNAV_BENCH_EDIT="from=>to;from=>to" edits the configuration further
+  // (e.g. "roadmap_max_vertices: 10000=>roadmap_max_vertices: 2000").
+  if (const char* edit = std::getenv("COOPNAV_BENCH_EDIT")) {
+    std::string e = edit;
+    for (size_t start = 0; start < e.size();) {
+      size_t end = e.find(';', start);
+      if (end == std::string::npos) end = e.size();
+      const std::string item = e.substr(start, end - start);
+      if (const size_t arrow = item.find("=>"); arrow != std::string::npos) {
+        set(item.substr(0, arrow), item.substr(arrow + 2));
+      }
+      start = end + 1;
+    }
+  }
   const std::string path = "/tmp/bench_daemon_process_" + std::to_string(getpid()) + ".yaml";
   std::ofstream(path) << text;
   return path;
