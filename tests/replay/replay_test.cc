@@ -139,6 +139,15 @@ bool SawState(const Output& o, NavState s) {
                      [&](const auto& st) { return st.second.state == s; });
 }
 
+// The sequence of distinct states the statuses went through.
+std::vector<NavState> Transitions(const Output& o) {
+  std::vector<NavState> t;
+  for (const auto& [time, st] : o.statuses) {
+    if (t.empty() || t.back() != st.state) t.push_back(st.state);
+  }
+  return t;
+}
+
 // Command statistics compared with data/expectations.txt (or written there with --refresh).
 std::map<std::string, double> Statistics(const Output& o) {
   double sum_vx = 0, max_vx = 0, sum_w = 0, sum_vy = 0;
@@ -218,7 +227,8 @@ void CheckOrRefresh(const std::string& scenario, const Output& o) {
 
 TEST(Replay, CorridorCrossing) {
   const Output o = ReplayTwiceAndCheck("corridor_crossing");
-  EXPECT_TRUE(SawState(o, NavState::kNavigating));
+  // IDLE until the goal at 0.5 s, then NAVIGATING throughout (the goal is 10 m away).
+  EXPECT_EQ(Transitions(o), (std::vector<NavState>{NavState::kIdle, NavState::kNavigating}));
   // The robot is commanded forward along the corridor at some point.
   double max_vx = 0.0;
   for (const auto& c : o.commands) max_vx = std::max(max_vx, c.twist.vx);
@@ -228,6 +238,8 @@ TEST(Replay, CorridorCrossing) {
 
 TEST(Replay, OdometryDropoutStopsWithinOneCycle) {
   const Output o = ReplayTwiceAndCheck("odom_dropout");
+  // A dropout is a safety stop, not a navigation state change.
+  EXPECT_EQ(Transitions(o), (std::vector<NavState>{NavState::kIdle, NavState::kNavigating}));
   // The last odometry before the gap, and the first after it.
   double gap_start = 0.0, gap_end = 0.0;
   for (size_t k = 1; k < o.odom_times_s.size(); ++k) {
@@ -265,9 +277,7 @@ TEST(Replay, StopsWhereAPersonBlocksTheCorridor) {
   // A person stands 1.2 m ahead in a 1.6 m corridor. Before they count as standing (1 s) the
   // robot may only creep; once they do, no path exists and the robot stands still, waiting
   // (people move: not FAILED, and no GOAL_REACHED).
-  EXPECT_FALSE(SawState(o, NavState::kGoalReached));
-  EXPECT_FALSE(SawState(o, NavState::kFailed));
-  EXPECT_TRUE(SawState(o, NavState::kNavigating));
+  EXPECT_EQ(Transitions(o), (std::vector<NavState>{NavState::kIdle, NavState::kNavigating}));
   int still = 0;
   for (const auto& c : o.commands) {
     EXPECT_LE(c.twist.vx, 0.1) << "at " << c.t_s << " s";
