@@ -17,6 +17,8 @@ topics:                                     # DDS topic names (ROS 2 topic /x is
   scan: rt/scan                             # sensor_msgs/LaserScan in
   odom: rt/odom                             # nav_msgs/Odometry in
   human_tracks: rt/humans/tracks            # coopnav_msgs/TrackedHumans in
+  human_paths: rt/humans/predicted_paths    # coopnav_msgs/CooperativePlan in: people's predicted
+                                            # paths (only `humans` is read; prediction mode external)
   goal_pose: rt/goal_pose                   # geometry_msgs/PoseStamped in
   cancel: rt/coopnav/cancel                 # geometry_msgs/PoseStamped in: any sample cancels the goal
   map: rt/map                               # nav_msgs/OccupancyGrid in (transient local)

@@ -72,6 +72,8 @@ struct Endpoints {
         scan(p, t.scan, Opts(transport::TopicKind::kSensor, transport::Delivery::kQueue, clock, 16)),
         tracks(p, t.human_tracks,
                Opts(transport::TopicKind::kSensor, transport::Delivery::kQueue, clock, 64)),
+        human_paths(p, t.human_paths,
+                    Opts(transport::TopicKind::kSensor, transport::Delivery::kQueue, clock, 8)),
         map(p, t.map, Opts(transport::TopicKind::kLatched, transport::Delivery::kLatest, clock)),
         goal(p, t.goal_pose, Opts(transport::TopicKind::kEvent, transport::Delivery::kQueue, clock, 8)),
         cancel(p, t.cancel, Opts(transport::TopicKind::kEvent, transport::Delivery::kQueue, clock, 8)),
@@ -97,7 +99,7 @@ struct Endpoints {
   }
 
   std::string Error() const {
-    for (const std::string* e : {&odom.error(), &scan.error(), &tracks.error(), &map.error(),
+    for (const std::string* e : {&odom.error(), &scan.error(), &tracks.error(), &human_paths.error(), &map.error(),
                                  &goal.error(), &cancel.error(), &local_plan.error(),
                                  &global_plan.error(), &status.error()}) {
       if (!e->empty()) return *e;
@@ -118,6 +120,7 @@ struct Endpoints {
   transport::Reader<OdometryMsg> odom;
   transport::Reader<LaserScanMsg> scan;
   transport::Reader<TrackedHumansMsg> tracks;
+  transport::Reader<CooperativePlanMsg> human_paths;
   transport::Reader<OccupancyGridMsg> map;
   transport::Reader<PoseStampedMsg> goal;
   transport::Reader<PoseStampedMsg> cancel;
@@ -157,6 +160,7 @@ void RunLoop(const NavigatorOptions& options, Endpoints& io, Navigator& nav, con
     if (io.odom.latest().CopyIfNewer(&odom_seen, &odom)) nav.OnOdometry(odom.msg, odom.arrival);
     while (auto s = io.scan.queue().TryPop()) nav.OnScan(s->msg, s->arrival);
     while (auto t = io.tracks.queue().TryPop()) nav.OnTrackedHumans(t->msg, t->arrival);
+    while (auto h = io.human_paths.queue().TryPop()) nav.OnHumanPaths(h->msg, h->arrival);
     while (io.cancel.queue().TryPop()) nav.OnCancel();
     while (auto g = io.goal.queue().TryPop()) nav.OnGoal(g->msg);
 

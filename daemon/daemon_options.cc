@@ -25,6 +25,7 @@ DaemonOptions ReadDaemonOptions(OptionsReader& root, const std::string& config_d
   o.topics.scan = t.GetString("scan");
   o.topics.odom = t.GetString("odom");
   o.topics.human_tracks = t.GetString("human_tracks");
+  o.topics.human_paths = t.GetString("human_paths");
   o.topics.goal_pose = t.GetString("goal_pose");
   o.topics.cancel = t.GetString("cancel");
   o.topics.map = t.GetString("map");

@@ -16,6 +16,9 @@ struct TopicNames {
   std::string scan = "rt/scan";
   std::string odom = "rt/odom";
   std::string human_tracks = "rt/humans/tracks";
+  // Predicted paths of people from another process (perception.prediction.mode external or
+  // auto): coopnav_msgs/CooperativePlan, of which only `humans` is read (id + map-frame points).
+  std::string human_paths = "rt/humans/predicted_paths";
   std::string goal_pose = "rt/goal_pose";
   std::string cancel = "rt/coopnav/cancel";
   std::string map = "rt/map";

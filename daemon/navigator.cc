@@ -81,6 +81,18 @@ void Navigator::OnTrackedHumans(const TrackedHumansMsg& msg, Time arrival) {
   if (perception_.OnTrackedHumans(msg) == CycleStatus::kOk) freshness_.TracksArrived(arrival);
 }
 
+void Navigator::OnHumanPaths(const CooperativePlanMsg& msg, Time arrival) {
+  for (const HumanTrajectoryMsg& h : msg.humans) {
+    external_path_.header = msg.header;
+    external_path_.poses.resize(h.points.size());
+    for (size_t k = 0; k < h.points.size(); ++k) {
+      external_path_.poses[k].header = msg.header;
+      external_path_.poses[k].pose = h.points[k].pose;
+    }
+    perception_.OnExternalPath(h.human_id, external_path_, arrival);  // rejects NaN and empty
+  }
+}
+
 void Navigator::OnMap(const OccupancyGridMsg& msg) {
   perception_.OnStaticMap(msg);
   worker_.SetMap(msg);

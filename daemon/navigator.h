@@ -49,6 +49,9 @@ class Navigator {
   void OnOdometry(const OdometryMsg& msg, Time arrival);
   void OnScan(const LaserScanMsg& msg, Time arrival);
   void OnTrackedHumans(const TrackedHumansMsg& msg, Time arrival);
+  // People's predicted paths from another process: each `humans` entry (tracker id, map-frame
+  // points) becomes that person's external path (perception.prediction.mode external / auto).
+  void OnHumanPaths(const CooperativePlanMsg& msg, Time arrival);
   void OnMap(const OccupancyGridMsg& msg);
   void OnGoal(const PoseStampedMsg& msg);
   void OnCancel();
@@ -60,6 +63,8 @@ class Navigator {
   NavState state() const { return state_.state(); }
   const std::string& reason() const { return state_.reason(); }
   const perception::PerceptionBridge& perception() const { return perception_; }
+  // The human predictions of the last planning cycle.
+  const std::vector<perception::HumanPrediction>& predictions() const { return predictions_; }
   const planner::CooperativePlanner& planner() const { return *planner_; }
   // Applies run-time parameters (daemon/runtime_parameters.h) between two cycles. The next
   // Tick publishes a status whose reason names the reload generation.
@@ -105,6 +110,7 @@ class Navigator {
   std::vector<perception::HumanPrediction> predictions_;
   std::vector<std::vector<planner::PredictedSample>> predicted_paths_;
   std::vector<planner::PlannerHuman> planner_humans_;
+  PathMsg external_path_;
   TickOutput out_;
 };
 

@@ -17,7 +17,7 @@
 namespace coopnav::daemon {
 namespace {
 
-enum class Input { kOdom, kScan, kTracks, kMap, kGoal, kCancel };
+enum class Input { kOdom, kScan, kTracks, kHumanPaths, kMap, kGoal, kCancel };
 
 template <typename Msg>
 struct Timed {
@@ -32,6 +32,7 @@ struct Pending {
   std::optional<Timed<OdometryMsg>> odom;
   std::vector<Timed<LaserScanMsg>> scans;
   std::vector<Timed<TrackedHumansMsg>> tracks;
+  std::vector<Timed<CooperativePlanMsg>> human_paths;
   int cancels = 0;
   std::vector<PoseStampedMsg> goals;
 };
@@ -123,7 +124,8 @@ bool RunReplay(const NavigatorOptions& options_in, const ReplayOptions& replay,
   std::map<uint16_t, Input> inputs;
   const std::vector<std::pair<const std::string*, Input>> wanted = {
       {&topics.odom, Input::kOdom},       {&topics.scan, Input::kScan},
-      {&topics.human_tracks, Input::kTracks}, {&topics.map, Input::kMap},
+      {&topics.human_tracks, Input::kTracks}, {&topics.human_paths, Input::kHumanPaths},
+      {&topics.map, Input::kMap},
       {&topics.goal_pose, Input::kGoal},  {&topics.cancel, Input::kCancel}};
   for (const auto& [id, channel] : reader.channels()) {
     for (const auto& [name, kind] : wanted) {
@@ -171,17 +173,19 @@ bool RunReplay(const NavigatorOptions& options_in, const ReplayOptions& replay,
       std::this_thread::sleep_until(wall_start + std::chrono::nanoseconds((now.ns - static_cast<int64_t>(first_ns))));
     }
     clock.Set(now);
-    // The daemon's order: map, odometry, scans, tracks, cancels, goals.
+    // The daemon's order: map, odometry, scans, tracks, human paths, cancels, goals.
     if (pending.map) nav.OnMap(*pending.map);
     if (pending.odom) nav.OnOdometry(pending.odom->msg, pending.odom->arrival);
     for (const auto& s : pending.scans) nav.OnScan(s.msg, s.arrival);
     for (const auto& t : pending.tracks) nav.OnTrackedHumans(t.msg, t.arrival);
+    for (const auto& h : pending.human_paths) nav.OnHumanPaths(h.msg, h.arrival);
     for (int k = 0; k < pending.cancels; ++k) nav.OnCancel();
     for (const auto& g : pending.goals) nav.OnGoal(g);
     pending.map.reset();
     pending.odom.reset();
     pending.scans.clear();
     pending.tracks.clear();
+    pending.human_paths.clear();
     pending.cancels = 0;
     pending.goals.clear();
 
@@ -229,6 +233,12 @@ bool RunReplay(const NavigatorOptions& options_in, const ReplayOptions& replay,
         Timed<TrackedHumansMsg> v{{}, at};
         decoded = transport::DeserializeCdr(d, n, &v.msg);
         if (decoded) pending.tracks.push_back(std::move(v));
+        break;
+      }
+      case Input::kHumanPaths: {
+        Timed<CooperativePlanMsg> v{{}, at};
+        decoded = transport::DeserializeCdr(d, n, &v.msg);
+        if (decoded) pending.human_paths.push_back(std::move(v));
         break;
       }
       case Input::kMap: {

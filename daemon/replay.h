@@ -2,7 +2,8 @@
 // input topics instead of DDS.
 //
 //   - Inputs: the channels of the recording named like the configured input topics (odom, scan,
-//     human tracks, map, goal, cancel), decoded from their CDR bytes. Other channels are skipped.
+//     human tracks, human paths, map, goal, cancel), decoded from their CDR bytes. Other
+//     channels are skipped.
 //   - Time: a ManualClock set to the recording's log times; the loop ticks at loop.rate_hz on
 //     the recording's timeline, from its first message to its last. Each tick sees what the
 //     daemon's mailboxes would hold: the newest map and odometry since the last tick, every scan,

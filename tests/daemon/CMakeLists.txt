@@ -4,6 +4,7 @@ foreach(t command_limiter fixed_rate_loop nav_state_machine input_freshness syst
 endforeach()
 coopnav_add_test(NAME daemon_runtime_parameters_test SOURCES runtime_parameters_test.cc
                  LIBS coopnav_navigator)
+coopnav_add_test(NAME daemon_navigator_test SOURCES navigator_test.cc LIBS coopnav_navigator)
 coopnav_add_test(NAME daemon_navigator_property_test SOURCES navigator_property_test.cc
                  LIBS coopnav_navigator)
 coopnav_add_test(NAME daemon_coopnavd_process_test DDS TIMEOUT 200

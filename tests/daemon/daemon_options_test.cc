@@ -39,6 +39,7 @@ TEST(DaemonOptions, ShippedConfigEqualsDocumentedDefaults) {
   EXPECT_EQ(o.topics.scan, d.topics.scan);
   EXPECT_EQ(o.topics.cmd_vel, d.topics.cmd_vel);
   EXPECT_EQ(o.topics.cancel, d.topics.cancel);
+  EXPECT_EQ(o.topics.human_paths, d.topics.human_paths);
   EXPECT_EQ(o.loop.rate_hz, d.loop.rate_hz);
   EXPECT_EQ(o.loop.planning_budget_fraction, d.loop.planning_budget_fraction);
   EXPECT_EQ(o.freshness.odom_timeout_s, d.freshness.odom_timeout_s);
