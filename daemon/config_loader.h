@@ -13,9 +13,9 @@ namespace coopnav::daemon {
 
 struct LoadedConfig {
   NavigatorOptions options;
-  YAML::Node effective;             // the file's tree, as read (for --print-config and diffs)
-  std::string robot_profile_text;   // the selected robot profile file's bytes
-  std::string dds_profiles_text;    // the Fast DDS XML profiles file's bytes ("" when none)
+  YAML::Node effective;            // the file's tree, as read (for --print-config and diffs)
+  std::string robot_profile_text;  // the selected robot profile file's bytes
+  std::string dds_profiles_text;   // the Fast DDS XML profiles file's bytes ("" when none)
 };
 
 // Throws ConfigError listing every problem, each naming its key. Start-up and reload only.

@@ -99,9 +99,10 @@ struct Endpoints {
   }
 
   std::string Error() const {
-    for (const std::string* e : {&odom.error(), &scan.error(), &tracks.error(), &human_paths.error(), &map.error(),
-                                 &goal.error(), &cancel.error(), &local_plan.error(),
-                                 &global_plan.error(), &status.error()}) {
+    for (const std::string* e :
+         {&odom.error(), &scan.error(), &tracks.error(), &human_paths.error(), &map.error(),
+          &goal.error(), &cancel.error(), &local_plan.error(), &global_plan.error(),
+          &status.error()}) {
       if (!e->empty()) return *e;
     }
     if (cmd && !cmd->ok()) return cmd->error();

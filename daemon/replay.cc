@@ -57,9 +57,10 @@ class OutputFile {
     if (!recording::Ros2MsgDefinition(type, &text, error)) return 0;
     const uint16_t schema = writer_.AddSchema(type, recording::kRos2MsgSchemaEncoding, text);
     const uint16_t channel =
-        schema == 0 ? 0
-                    : writer_.AddChannel(schema, topic, recording::kCdrMessageEncoding,
-                                         {{"coopnav_qos_kind", std::string(transport::ToString(kind))}});
+        schema == 0
+            ? 0
+            : writer_.AddChannel(schema, topic, recording::kCdrMessageEncoding,
+                                 {{"coopnav_qos_kind", std::string(transport::ToString(kind))}});
     if (channel == 0) *error = writer_.error();
     sequences_[channel] = 0;
     return channel;
@@ -72,7 +73,8 @@ class OutputFile {
       return false;
     }
     const auto t = static_cast<uint64_t>(stamp.ns);
-    if (!writer_.WriteMessage(channel, sequences_[channel]++, t, t, buffer_.data(), buffer_.size())) {
+    if (!writer_.WriteMessage(channel, sequences_[channel]++, t, t, buffer_.data(),
+                              buffer_.size())) {
       *error = writer_.error();
       return false;
     }
@@ -123,10 +125,13 @@ bool RunReplay(const NavigatorOptions& options_in, const ReplayOptions& replay,
   const TopicNames& topics = options_in.daemon.topics;
   std::map<uint16_t, Input> inputs;
   const std::vector<std::pair<const std::string*, Input>> wanted = {
-      {&topics.odom, Input::kOdom},       {&topics.scan, Input::kScan},
-      {&topics.human_tracks, Input::kTracks}, {&topics.human_paths, Input::kHumanPaths},
+      {&topics.odom, Input::kOdom},
+      {&topics.scan, Input::kScan},
+      {&topics.human_tracks, Input::kTracks},
+      {&topics.human_paths, Input::kHumanPaths},
       {&topics.map, Input::kMap},
-      {&topics.goal_pose, Input::kGoal},  {&topics.cancel, Input::kCancel}};
+      {&topics.goal_pose, Input::kGoal},
+      {&topics.cancel, Input::kCancel}};
   for (const auto& [id, channel] : reader.channels()) {
     for (const auto& [name, kind] : wanted) {
       if (channel.topic == *name && channel.message_encoding == recording::kCdrMessageEncoding) {
@@ -153,11 +158,14 @@ bool RunReplay(const NavigatorOptions& options_in, const ReplayOptions& replay,
   const bool writing = !replay.output_path.empty();
   if (writing) {
     if (!out.Open(replay.output_path, error)) return false;
-    ch_cmd = topics.cmd_vel_stamped
-                 ? out.AddChannel<TwistStampedMsg>(topics.cmd_vel, transport::TopicKind::kCommand, error)
-                 : out.AddChannel<TwistMsg>(topics.cmd_vel, transport::TopicKind::kCommand, error);
-    ch_status = out.AddChannel<PlannerStatusMsg>(topics.status, transport::TopicKind::kLatched, error);
-    ch_local = out.AddChannel<CooperativePlanMsg>(topics.local_plan, transport::TopicKind::kEvent, error);
+    ch_cmd =
+        topics.cmd_vel_stamped
+            ? out.AddChannel<TwistStampedMsg>(topics.cmd_vel, transport::TopicKind::kCommand, error)
+            : out.AddChannel<TwistMsg>(topics.cmd_vel, transport::TopicKind::kCommand, error);
+    ch_status =
+        out.AddChannel<PlannerStatusMsg>(topics.status, transport::TopicKind::kLatched, error);
+    ch_local =
+        out.AddChannel<CooperativePlanMsg>(topics.local_plan, transport::TopicKind::kEvent, error);
     ch_global = out.AddChannel<PathMsg>(topics.global_plan, transport::TopicKind::kEvent, error);
     if (ch_cmd == 0 || ch_status == 0 || ch_local == 0 || ch_global == 0) return false;
   }
@@ -170,7 +178,8 @@ bool RunReplay(const NavigatorOptions& options_in, const ReplayOptions& replay,
 
   auto tick = [&](Time now) {
     if (!replay.rate_free) {
-      std::this_thread::sleep_until(wall_start + std::chrono::nanoseconds((now.ns - static_cast<int64_t>(first_ns))));
+      std::this_thread::sleep_until(
+          wall_start + std::chrono::nanoseconds((now.ns - static_cast<int64_t>(first_ns))));
     }
     clock.Set(now);
     // The daemon's order: map, odometry, scans, tracks, human paths, cancels, goals.
@@ -192,9 +201,10 @@ bool RunReplay(const NavigatorOptions& options_in, const ReplayOptions& replay,
     const TickOutput& o = nav.Tick(now);
     ++summary->ticks;
     if (!writing) return;
-    ok = ok && (topics.cmd_vel_stamped
-                    ? out.Write(ch_cmd, TwistStampedMsg{Header{now, "base_link"}, o.command}, now, error)
-                    : out.Write(ch_cmd, TwistMsg{o.command}, now, error));
+    ok = ok &&
+         (topics.cmd_vel_stamped
+              ? out.Write(ch_cmd, TwistStampedMsg{Header{now, "base_link"}, o.command}, now, error)
+              : out.Write(ch_cmd, TwistMsg{o.command}, now, error));
     if (o.publish_local_plan) ok = ok && out.Write(ch_local, o.local_plan, now, error);
     if (o.publish_global_plan) ok = ok && out.Write(ch_global, o.global_plan, now, error);
     if (o.publish_status) ok = ok && out.Write(ch_status, o.status, now, error);

@@ -39,7 +39,7 @@ struct ReplaySummary {
   uint64_t skipped_messages = 0;  // channels that are not inputs, or undecodable payloads
   uint64_t ticks = 0;
   uint64_t output_messages = 0;
-  double duration_s = 0.0;        // of the recording's timeline that was replayed
+  double duration_s = 0.0;  // of the recording's timeline that was replayed
 };
 
 // The global planner's options with every wall-clock limit replaced by work limits (seed 1 if

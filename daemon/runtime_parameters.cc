@@ -47,11 +47,8 @@ RuntimeParameters RuntimeParametersOf(const NavigatorOptions& options) {
 
 const std::vector<std::string>& DynamicKeys() {
   static const std::vector<std::string> keys = {
-      "planner.effort",
-      "perception.prediction.mode",
-      "safety.*",
-      "navigation.*",
-      "loop.status_summary_hz",
+      "planner.effort", "perception.prediction.mode", "safety.*",
+      "navigation.*",   "loop.status_summary_hz",
   };
   return keys;
 }

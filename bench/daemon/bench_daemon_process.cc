@@ -98,7 +98,8 @@ OccupancyGridMsg HallMap() {
   m.origin = {kX0, kY0, 0.0};
   m.data.assign(static_cast<size_t>(m.width) * m.height, 0);
   for (uint32_t x = 0; x < m.width; ++x) m.data[x] = m.data[(m.height - 1) * m.width + x] = 100;
-  for (uint32_t y = 0; y < m.height; ++y) m.data[y * m.width] = m.data[y * m.width + m.width - 1] = 100;
+  for (uint32_t y = 0; y < m.height; ++y)
+    m.data[y * m.width] = m.data[y * m.width + m.width - 1] = 100;
   return m;
 }
 
@@ -132,7 +133,8 @@ void BM_DaemonProcess(benchmark::State& state) {
   using transport::TopicKind;
   transport::Writer<OdometryMsg> odom_w(*participant, "rt/odom", TopicKind::kSensor);
   transport::Writer<LaserScanMsg> scan_w(*participant, "rt/scan", TopicKind::kSensor);
-  transport::Writer<TrackedHumansMsg> tracks_w(*participant, "rt/humans/tracks", TopicKind::kSensor);
+  transport::Writer<TrackedHumansMsg> tracks_w(*participant, "rt/humans/tracks",
+                                               TopicKind::kSensor);
   transport::Writer<OccupancyGridMsg> map_w(*participant, "rt/map", TopicKind::kLatched);
   transport::Writer<PoseStampedMsg> goal_w(*participant, "rt/goal_pose", TopicKind::kEvent);
   transport::ReaderOptions ro;
@@ -178,9 +180,9 @@ void BM_DaemonProcess(benchmark::State& state) {
     scan.range_min_m = 0.05f;
     scan.range_max_m = 10.0f;
     scan.ranges_m.resize(720);
-    std::map<int64_t, double> odom_written;   // odometry stamp -> written (system ns)
-    std::map<int64_t, double> cmd_latency;    // command stamp -> latency ms
-    std::map<int64_t, double> cycle_plan;     // status stamp -> cycle_time_ms
+    std::map<int64_t, double> odom_written;  // odometry stamp -> written (system ns)
+    std::map<int64_t, double> cmd_latency;   // command stamp -> latency ms
+    std::map<int64_t, double> cycle_plan;    // status stamp -> cycle_time_ms
     const auto start = std::chrono::steady_clock::now();
     bool goal_far = true;
     auto next_goal = start + std::chrono::seconds(2);
@@ -225,7 +227,8 @@ void BM_DaemonProcess(benchmark::State& state) {
         scan.header.stamp = now;
         for (int i = 0; i < 720; ++i) {
           scan.ranges_m[static_cast<size_t>(i)] =
-              Ray(robot.Position(), robot.theta + scan.angle_min_rad + i * scan.angle_increment_rad, people);
+              Ray(robot.Position(), robot.theta + scan.angle_min_rad + i * scan.angle_increment_rad,
+                  people);
         }
         scan_w.Write(scan);
         TrackedHumansMsg t;

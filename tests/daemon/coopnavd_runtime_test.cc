@@ -87,11 +87,13 @@ TEST(CoopnavdReload, SighupAppliesDynamicParametersAndRefusesStaticOrInvalidFile
   const auto applied = std::chrono::steady_clock::now();
   robot.Run(1.5);
   EXPECT_LE(MaxForwardSince(robot, applied + std::chrono::milliseconds(300)), slow);
-  EXPECT_GT(MaxForwardSince(robot, applied + std::chrono::milliseconds(300)), 0.1);  // still driving
+  EXPECT_GT(MaxForwardSince(robot, applied + std::chrono::milliseconds(300)),
+            0.1);  // still driving
   EXPECT_TRUE(SawReason(robot, "run-time parameters applied (reload 1)"));
   std::string err = ReadFile(log);
-  EXPECT_NE(err.find("SIGHUP: reload 1: applying at the next cycle: safety.max_speed_scale: 1.0 -> 0.25"),
-            std::string::npos)
+  EXPECT_NE(
+      err.find("SIGHUP: reload 1: applying at the next cycle: safety.max_speed_scale: 1.0 -> 0.25"),
+      std::string::npos)
       << err;
 
   // A static change with a dynamic one: nothing is applied, the log says why.
@@ -102,9 +104,10 @@ TEST(CoopnavdReload, SighupAppliesDynamicParametersAndRefusesStaticOrInvalidFile
   robot.Run(1.5);
   EXPECT_LE(MaxForwardSince(robot, refused), slow);
   err = ReadFile(log);
-  EXPECT_NE(err.find("static parameters changed (loop.rate_hz: 10.0 -> 20.0); they need a restart: "
-                     "nothing applied, not even the run-time ones (safety.max_speed_scale: 0.25 -> 1.0)"),
-            std::string::npos)
+  EXPECT_NE(
+      err.find("static parameters changed (loop.rate_hz: 10.0 -> 20.0); they need a restart: "
+               "nothing applied, not even the run-time ones (safety.max_speed_scale: 0.25 -> 1.0)"),
+      std::string::npos)
       << err;
 
   // An invalid file: kept running on the old configuration, the key named.
@@ -149,7 +152,8 @@ class NotifySocket {
   const std::string& path() const { return path_; }
   // The next datagram, or "" after `timeout_s`.
   std::string Receive(double timeout_s) {
-    timeval tv{static_cast<time_t>(timeout_s), static_cast<suseconds_t>(std::fmod(timeout_s, 1.0) * 1e6)};
+    timeval tv{static_cast<time_t>(timeout_s),
+               static_cast<suseconds_t>(std::fmod(timeout_s, 1.0) * 1e6)};
     setsockopt(fd_, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof(tv));
     char buf[512];
     const ssize_t n = recv(fd_, buf, sizeof(buf), 0);

@@ -28,7 +28,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 NavigatorOptions FastOptions() {
   global::InstallOmplLogToSpdlog();  // OMPL's own handler prints every plan at DEBUG
-  NavigatorOptions o = LoadConfig(std::string(COOPNAV_SOURCE_DIR) + "/config/coopnavd.yaml").options;
+  NavigatorOptions o =
+      LoadConfig(std::string(COOPNAV_SOURCE_DIR) + "/config/coopnavd.yaml").options;
   // A small, deterministic global planner: work budget and seed instead of wall-clock limits.
   auto& g = o.global_planner.planner;
   g.planner = global::PlannerType::kRrtStar;
@@ -53,7 +54,8 @@ OccupancyGridMsg Room() {
   m.origin = {-6.0, -4.0, 0.0};
   m.data.assign(m.width * m.height, 0);
   for (uint32_t x = 0; x < m.width; ++x) m.data[x] = m.data[(m.height - 1) * m.width + x] = 100;
-  for (uint32_t y = 0; y < m.height; ++y) m.data[y * m.width] = m.data[y * m.width + m.width - 1] = 100;
+  for (uint32_t y = 0; y < m.height; ++y)
+    m.data[y * m.width] = m.data[y * m.width + m.width - 1] = 100;
   return m;
 }
 
@@ -65,9 +67,12 @@ struct Stream {
   int I(int a, int b) { return std::uniform_int_distribution<int>(a, b)(rng); }
   double Garbage() {
     switch (I(0, 2)) {
-      case 0: return kNaN;
-      case 1: return kInf;
-      default: return -kInf;
+      case 0:
+        return kNaN;
+      case 1:
+        return kInf;
+      default:
+        return -kInf;
     }
   }
 };
@@ -77,11 +82,15 @@ enum class StampKind { kGood, kFuture, kFarPast, kOutOfOrder };
 // The stamp of a sample arriving at `now`: good ones are at most 50 ms old.
 Time MakeStamp(Stream& s, StampKind kind, Time now, Time previous) {
   switch (kind) {
-    case StampKind::kGood: return now - Duration::FromSeconds(s.U(0.0, 0.05));
-    case StampKind::kFuture: return now + Duration::FromSeconds(s.U(2.0, 1.0e5));
-    case StampKind::kFarPast: return now - Duration::FromSeconds(s.U(5.0, 1.0e6));
+    case StampKind::kGood:
+      return now - Duration::FromSeconds(s.U(0.0, 0.05));
+    case StampKind::kFuture:
+      return now + Duration::FromSeconds(s.U(2.0, 1.0e5));
+    case StampKind::kFarPast:
+      return now - Duration::FromSeconds(s.U(5.0, 1.0e6));
     // Behind the previous sample, and older than any input's timeout.
-    case StampKind::kOutOfOrder: return previous - Duration::FromSeconds(s.U(0.6, 3.0));
+    case StampKind::kOutOfOrder:
+      return previous - Duration::FromSeconds(s.U(0.6, 3.0));
   }
   return now;
 }
@@ -119,9 +128,15 @@ void RunProperty(uint32_t seed, int cycles) {
       const double len = s.U(0.2, 2.0);
       garbage_during_dropout = s.P(0.5);
       switch (s.I(0, 3)) {
-        case 0: odom_down_until = now + Duration::FromSeconds(len); break;
-        case 1: scan_down_until = now + Duration::FromSeconds(len); break;
-        case 2: tracks_down_until = now + Duration::FromSeconds(len); break;
+        case 0:
+          odom_down_until = now + Duration::FromSeconds(len);
+          break;
+        case 1:
+          scan_down_until = now + Duration::FromSeconds(len);
+          break;
+        case 2:
+          tracks_down_until = now + Duration::FromSeconds(len);
+          break;
         default:
           odom_down_until = scan_down_until = tracks_down_until = now + Duration::FromSeconds(len);
       }
@@ -136,7 +151,8 @@ void RunProperty(uint32_t seed, int cycles) {
     const bool odom_down = now < odom_down_until;
     if ((!odom_down && s.P(0.97)) || (odom_down && garbage_during_dropout)) {
       OdometryMsg o;
-      const StampKind kind = odom_down ? static_cast<StampKind>(s.I(1, 3)) : RandomStampKind(s, 0.03);
+      const StampKind kind =
+          odom_down ? static_cast<StampKind>(s.I(1, 3)) : RandomStampKind(s, 0.03);
       o.header = {MakeStamp(s, kind, now, last_odom_stamp), "map"};
       o.pose = robot;
       o.twist = previous;
@@ -155,12 +171,14 @@ void RunProperty(uint32_t seed, int cycles) {
     const bool scan_down = now < scan_down_until;
     if ((!scan_down && s.P(0.9)) || (scan_down && garbage_during_dropout)) {
       LaserScanMsg scan;
-      const StampKind kind = scan_down ? static_cast<StampKind>(s.I(1, 3)) : RandomStampKind(s, 0.03);
+      const StampKind kind =
+          scan_down ? static_cast<StampKind>(s.I(1, 3)) : RandomStampKind(s, 0.03);
       scan.header = {MakeStamp(s, kind, now, now - Duration::FromSeconds(0.1)), "base_laser"};
       const int beams = s.I(10, 360);
       scan.angle_min_rad = -3.0f;
       scan.angle_increment_rad = 6.0f / static_cast<float>(beams);
-      scan.angle_max_rad = scan.angle_min_rad + scan.angle_increment_rad * static_cast<float>(beams - 1);
+      scan.angle_max_rad =
+          scan.angle_min_rad + scan.angle_increment_rad * static_cast<float>(beams - 1);
       scan.range_min_m = 0.05f;
       scan.range_max_m = 10.0f;
       scan.ranges_m.resize(static_cast<size_t>(beams));
@@ -176,7 +194,8 @@ void RunProperty(uint32_t seed, int cycles) {
     const bool tracks_down = now < tracks_down_until;
     if ((!tracks_down && s.P(0.9)) || (tracks_down && garbage_during_dropout)) {
       TrackedHumansMsg t;
-      const StampKind kind = tracks_down ? static_cast<StampKind>(s.I(1, 3)) : RandomStampKind(s, 0.03);
+      const StampKind kind =
+          tracks_down ? static_cast<StampKind>(s.I(1, 3)) : RandomStampKind(s, 0.03);
       t.header = {MakeStamp(s, kind, now, now - Duration::FromSeconds(0.1)), "map"};
       const int n = s.I(0, 6);
       for (int h = 0; h < n; ++h) {
@@ -215,7 +234,8 @@ void RunProperty(uint32_t seed, int cycles) {
     auto check_accel = [&](double v, double before, double accel, const char* axis) {
       const bool slowing = std::abs(v) <= std::abs(before) && v * before >= 0.0;
       if (!slowing) {
-        ASSERT_LE(std::abs(v - before), accel * tick_dt + kEps) << axis << " " << before << " -> " << v;
+        ASSERT_LE(std::abs(v - before), accel * tick_dt + kEps)
+            << axis << " " << before << " -> " << v;
       }
     };
     check_accel(cmd.vx, previous.vx, lim.max_forward_accel_mps2, "vx");
@@ -224,20 +244,23 @@ void RunProperty(uint32_t seed, int cycles) {
     auto stale = [&](Time last, double timeout_s) {
       return last.IsZero() || (now - last).Seconds() > timeout_s;
     };
-    const bool any_stale = stale(last_valid_odom, fresh.odom_timeout_s) ||
-                           stale(last_valid_scan, fresh.scan_timeout_s) ||
-                           (fresh.tracks_required && stale(last_valid_tracks, fresh.tracks_timeout_s));
+    const bool any_stale =
+        stale(last_valid_odom, fresh.odom_timeout_s) ||
+        stale(last_valid_scan, fresh.scan_timeout_s) ||
+        (fresh.tracks_required && stale(last_valid_tracks, fresh.tracks_timeout_s));
     if (any_stale) {
       ++stale_cycles;
-      ASSERT_EQ(cmd, Twist2D{}) << "moving on stale input (odom " << (now - last_valid_odom).Seconds()
-                                << " s, scan " << (now - last_valid_scan).Seconds() << " s, tracks "
+      ASSERT_EQ(cmd, Twist2D{}) << "moving on stale input (odom "
+                                << (now - last_valid_odom).Seconds() << " s, scan "
+                                << (now - last_valid_scan).Seconds() << " s, tracks "
                                 << (now - last_valid_tracks).Seconds() << " s)";
     }
     if (std::abs(cmd.vx) + std::abs(cmd.vy) + std::abs(cmd.omega) > 1e-3) ++moving_cycles;
     previous = cmd;
     prev_tick = now;
   }
-  std::printf("seed %u: %d cycles, %d moving, %d stale\n", seed, cycles, moving_cycles, stale_cycles);
+  std::printf("seed %u: %d cycles, %d moving, %d stale\n", seed, cycles, moving_cycles,
+              stale_cycles);
   // The property must not hold vacuously: the robot did move, and inputs were stale sometimes.
   EXPECT_GT(moving_cycles, cycles / 10);
   EXPECT_GT(stale_cycles, cycles / 50);

@@ -27,9 +27,11 @@ OccupancyGridMsg Room() {
 
 // Runs `cycles` lockstep cycles with the robot at the origin and person 5 standing at (3, 1),
 // the external path for person 5 sent every cycle; returns the last predictions.
-std::vector<perception::HumanPrediction> RunWithExternalPaths(perception::PredictionMode mode, int cycles) {
+std::vector<perception::HumanPrediction> RunWithExternalPaths(perception::PredictionMode mode,
+                                                              int cycles) {
   global::InstallOmplLogToSpdlog();
-  NavigatorOptions o = LoadConfig(std::string(COOPNAV_SOURCE_DIR) + "/config/coopnavd.yaml").options;
+  NavigatorOptions o =
+      LoadConfig(std::string(COOPNAV_SOURCE_DIR) + "/config/coopnavd.yaml").options;
   o.global_planner.planner.planner = global::PlannerType::kRrtStar;
   o.global_planner.planner.max_evaluations = 2000;
   o.global_planner.planner.time_budget_s = 5.0;

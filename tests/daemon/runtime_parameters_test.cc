@@ -3,12 +3,12 @@
 #include "daemon/runtime_parameters.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <unistd.h>
 
 #include "daemon/navigator.h"
 

@@ -113,7 +113,8 @@ class Recording {
   }
   template <typename Msg>
   uint16_t Channel(const std::string& topic, transport::TopicKind kind) {
-    const std::string type = recording::Ros2TypeFromDdsTypeName(transport::RegisteredTypeName<Msg>());
+    const std::string type =
+        recording::Ros2TypeFromDdsTypeName(transport::RegisteredTypeName<Msg>());
     std::string text, error;
     if (!recording::Ros2MsgDefinition(type, &text, &error)) return Fail(error), 0;
     const uint16_t schema = writer_.AddSchema(type, recording::kRos2MsgSchemaEncoding, text);
@@ -146,7 +147,8 @@ bool WriteScenario(const Scenario& s, const std::string& dir) {
   Recording rec;
   if (!rec.Open(path)) return false;
   const uint16_t ch_map = rec.Channel<OccupancyGridMsg>("rt/map", transport::TopicKind::kLatched);
-  const uint16_t ch_goal = rec.Channel<PoseStampedMsg>("rt/goal_pose", transport::TopicKind::kEvent);
+  const uint16_t ch_goal =
+      rec.Channel<PoseStampedMsg>("rt/goal_pose", transport::TopicKind::kEvent);
   const uint16_t ch_odom = rec.Channel<OdometryMsg>("rt/odom", transport::TopicKind::kSensor);
   const uint16_t ch_scan = rec.Channel<LaserScanMsg>("rt/scan", transport::TopicKind::kSensor);
   const uint16_t ch_tracks =
@@ -170,7 +172,8 @@ bool WriteScenario(const Scenario& s, const std::string& dir) {
       const Pose2D next = s.robot(t + 0.02);
       const double c = std::cos(pose.theta), sn = std::sin(pose.theta);
       const double dx = (next.x - pose.x) / 0.02, dy = (next.y - pose.y) / 0.02;
-      o.twist = {c * dx + sn * dy, -sn * dx + c * dy, NormalizeAngle(next.theta - pose.theta) / 0.02};
+      o.twist = {c * dx + sn * dy, -sn * dx + c * dy,
+                 NormalizeAngle(next.theta - pose.theta) / 0.02};
       ok = ok && rec.Write(ch_odom, o, now);
     }
     if (k % 2 == 0) {
@@ -205,8 +208,12 @@ std::vector<Scenario> Scenarios(const std::string& pedestrians_dir, bool* ok) {
     s.name = "corridor_crossing";
     s.map = Box(-2.0, -1.5, 12.0, 1.5);
     s.goal = {10.0, 0.0, 0.0};
-    s.robot = [](double t) { return Pose2D{std::min(0.3 * std::max(t - 1.0, 0.0), 2.5), 0.0, 0.0}; };
-    s.humans = [](double t) { return std::vector<HumanTrack>{Person(7, 9.0 - 0.9 * t, 0.2, -0.9, 0.0)}; };
+    s.robot = [](double t) {
+      return Pose2D{std::min(0.3 * std::max(t - 1.0, 0.0), 2.5), 0.0, 0.0};
+    };
+    s.humans = [](double t) {
+      return std::vector<HumanTrack>{Person(7, 9.0 - 0.9 * t, 0.2, -0.9, 0.0)};
+    };
     out.push_back(s);
   }
   {
@@ -241,7 +248,8 @@ std::vector<Scenario> Scenarios(const std::string& pedestrians_dir, bool* ok) {
     tools::CrowdImportOptions o;
     o.rate_hz = 50.0;  // one message per 20 ms step; scenario time t picks one
     o.start_time_ns = 0;
-    auto crowd = std::make_shared<std::vector<TrackedHumansMsg>>(tools::InterpolateCrowd(tracks, o));
+    auto crowd =
+        std::make_shared<std::vector<TrackedHumansMsg>>(tools::InterpolateCrowd(tracks, o));
     Scenario s;
     s.name = "crowd_students003";
     s.duration_s = 5.0;  // dozens of people: keeps the file small and the replay quick
@@ -250,7 +258,8 @@ std::vector<Scenario> Scenarios(const std::string& pedestrians_dir, bool* ok) {
     s.robot = [](double t) { return Pose2D{1.0 + 0.2 * std::max(t - 1.0, 0.0), 7.0, 0.0}; };
     s.humans = [crowd](double t) {
       const auto k = static_cast<size_t>(std::lround((60.0 + t) * 50.0));
-      std::vector<HumanTrack> people = k < crowd->size() ? (*crowd)[k].humans : std::vector<HumanTrack>{};
+      std::vector<HumanTrack> people =
+          k < crowd->size() ? (*crowd)[k].humans : std::vector<HumanTrack>{};
       return people;
     };
     out.push_back(s);
@@ -263,8 +272,9 @@ std::vector<Scenario> Scenarios(const std::string& pedestrians_dir, bool* ok) {
 
 int main(int argc, char** argv) {
   if (argc < 2 || std::string(argv[1]) == "--help") {
-    std::printf("usage: make_recordings OUT_DIR [--pedestrians DIR]\n"
-                "Writes the synthetic input recordings of tests/replay/data/ (see the source).\n");
+    std::printf(
+        "usage: make_recordings OUT_DIR [--pedestrians DIR]\n"
+        "Writes the synthetic input recordings of tests/replay/data/ (see the source).\n");
     return argc < 2 ? 2 : 0;
   }
   std::string pedestrians = COOPNAV_SHARED_DIR "/data/pedestrians";

@@ -165,7 +165,8 @@ std::map<std::string, double> Statistics(const Output& o) {
           {"mean_abs_vy", sum_vy / n},
           {"mean_abs_omega", sum_w / n},
           {"moving_fraction", moving / n},
-          {"final_state", o.statuses.empty() ? -1.0 : static_cast<double>(o.statuses.back().second.state)}};
+          {"final_state",
+           o.statuses.empty() ? -1.0 : static_cast<double>(o.statuses.back().second.state)}};
 }
 
 struct Expectation {
@@ -209,15 +210,16 @@ void CheckOrRefresh(const std::string& scenario, const Output& o) {
   if (g_refresh) {
     for (const auto& [key, value] : stats) {
       Expectation& x = e[scenario][key];
-      if (x.tolerance == 0.0 && key != "final_state") x.tolerance = key == "moving_fraction" ? 0.1 : 0.03;
+      if (x.tolerance == 0.0 && key != "final_state")
+        x.tolerance = key == "moving_fraction" ? 0.1 : 0.03;
       x.value = value;
     }
     WriteExpectations(e);
     std::printf("refreshed the expectations of %s\n", scenario.c_str());
     return;
   }
-  ASSERT_TRUE(e.contains(scenario)) << "no expectations for " << scenario << " in " << kExpectations
-                                    << " (run with --refresh)";
+  ASSERT_TRUE(e.contains(scenario))
+      << "no expectations for " << scenario << " in " << kExpectations << " (run with --refresh)";
   for (const auto& [key, value] : stats) {
     ASSERT_TRUE(e[scenario].contains(key)) << scenario << " " << key;
     const Expectation& x = e[scenario][key];
