@@ -20,6 +20,9 @@ struct TopicNames {
   std::string scan = "rt/scan";
   std::string odom = "rt/odom";
   std::string human_tracks = "rt/humans/tracks";
+  // Predicted paths of people from another process (perception.prediction.mode external or
+  // auto): coopnav_msgs/CooperativePlan, of which only `humans` is read (id + map-frame points).
+  std::string human_paths = "rt/humans/predicted_paths";
   std::string goal_pose = "rt/goal_pose";
   std::string cancel = "rt/coopnav/cancel";
   std::string map = "rt/map";
@@ -43,6 +46,9 @@ struct DaemonOptions {
   TopicNames topics;
   LoopOptions loop;
   FreshnessOptions freshness;
+  // safety.max_speed_scale: the command limiter's velocity limits are the robot profile's times
+  // this factor (0.05..1), e.g. a slow mode near a crowd, switchable at run time (SIGHUP).
+  double max_speed_scale = 1.0;
   NavStateOptions navigation;
   std::string robot_profile_name = "pr2";
   std::string robot_profiles_dir = "robots";

@@ -9,14 +9,28 @@
 namespace coopnav::daemon {
 namespace {
 
-// Outcomes after which trying again cannot help until the goal or the map changes.
-bool IsDefinitiveFailure(global::GlobalPlanStatus s) {
+// Outcomes after which trying again cannot help until the goal or the map changes. With static
+// people in the costmap (their bodies are lethal there), "unreachable" and "goal in collision"
+// may only mean someone stands in the way: people move, so the worker keeps retrying and the
+// robot waits (no path: zero command; BLOCKED after navigation.blocked_after_s) instead of
+// failing the goal for good.
+bool IsDefinitiveFailure(global::GlobalPlanStatus s, bool static_people_in_costmap) {
   using S = global::GlobalPlanStatus;
+  if (static_people_in_costmap && (s == S::kUnreachable || s == S::kGoalInCollision)) return false;
   return s == S::kUnreachable || s == S::kGoalInCollision || s == S::kGoalOffMap ||
          s == S::kStartOffMap || s == S::kInvalidInput;
 }
 
 constexpr double kWorkerUpdatePeriodS = 0.2;  // robot pose and static humans to the planner
+
+// loop.planning_budget_fraction bounds the optimiser's budget to that share of the loop period
+// (planner.cycle.budget_ms is the planner's own bound; the smaller one applies).
+planner::PlannerOptions WithLoopBudget(planner::PlannerOptions p, const LoopOptions& loop) {
+  const Duration share =
+      Duration::FromSeconds(loop.planning_budget_fraction / loop.rate_hz);
+  if (share < p.cycle.budget) p.cycle.budget = share;
+  return p;
+}
 
 }  // namespace
 
@@ -26,11 +40,13 @@ Navigator::Navigator(const NavigatorOptions& options, const Clock* clock, bool w
       worker_threaded_(worker_threaded),
       perception_(options.perception),
       worker_(options.global_planner, clock),
-      planner_(std::make_unique<planner::CooperativePlanner>(options.daemon.robot, options.planner,
-                                                             clock)),
+      planner_(std::make_unique<planner::CooperativePlanner>(
+          options.daemon.robot, WithLoopBudget(options.planner, options.daemon.loop), clock)),
       limiter_(options.daemon.robot.drive, options.daemon.robot.limits),
       freshness_(options.daemon.freshness),
-      state_(options.daemon.navigation) {
+      state_(options.daemon.navigation),
+      runtime_(RuntimeParametersOf(options)) {
+  limiter_.SetSpeedScale(runtime_.max_speed_scale);
   if (worker_threaded_) worker_.Start(Duration::FromSeconds(0.1));
   predictions_.reserve(64);
   planner_humans_.reserve(64);
@@ -41,6 +57,9 @@ Navigator::~Navigator() { worker_.Stop(); }
 
 void Navigator::OnOdometry(const OdometryMsg& msg, Time arrival) {
   if (!IsFinite(msg.pose) || !IsFinite(msg.twist)) return;  // never let NaN reach the planner
+  // A future stamp would also lock every later sample out of the odometry history (it only
+  // accepts increasing stamps), an old one is no measurement of where the robot is now.
+  if (!freshness_.StampUsable(msg.header.stamp, arrival, freshness_.options().odom_timeout_s)) return;
   if (perception_.OnOdometry(msg) != CycleStatus::kOk) return;
   robot_pose_ = msg.pose;
   robot_velocity_ = msg.twist;
@@ -49,13 +68,29 @@ void Navigator::OnOdometry(const OdometryMsg& msg, Time arrival) {
 }
 
 void Navigator::OnScan(const LaserScanMsg& msg, Time arrival) {
+  if (!freshness_.StampUsable(msg.header.stamp, arrival, freshness_.options().scan_timeout_s)) return;
   const auto result = perception_.OnScan(msg);
   // A scan that could not be placed (no pose at its stamp) does not count as fresh.
   if (result.status == CycleStatus::kOk) freshness_.ScanArrived(arrival);
 }
 
 void Navigator::OnTrackedHumans(const TrackedHumansMsg& msg, Time arrival) {
+  if (!freshness_.StampUsable(msg.header.stamp, arrival, freshness_.options().tracks_timeout_s)) {
+    return;
+  }
   if (perception_.OnTrackedHumans(msg) == CycleStatus::kOk) freshness_.TracksArrived(arrival);
+}
+
+void Navigator::OnHumanPaths(const CooperativePlanMsg& msg, Time arrival) {
+  for (const HumanTrajectoryMsg& h : msg.humans) {
+    external_path_.header = msg.header;
+    external_path_.poses.resize(h.points.size());
+    for (size_t k = 0; k < h.points.size(); ++k) {
+      external_path_.poses[k].header = msg.header;
+      external_path_.poses[k].pose = h.points[k].pose;
+    }
+    perception_.OnExternalPath(h.human_id, external_path_, arrival);  // rejects NaN and empty
+  }
 }
 
 void Navigator::OnMap(const OccupancyGridMsg& msg) {
@@ -66,6 +101,7 @@ void Navigator::OnMap(const OccupancyGridMsg& msg) {
 void Navigator::OnGoal(const PoseStampedMsg& msg) {
   if (!IsFinite(msg.pose)) return;
   ++goal_sequence_;
+  static_people_handed_over_ = false;
   state_.OnGoal(msg.pose, clock_->Now());
   worker_.SetGoal(msg.pose, goal_sequence_);
 }
@@ -74,6 +110,17 @@ void Navigator::OnCancel() {
   ++goal_sequence_;
   state_.OnCancel();
   worker_.ClearGoal(goal_sequence_);
+}
+
+void Navigator::ApplyRuntime(const RuntimeParameters& params) {
+  runtime_ = params;
+  planner_->SetEffort(params.effort);
+  perception_.SetPredictionMode(params.prediction_mode);
+  freshness_.SetOptions(params.freshness);
+  limiter_.SetSpeedScale(params.max_speed_scale);
+  state_.SetOptions(params.navigation);
+  options_.daemon.loop.status_summary_hz = params.status_summary_hz;
+  runtime_applied_ = true;
 }
 
 void Navigator::FillStatus(Time now, const std::string& reason) {
@@ -98,7 +145,8 @@ const TickOutput& Navigator::Tick(Time now) {
 
   // The newest global path; a definitive failure for the current goal fails navigation.
   if (worker_.paths().CopyIfNewer(&path_seen_, &path_) && path_.goal_sequence == goal_sequence_) {
-    if (path_.has_result && IsDefinitiveFailure(path_.status) && path_.path.empty()) {
+    if (path_.has_result && IsDefinitiveFailure(path_.status, static_people_handed_over_) &&
+        path_.path.empty()) {
       state_.OnNoGlobalPath(path_.message);
     }
     if (!path_.path.empty()) {
@@ -111,6 +159,7 @@ const TickOutput& Navigator::Tick(Time now) {
   if (have_odom_ && (now - last_worker_update_).Seconds() >= kWorkerUpdatePeriodS) {
     last_worker_update_ = now;
     std::vector<global::PlanningHuman> humans;  // 5 Hz, off the hot path of the optimiser
+    bool static_people = false;
     for (const auto& t : perception_.tracks()) {
       HumanTrack h;
       h.id = t.id;
@@ -118,8 +167,11 @@ const TickOutput& Navigator::Tick(Time now) {
       h.velocity = {t.velocity_mps.x, t.velocity_mps.y, t.turn_rate_radps};
       h.radius_m = t.radius_m;
       humans.push_back({h, t.is_static});
+      static_people = static_people || t.is_static;
     }
     worker_.UpdateRobot(robot_pose_, std::move(humans));
+    // Sticky for the goal: a path result may come from the costmap of an earlier hand-over.
+    static_people_handed_over_ = static_people_handed_over_ || static_people;
   }
 
   Twist2D desired;
@@ -187,9 +239,16 @@ const TickOutput& Navigator::Tick(Time now) {
 
   const bool changed = state_.TakeChanged();
   const double summary_period = 1.0 / options_.daemon.loop.status_summary_hz;
-  if (changed || last_summary_.IsZero() || (now - last_summary_).Seconds() >= summary_period) {
+  if (changed || runtime_applied_ || last_summary_.IsZero() ||
+      (now - last_summary_).Seconds() >= summary_period) {
     last_summary_ = now;
     out_.publish_status = true;
+    if (runtime_applied_) {
+      // Once per reload (not the steady state): says which parameter generation is in force.
+      runtime_applied_ = false;
+      reason = "run-time parameters applied (reload " + std::to_string(runtime_.generation) + ")" +
+               (reason.empty() ? "" : "; " + reason);
+    }
     FillStatus(now, reason.empty() ? state_.reason() : reason);
   }
   return out_;

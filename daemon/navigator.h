@@ -20,17 +20,12 @@
 #include "daemon/global_worker.h"
 #include "daemon/input_freshness.h"
 #include "daemon/nav_state_machine.h"
+#include "daemon/navigator_options.h"
+#include "daemon/runtime_parameters.h"
 #include "perception_bridge/perception_bridge.h"
 #include "planner/cooperative_planner.h"
 
 namespace coopnav::daemon {
-
-struct NavigatorOptions {
-  DaemonOptions daemon;
-  perception::PerceptionOptions perception;
-  global::GlobalPlannerOptions global_planner;
-  planner::PlannerOptions planner;
-};
 
 struct TickOutput {
   Twist2D command;                 // what to publish on cmd_vel (robot base frame)
@@ -54,6 +49,9 @@ class Navigator {
   void OnOdometry(const OdometryMsg& msg, Time arrival);
   void OnScan(const LaserScanMsg& msg, Time arrival);
   void OnTrackedHumans(const TrackedHumansMsg& msg, Time arrival);
+  // People's predicted paths from another process: each `humans` entry (tracker id, map-frame
+  // points) becomes that person's external path (perception.prediction.mode external / auto).
+  void OnHumanPaths(const CooperativePlanMsg& msg, Time arrival);
   void OnMap(const OccupancyGridMsg& msg);
   void OnGoal(const PoseStampedMsg& msg);
   void OnCancel();
@@ -65,7 +63,15 @@ class Navigator {
   NavState state() const { return state_.state(); }
   const std::string& reason() const { return state_.reason(); }
   const perception::PerceptionBridge& perception() const { return perception_; }
+  // The human predictions of the last planning cycle.
+  const std::vector<perception::HumanPrediction>& predictions() const { return predictions_; }
   const planner::CooperativePlanner& planner() const { return *planner_; }
+  // Applies run-time parameters (daemon/runtime_parameters.h) between two cycles. The next
+  // Tick publishes a status whose reason names the reload generation.
+  void ApplyRuntime(const RuntimeParameters& params);
+  const RuntimeParameters& runtime() const { return runtime_; }
+  const CommandLimiter& limiter() const { return limiter_; }
+
   // Test hook: force the optimiser's result to fail (the daemon's fault-injection option).
   void InjectPlannerFailure(bool on) { inject_failure_ = on; }
 
@@ -89,6 +95,7 @@ class Navigator {
   uint64_t path_seen_ = 0;
   GlobalPathSnapshot path_;
   bool global_plan_dirty_ = false;
+  bool static_people_handed_over_ = false;  // since the goal was set (see IsDefinitiveFailure)
 
   Twist2D last_command_;
   Time last_tick_;
@@ -96,11 +103,14 @@ class Navigator {
   Time last_worker_update_;
   uint64_t cycles_ = 0;
   bool inject_failure_ = false;
+  RuntimeParameters runtime_;
+  bool runtime_applied_ = false;  // a reload happened since the last status
 
   // Buffers reused every cycle.
   std::vector<perception::HumanPrediction> predictions_;
   std::vector<std::vector<planner::PredictedSample>> predicted_paths_;
   std::vector<planner::PlannerHuman> planner_humans_;
+  PathMsg external_path_;
   TickOutput out_;
 };
 
