@@ -6,3 +6,6 @@ coopnav_add_test(NAME tools_record_replay_test DDS TIMEOUT 90 SOURCES record_rep
                  LIBS coopnav_recording coopnav_transport)
 target_include_directories(tools_record_replay_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 add_dependencies(tools_record_replay_test coopnav)
+
+# The simulator (tools/sim): unit tests, the paper's behaviours in lockstep, lockstep vs DDS.
+add_subdirectory(sim)

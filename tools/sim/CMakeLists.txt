@@ -1,0 +1,14 @@
+# coopnav_sim: the simulator engine (scenario files, world, robot base, sensors, people, the
+# lockstep runner around daemon::Navigator). No DDS in its own code; the DDS mode is
+# coopnav_sim_dds.
+add_library(coopnav_sim STATIC
+  scenario.cc world.cc path.cc robot_model.cc sensors.cc social_force.cc humans.cc replay.cc
+  simulation.cc lockstep.cc)
+coopnav_common_settings(coopnav_sim)
+target_link_libraries(coopnav_sim PUBLIC coopnav_common coopnav_navigator coopnav_perception
+                                         coopnav_global coopnav_crowd_import)
+
+# --realtime: the same simulation on the DDS topics of a real robot, a separate coopnavd plans.
+add_library(coopnav_sim_dds STATIC dds_run.cc)
+coopnav_common_settings(coopnav_sim_dds)
+target_link_libraries(coopnav_sim_dds PUBLIC coopnav_sim coopnav_transport)

@@ -1,0 +1,191 @@
+#include "tools/sim/humans.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace coopnav::sim {
+namespace {
+
+constexpr double kSfmGoalReachedM = 0.3;     // the social force model only gets close
+constexpr double kSfmLookaheadM = 1.0;
+constexpr double kProposalMaxStartGapM = 0.7;  // a proposal must start where the person is
+constexpr double kProposalMaxDeviationM = 1.5;
+constexpr double kRefuseLateralSpeedMps = 0.6;
+constexpr double kMinSpeedForHeadingMps = 0.05;
+
+}  // namespace
+
+SimHuman::SimHuman(const HumanSpec& spec, Polyline global_path)
+    : spec_(spec), global_(std::move(global_path)) {
+  position_ = global_.empty() ? spec.start_in_map : global_.At(0.0);
+  const Vec2 t = global_.Tangent(0.0);
+  heading_ = std::atan2(t.y, t.x);
+}
+
+void SimHuman::Step(double t, double dt, const World& world, std::span<const Neighbour> others,
+                    const Neighbour& robot) {
+  yaw_rate_ = 0.0;
+  if (done_ || t + 1e-12 < spec_.start_delay_s) {
+    velocity_ = {};
+    return;
+  }
+  started_ = true;
+  const Vec2 before = position_;
+  if (spec_.model == HumanModel::kSocialForce) {
+    SocialForceStep(dt, world, others, robot);
+  } else {
+    FollowPath(dt, robot);
+  }
+  const Vec2 moved = position_ - before;
+  walked_m_ += moved.Norm();
+  velocity_ = (1.0 / dt) * moved;
+  if (velocity_.Norm() > kMinSpeedForHeadingMps) {
+    const double h = std::atan2(velocity_.y, velocity_.x);
+    yaw_rate_ = NormalizeAngle(h - heading_) / dt;
+    heading_ = h;
+  }
+  const double to_goal = (position_ - spec_.goal_in_map).Norm();
+  const bool at_end = spec_.model == HumanModel::kSocialForce
+                          ? to_goal < kSfmGoalReachedM
+                          : !on_adopted_ && global_s_ >= global_.length() - 1e-9 &&
+                                std::abs(refuse_offset_m_) < 1e-3;
+  if (at_end) {
+    done_ = true;
+    goal_time_s_ = t + dt;
+  }
+}
+
+void SimHuman::FollowPath(double dt, const Neighbour& robot) {
+  const double step = spec_.speed_mps * dt;
+  if (on_adopted_) {
+    adopted_s_ += step;
+    position_ = adopted_path_.At(adopted_s_);
+    global_s_ = global_.Project(position_, global_s_ - 0.5, global_s_ + 3.0);
+    if (adopted_s_ >= adopted_path_.length()) {
+      on_adopted_ = false;
+      global_s_ = (position_ - global_.At(global_.length())).Norm() < 1e-9
+                      ? global_.length()
+                      : global_.Project(position_, global_s_ - 0.5, global_s_ + 3.0);
+    }
+    return;
+  }
+  global_s_ = std::min(global_s_ + step, global_.length());
+  const Vec2 base = global_.At(global_s_);
+  if (spec_.model == HumanModel::kRefusing && refused_) {
+    const Vec2 tangent = global_.Tangent(global_s_);
+    // Back on the path once the robot is behind.
+    if (robot.present && (robot.position - base).Dot(tangent) < -0.3) refuse_target_m_ = 0.0;
+    if (global_.length() - global_s_ < 1.0) refuse_target_m_ = 0.0;
+    const double max_change = kRefuseLateralSpeedMps * dt;
+    refuse_offset_m_ += std::clamp(refuse_target_m_ - refuse_offset_m_, -max_change, max_change);
+    const Vec2 left{-tangent.y, tangent.x};
+    position_ = base + refuse_offset_m_ * left;
+    return;
+  }
+  position_ = base;
+}
+
+void SimHuman::SocialForceStep(double dt, const World& world, std::span<const Neighbour> others,
+                               const Neighbour& robot) {
+  global_s_ = global_.Project(position_, global_s_ - 1.0, global_s_ + 3.0);
+  Vec2 target = global_.At(global_s_ + kSfmLookaheadM);
+  if ((spec_.goal_in_map - position_).Norm() < kSfmLookaheadM) target = spec_.goal_in_map;
+  const Vec2 to_target = target - position_;
+  const double len = to_target.Norm();
+  const Vec2 dir = len > 1e-9 ? (1.0 / len) * to_target : Vec2{};
+  SfmAgent self{position_, velocity_};
+  Vec2 force = GoalForce(self, dir, spec_.speed_mps, sfm_);
+  Vec2 closest;
+  const double d = world.Distance(position_, 3.0, &closest);
+  if (d < 3.0) {
+    const Vec2 away = position_ - closest;
+    const double n = away.Norm();
+    if (n > 1e-9) force = force + ObstacleForce(d - spec_.radius_m, (d >= 0 ? 1.0 : -1.0) / n * away, sfm_);
+  }
+  // Everyone else is a social agent and, like any body a person sees, an obstacle (on the
+  // surface distance): the social term alone, on centre distances, lets a walker run into a
+  // standing robot head-on.
+  auto push = [&](const Neighbour& o) {
+    if (!o.present) return;
+    force = force + SocialForce(self, {o.position, o.velocity}, sfm_);
+    const Vec2 away = position_ - o.position;
+    const double n = away.Norm();
+    if (n > 1e-9) force = force + ObstacleForce(n - o.radius_m - spec_.radius_m, (1.0 / n) * away, sfm_);
+  };
+  for (const Neighbour& o : others) push(o);
+  push(robot);
+  IntegrateSfm(force, spec_.speed_mps, dt, &self);
+  position_ = self.position;
+}
+
+void SimHuman::OnProposal(std::span<const Vec2> band, const Neighbour& robot, const World& world) {
+  if (!started_ || done_ || band.size() < 2) return;
+  if (spec_.model != HumanModel::kCooperative && spec_.model != HumanModel::kRefusing) return;
+  if (spec_.model == HumanModel::kRefusing) {
+    if (refused_) return;  // committed to its own side
+    // The side the proposal asks for: its largest lateral offset from the person's path, or
+    // (a proposal straight along the path) away from the robot.
+    double extreme = 0.0;
+    for (const Vec2& p : band) {
+      const double l = global_.Lateral(p, global_.Project(p, global_s_ - 0.5, global_s_ + 10.0));
+      if (std::abs(l) > std::abs(extreme)) extreme = l;
+    }
+    double side = extreme > 0.0 ? 1.0 : -1.0;
+    if (std::abs(extreme) < 0.05 && robot.present) {
+      const double r = global_.Lateral(robot.position, global_.Project(robot.position));
+      side = r < 0.0 ? 1.0 : -1.0;
+    }
+    // The opposite side, as far as the walls allow.
+    double offset = -side * spec_.refuse_offset_m;
+    const double s = global_.Project(position_, global_s_ - 0.5, global_s_ + 0.5);
+    const Vec2 t = global_.Tangent(s);
+    const Vec2 left{-t.y, t.x};
+    while (std::abs(offset) > 0.05 &&
+           world.Distance(global_.At(s + 2.0) + offset * left, spec_.radius_m + 0.1) <
+               spec_.radius_m + 0.05) {
+      offset -= (offset > 0 ? 0.05 : -0.05);
+    }
+    refuse_target_m_ = offset;
+    refused_ = true;
+    ++adopted_;
+    return;
+  }
+  // cooperative: is the proposal reasonable?
+  if ((band.front() - position_).Norm() > kProposalMaxStartGapM) return;
+  double band_length = 0.0;
+  for (size_t i = 0; i < band.size(); ++i) {
+    if (world.Distance(band[i], spec_.radius_m) < 0.5 * spec_.radius_m) return;
+    const double s = global_.Project(band[i], global_s_ - 0.5, global_s_ + 10.0);
+    if (std::abs(global_.Lateral(band[i], s)) > kProposalMaxDeviationM) return;
+    if (i > 0) band_length += (band[i] - band[i - 1]).Norm();
+  }
+  const double s_end = global_.Project(band.back(), global_s_ - 0.5, global_s_ + band_length + 2.0);
+  if (s_end < global_s_ + 0.1) return;  // no progress: keep walking its own path
+  std::vector<Vec2> path;
+  path.reserve(band.size() + global_.points().size() + 1);
+  path.push_back(position_);
+  // The band starts at the tracked position, which lags the person (the tracker's window):
+  // walk on from the point of the band nearest to where the person really is, never back.
+  const Polyline shape(std::vector<Vec2>(band.begin(), band.end()));
+  const double s_here = shape.Project(position_);
+  double s_acc_band = 0.0;
+  for (size_t i = 1; i < band.size(); ++i) {
+    s_acc_band += (band[i] - band[i - 1]).Norm();
+    if (s_acc_band > s_here + 0.05) path.push_back(band[i]);
+  }
+  // Rejoin the global path a little ahead of the band's end (no step back).
+  const double rejoin = std::min(s_end + 0.5, global_.length());
+  path.push_back(global_.At(rejoin));
+  const auto& gp = global_.points();
+  double s_acc = 0.0;
+  for (size_t i = 0; i < gp.size(); ++i) {
+    if (i > 0) s_acc += (gp[i] - gp[i - 1]).Norm();
+    if (s_acc > rejoin + 1e-9) path.push_back(gp[i]);
+  }
+  adopted_path_ = Polyline(std::move(path));
+  adopted_s_ = 0.0;
+  on_adopted_ = true;
+  ++adopted_;
+}
+
+}  // namespace coopnav::sim

@@ -1,0 +1,93 @@
+// The simulated people. Every scenario human walks its global path (the scenario's waypoints,
+// or A* on the map) from its start, after its start delay, to its goal; the models differ in
+// how they deviate from it:
+//   path_follower  constant speed along the path, blind to the robot (paper §4's teleport
+//                  controller);
+//   cooperative    adopts the human band the robot proposes on rt/coopnav/local_plan as its new
+//                  path when it is reasonable (starts where the person is, stays clear of walls,
+//                  makes progress along the person's own path, deviates at most 1.5 m from it),
+//                  walked at the person's own constant speed, then rejoins its path (paper §4:
+//                  "the human trajectories from the cooperative planner ... as new paths");
+//   refusing       takes the other side: on the first proposal that asks it to move aside it
+//                  commits to the opposite lateral offset (refuse_offset_m) until the robot is
+//                  behind it (paper Fig. 1, bottom);
+//   social_force   the social force model (social_force.h) towards a point 1 m ahead on its
+//                  path; walls, other people and the robot push it.
+// Replayed pedestrians (ETH/UCY) are in replay.h.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "common/geometry.h"
+#include "tools/sim/path.h"
+#include "tools/sim/scenario.h"
+#include "tools/sim/social_force.h"
+#include "tools/sim/world.h"
+
+namespace coopnav::sim {
+
+// Anyone a person can see: the robot, other people.
+struct Neighbour {
+  bool present = false;
+  Vec2 position;
+  Vec2 velocity;
+  double radius_m = 0.3;
+};
+
+class SimHuman {
+ public:
+  // `spec` with its per-seed randomisation already applied.
+  SimHuman(const HumanSpec& spec, Polyline global_path);
+
+  // One step at simulation time t (the start of the step). `others`: every other agent the
+  // person sees (the robot among them, when present).
+  void Step(double t, double dt_s, const World& world, std::span<const Neighbour> others,
+            const Neighbour& robot);
+  // A human band proposed for this person (positions from the proposal's time on).
+  void OnProposal(std::span<const Vec2> band, const Neighbour& robot, const World& world);
+
+  const HumanSpec& spec() const { return spec_; }
+  Pose2D pose() const { return {position_.x, position_.y, heading_}; }
+  Vec2 position() const { return position_; }
+  Vec2 velocity() const { return velocity_; }
+  double yaw_rate_radps() const { return yaw_rate_; }
+  bool started() const { return started_; }
+  bool done() const { return done_; }
+  double start_time_s() const { return spec_.start_delay_s; }
+  double goal_time_s() const { return goal_time_s_; }
+  double path_length_m() const { return walked_m_; }
+  int proposals_adopted() const { return adopted_; }
+  const Polyline& global_path() const { return global_; }
+
+ private:
+  void FollowPath(double dt_s, const Neighbour& robot);
+  void SocialForceStep(double dt_s, const World& world, std::span<const Neighbour> others,
+                       const Neighbour& robot);
+
+  HumanSpec spec_;
+  Polyline global_;
+  double global_s_ = 0.0;  // progress along the global path
+  // The path being walked (a proposal followed by the rest of the global path), if any.
+  Polyline adopted_path_;
+  double adopted_s_ = 0.0;
+  bool on_adopted_ = false;
+  // refusing: committed lateral offset (signed, left positive) and the current one.
+  double refuse_target_m_ = 0.0;
+  double refuse_offset_m_ = 0.0;
+  bool refused_ = false;
+
+  SocialForceParams sfm_;
+  Vec2 position_;
+  Vec2 velocity_;
+  double heading_ = 0.0;
+  double yaw_rate_ = 0.0;
+  bool started_ = false;
+  bool done_ = false;
+  double goal_time_s_ = 0.0;
+  double walked_m_ = 0.0;
+  int adopted_ = 0;
+};
+
+}  // namespace coopnav::sim
