@@ -4,10 +4,10 @@
 description: confined corridor, 1.7 m wide; one cooperative person walking towards the robot
 time_limit_s: 50.0
 world:
-  bounds_m: [-1.5, -1.1, 15.5, 1.1]
+  bounds_m: [-5.5, -1.1, 15.5, 1.1]
   rectangles:
-    - min_max_m: [-1.5, -1.1, 15.5, -0.85]
-    - min_max_m: [-1.5, 0.85, 15.5, 1.1]
+    - min_max_m: [-5.5, -1.1, 15.5, -0.85]
+    - min_max_m: [-5.5, 0.85, 15.5, 1.1]
 robot:
   start_pose: [0.0, 0.0, 0.0]
   goal_pose: [12.0, 0.0, 0.0]
@@ -17,7 +17,7 @@ humans:
     model: cooperative
     speed_mps: 1.0
     start_xy_m: [14.5, 0.05]
-    goal_xy_m: [-0.5, 0.05]
+    goal_xy_m: [-5.0, 0.05]
     waypoints_xy_m: []
     start_jitter_xy_m: [0.3, 0.1]
     goal_jitter_xy_m: [0.0, 0.1]

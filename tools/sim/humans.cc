@@ -10,6 +10,7 @@ constexpr double kSfmGoalReachedM = 0.3;     // the social force model only gets
 constexpr double kSfmLookaheadM = 1.0;
 constexpr double kProposalMaxStartGapM = 0.7;  // a proposal must start where the person is
 constexpr double kProposalMaxDeviationM = 1.5;
+constexpr double kProposalMaxRegressM = 0.3;
 constexpr double kRefuseLateralSpeedMps = 0.6;
 constexpr double kMinSpeedForHeadingMps = 0.05;
 
@@ -60,7 +61,8 @@ void SimHuman::FollowPath(double dt, const Neighbour& robot) {
   if (on_adopted_) {
     adopted_s_ += step;
     position_ = adopted_path_.At(adopted_s_);
-    global_s_ = global_.Project(position_, global_s_ - 0.5, global_s_ + 3.0);
+    // Progress along its own path never goes back (a reference for judging proposals).
+    global_s_ = global_.Project(position_, global_s_, global_s_ + 3.0);
     if (adopted_s_ >= adopted_path_.length()) {
       on_adopted_ = false;
       global_s_ = (position_ - global_.At(global_.length())).Norm() < 1e-9
@@ -155,12 +157,14 @@ void SimHuman::OnProposal(std::span<const Vec2> band, const Neighbour& robot, co
   double band_length = 0.0;
   for (size_t i = 0; i < band.size(); ++i) {
     if (world.Distance(band[i], spec_.radius_m) < 0.5 * spec_.radius_m) return;
-    const double s = global_.Project(band[i], global_s_ - 0.5, global_s_ + 10.0);
+    const double s = global_.Project(band[i], global_s_ - 1.0, global_s_ + 10.0);
     if (std::abs(global_.Lateral(band[i], s)) > kProposalMaxDeviationM) return;
+    if (s < global_s_ - kProposalMaxRegressM) return;  // sends the person back
     if (i > 0) band_length += (band[i] - band[i - 1]).Norm();
   }
   const double s_end = global_.Project(band.back(), global_s_ - 0.5, global_s_ + band_length + 2.0);
-  if (s_end < global_s_ + 0.1) return;  // no progress: keep walking its own path
+  // Mostly forward along its own path, or the person keeps walking that path.
+  if (s_end < global_s_ + std::max(0.1, 0.5 * band_length)) return;
   std::vector<Vec2> path;
   path.reserve(band.size() + global_.points().size() + 1);
   path.push_back(position_);

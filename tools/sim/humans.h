@@ -5,14 +5,16 @@
 //                  controller);
 //   cooperative    adopts the human band the robot proposes on rt/coopnav/local_plan as its new
 //                  path when it is reasonable (starts where the person is, stays clear of walls,
-//                  makes progress along the person's own path, deviates at most 1.5 m from it),
+//                  its end is ahead along the person's own path by at least half its length,
+//                  no point is more than 0.3 m behind the person's progress or 1.5 m off the path),
 //                  walked at the person's own constant speed, then rejoins its path (paper §4:
 //                  "the human trajectories from the cooperative planner ... as new paths");
 //   refusing       takes the other side: on the first proposal that asks it to move aside it
 //                  commits to the opposite lateral offset (refuse_offset_m) until the robot is
 //                  behind it (paper Fig. 1, bottom);
 //   social_force   the social force model (social_force.h) towards a point 1 m ahead on its
-//                  path; walls, other people and the robot push it.
+//                  path; walls, other people and the robot push it (the social term, plus the
+//                  obstacle term on every body's surface distance).
 // Replayed pedestrians (ETH/UCY) are in replay.h.
 #pragma once
 

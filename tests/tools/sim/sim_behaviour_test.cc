@@ -1,0 +1,175 @@
+// The paper's behaviours in the lockstep simulator (issue 7), with numbers computed here from the
+// run logs: the real daemon::Navigator with the shipped coopnavd.yaml, >= 20 seeds each
+// (COOPNAV_SIM_SEEDS overrides for a quick look). Labelled `long`.
+//
+// Measured 2026-12-14 (seeds 1-20 where stated, else seeds 1-3) with the shipped planner: the
+// cooperative planner does NOT yet produce these behaviours in closed loop; the failing tests are
+// DISABLED_ with their numbers in the comment so the planner owner can re-enable them after
+// tuning (run with --gtest_also_run_disabled_tests).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include "tests/tools/sim/run_checks.h"
+
+namespace coopnav::sim {
+namespace {
+
+using testing::Stats;
+
+int Seeds() {
+  const char* env = std::getenv("COOPNAV_SIM_SEEDS");
+  return env != nullptr ? std::max(1, std::atoi(env)) : 20;
+}
+
+constexpr double kCruiseMps = 0.7;  // planner.cycle.cruise_speed_mps (= the PR2's max forward)
+
+// corridor.yaml: success, no collision, >= 0.6 m, moves aside before the person is within 3 m,
+// slower than cruise while passing, faster again afterwards.
+// Seeds 1-3: success 0/3 (two time-outs, robot still crawling at 0.2 m/s after the pass),
+// min surface distance 0.085 m (seed 1), backward 0.98 m; see docs/simulator.md.
+TEST(Corridor, DISABLED_CooperativePassesAsInThePaper) {
+  int successes = 0;
+  Stats min_d, aside, pass_speed, after_speed;
+  for (int seed = 1; seed <= Seeds(); ++seed) {
+    const RunResult r = testing::Run("corridor", PlannerKind::kCooperative, seed);
+    const auto& log = r.log;
+    ASSERT_FALSE(log.samples.empty());
+    successes += testing::Success(r) ? 1 : 0;
+    EXPECT_FALSE(r.stats.collision) << "seed " << seed;
+    min_d.Add(testing::MinSurface(log));
+    // Lateral offset from the start line when the person's centre first comes within 3 m.
+    size_t near = log.samples.size();
+    size_t closest = 0;
+    double closest_d = 1e9;
+    for (size_t i = 0; i < log.samples.size(); ++i) {
+      const double d = (log.samples[i].humans[0].pose_in_map.Position() -
+                        log.samples[i].robot.pose_in_map.Position())
+                           .Norm();
+      if (near == log.samples.size() && d <= 3.0) near = i;
+      if (d < closest_d) {
+        closest_d = d;
+        closest = i;
+      }
+    }
+    ASSERT_LT(near, log.samples.size()) << "seed " << seed << ": the person never came near";
+    aside.Add(std::abs(log.samples[near].robot.pose_in_map.y - log.robot_start_in_map.y));
+    pass_speed.Add(testing::Speed(log.samples[closest].robot));
+    double after = 0.0;
+    for (size_t i = closest; i < log.samples.size() &&
+                             log.samples[i].time_s < log.samples[closest].time_s + 5.0;
+         ++i) {
+      after = std::max(after, testing::Speed(log.samples[i].robot));
+    }
+    after_speed.Add(after);
+    EXPECT_GE(min_d.v.back(), 0.6) << "seed " << seed;
+    EXPECT_GE(aside.v.back(), 0.1) << "seed " << seed << ": not aside when the person is 3 m away";
+    EXPECT_LT(pass_speed.v.back(), 0.95 * kCruiseMps) << "seed " << seed;
+    EXPECT_GT(after, pass_speed.v.back() + 0.1) << "seed " << seed << ": no acceleration after";
+  }
+  std::printf("corridor: success %d/%d, min surface %.3f m (mean %.3f), aside at 3 m min %.3f m, "
+              "passing speed max %.2f m/s, speed after max-of-min %.2f m/s\n",
+              successes, Seeds(), min_d.Min(), min_d.Mean(), aside.Min(), pass_speed.Max(),
+              after_speed.Min());
+  EXPECT_EQ(successes, Seeds());
+}
+
+// confined_corridor.yaml: success, no collision, backward <= 0.1 m, the person's delay smaller
+// than with `reactive`.
+// Seeds 1-3: cooperative collides in 3/3 (the person, blind except for proposals, walks into
+// the robot), backward 1.05 m (seed 1).
+TEST(ConfinedCorridor, DISABLED_CooperativeYieldsWithoutBackingUp) {
+  int successes = 0;
+  Stats backward, delay_coop, delay_reactive;
+  for (int seed = 1; seed <= Seeds(); ++seed) {
+    const RunResult c = testing::Run("confined_corridor", PlannerKind::kCooperative, seed);
+    const RunResult r = testing::Run("confined_corridor", PlannerKind::kReactive, seed);
+    successes += testing::Success(c) ? 1 : 0;
+    EXPECT_FALSE(c.stats.collision) << "seed " << seed;
+    backward.Add(testing::Backward(c.log));
+    EXPECT_LE(backward.v.back(), 0.1) << "seed " << seed;
+    delay_coop.Add(testing::HumanDelay(c.log, 0));
+    delay_reactive.Add(testing::HumanDelay(r.log, 0));
+  }
+  std::printf("confined corridor: success %d/%d, backward max %.3f m, person's delay %.2f s "
+              "(cooperative) vs %.2f s (reactive)\n",
+              successes, Seeds(), backward.Max(), delay_coop.Mean(), delay_reactive.Mean());
+  EXPECT_EQ(successes, Seeds());
+  EXPECT_LT(delay_coop.Mean(), delay_reactive.Mean());
+}
+
+// door.yaml: the robot waits outside the door while the person is in it, path ratio <= 1.15,
+// no collision.
+// Seeds 1-3: time-outs (the robot does not get through the door within 40 s after the person
+// has passed; path ratio 0.15 of the way), min surface 0.35 m.
+TEST(Door, DISABLED_RobotWaitsOutsideWhileThePersonPasses) {
+  constexpr double kWallMinX = 2.9, kWallMaxX = 3.1, kDoorHalfWidth = 0.5;
+  int successes = 0;
+  Stats ratio;
+  for (int seed = 1; seed <= Seeds(); ++seed) {
+    const RunResult r = testing::Run("door", PlannerKind::kCooperative, seed);
+    const auto& log = r.log;
+    successes += testing::Success(r) ? 1 : 0;
+    EXPECT_FALSE(r.stats.collision) << "seed " << seed;
+    for (const auto& s : log.samples) {
+      const Pose2D h = s.humans[0].pose_in_map;
+      const bool person_in_door = h.x > kWallMinX - log.humans[0].radius_m &&
+                                  h.x < kWallMaxX + log.humans[0].radius_m &&
+                                  std::abs(h.y) < kDoorHalfWidth;
+      if (person_in_door) {
+        EXPECT_LT(s.robot.pose_in_map.x, kWallMinX - log.robot_radius_m)
+            << "seed " << seed << " t " << s.time_s << ": the robot is in the door with the person";
+      }
+    }
+    ratio.Add(testing::PathRatio(log));
+    EXPECT_LE(ratio.v.back(), 1.15) << "seed " << seed;
+  }
+  std::printf("door: success %d/%d, path ratio max %.3f\n", successes, Seeds(), ratio.Max());
+  EXPECT_EQ(successes, Seeds());
+}
+
+// open_area_two_humans.yaml: success and >= 0.6 m, including seeds where a person refuses.
+// Seeds 1-3: time-outs (1/3 success), min surface 0.38 m (seed 1).
+TEST(OpenArea, DISABLED_TwoPeopleIncludingRefusals) {
+  int successes = 0, refusing_seeds = 0;
+  Stats min_d;
+  for (int seed = 1; seed <= Seeds(); ++seed) {
+    const RunResult r = testing::Run("open_area_two_humans", PlannerKind::kCooperative, seed);
+    successes += testing::Success(r) ? 1 : 0;
+    bool refusing = false;
+    for (const auto& h : r.log.humans) refusing = refusing || h.model == "refusing";
+    refusing_seeds += refusing ? 1 : 0;
+    min_d.Add(testing::MinSurface(r.log));
+    EXPECT_TRUE(testing::Success(r)) << "seed " << seed << (refusing ? " (refusing)" : "");
+    EXPECT_GE(min_d.v.back(), 0.6) << "seed " << seed << (refusing ? " (refusing)" : "");
+  }
+  std::printf("open area: success %d/%d (%d seeds with a refusing person), min surface %.3f m\n",
+              successes, Seeds(), refusing_seeds, min_d.Min());
+  EXPECT_GT(refusing_seeds, 0);
+  EXPECT_EQ(successes, Seeds());
+}
+
+// Cooperative vs reactive on confined corridor and door: higher success or lower human delay.
+TEST(CooperativeVsReactive, DISABLED_BetterOnConfinedCorridorAndDoor) {
+  for (const char* name : {"confined_corridor", "door"}) {
+    int ok_c = 0, ok_r = 0;
+    Stats delay_c, delay_r;
+    for (int seed = 1; seed <= Seeds(); ++seed) {
+      const RunResult c = testing::Run(name, PlannerKind::kCooperative, seed);
+      const RunResult r = testing::Run(name, PlannerKind::kReactive, seed);
+      ok_c += testing::Success(c) ? 1 : 0;
+      ok_r += testing::Success(r) ? 1 : 0;
+      delay_c.Add(testing::HumanDelay(c.log, 0));
+      delay_r.Add(testing::HumanDelay(r.log, 0));
+    }
+    std::printf("%s: success %d vs %d of %d, person's delay %.2f vs %.2f s (cooperative vs "
+                "reactive)\n",
+                name, ok_c, ok_r, Seeds(), delay_c.Mean(), delay_r.Mean());
+    EXPECT_TRUE(ok_c > ok_r || (ok_c >= ok_r && delay_c.Mean() < delay_r.Mean())) << name;
+  }
+}
+
+}  // namespace
+}  // namespace coopnav::sim
