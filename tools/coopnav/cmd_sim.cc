@@ -11,6 +11,7 @@
 #include <string>
 
 #include "tools/coopnav/sim_output.h"
+#include "tools/coopnav/sim_recorder.h"
 #include "tools/coopnav/subcommand.h"
 #include "tools/sim/dds_run.h"
 #include "tools/sim/lockstep.h"
@@ -29,6 +30,7 @@ struct SimArgs {
   int domain = -1;
   bool quiet = false;
   bool verbose = false;
+  std::string record;
 };
 
 int RunSim(const SimArgs& a) {
@@ -56,6 +58,16 @@ int RunSim(const SimArgs& a) {
                    scenario.time_limit_s);
     }
   };
+  SimRecorder recorder;
+  if (!a.record.empty() && !recorder.Open(a.record, &error)) {
+    std::fprintf(stderr, "coopnav sim: %s\n", error.c_str());
+    return 1;
+  }
+  if (!a.record.empty() && kind == sim::PlannerKind::kSocialForce) {
+    std::fprintf(stderr, "coopnav sim: --record needs a navigator (not --planner social-force)\n");
+    return 2;
+  }
+  sim::MessageSink* sink = a.record.empty() ? nullptr : &recorder;
   sim::RunResult result;
   bool ok = false;
   if (a.realtime) {
@@ -64,6 +76,7 @@ int RunSim(const SimArgs& a) {
     o.domain_id = a.domain;
     o.seed = a.seed;
     o.on_second = progress;
+    o.sink = sink;
     if (!a.quiet) std::fprintf(stderr, "waiting for coopnavd on DDS ...\n");
     ok = sim::RunRealtime(scenario, o, &result, &error);
   } else {
@@ -72,6 +85,7 @@ int RunSim(const SimArgs& a) {
     o.planner = kind;
     o.seed = a.seed;
     o.on_second = progress;
+    o.sink = sink;
     if (a.verbose) {
       o.on_status = [](double t, const PlannerStatusMsg& st) {
         std::fprintf(stderr, "\n%6.2f s: state %d cycle status %d (%.1f ms, %u it): %s", t,
@@ -85,6 +99,14 @@ int RunSim(const SimArgs& a) {
   if (!ok) {
     std::fprintf(stderr, "coopnav sim: %s\n", error.c_str());
     return 1;
+  }
+  if (!a.record.empty()) {
+    if (!recorder.Close(&error)) {
+      std::fprintf(stderr, "coopnav sim: %s: %s\n", a.record.c_str(), error.c_str());
+      return 1;
+    }
+    std::printf("recorded %llu messages to %s\n",
+                static_cast<unsigned long long>(recorder.messages()), a.record.c_str());
   }
   report::Metrics metrics;
   if (!WriteRunOutputs(result.log, a.out, /*pictures=*/true, &metrics, &error)) {
@@ -116,6 +138,8 @@ RunFn SetupSim(CLI::App* app) {
                 "cmd_vel");
   app->add_option("--domain", a->domain, "--realtime: DDS domain (default: the configuration's)")
       ->check(CLI::Range(0, 232));
+  app->add_option("--record", a->record,
+                  "also write the run's topics (sensors, goal, map, cmd_vel, local plan) to MCAP");
   app->add_flag("--quiet", a->quiet, "no progress on stderr");
   app->add_flag("--verbose", a->verbose, "lockstep: print the navigator's status messages");
   return [a] { return RunSim(*a); };

@@ -86,6 +86,11 @@ bool RunRealtime(const Scenario& scenario, const RealtimeOptions& opts, RunResul
   SystemClock system;
   sim.set_epoch(system.Now());
   map_w.Write(sim.map());
+  MessageSink* sink = opts.sink;
+  if (sink != nullptr) {
+    sink->Begin(t);
+    sink->Map(sim.map(), sim.Stamp());
+  }
 
   const auto start = std::chrono::steady_clock::now();
   Twist2D command;
@@ -98,20 +103,39 @@ bool RunRealtime(const Scenario& scenario, const RealtimeOptions& opts, RunResul
   report::PlannerTiming& timing = sim.log().timing;
   while (!sim.Finished()) {
     std::this_thread::sleep_until(start + std::chrono::duration<double>(sim.time_s()));
-    if (sim.OdometryDue(&odom)) odom_w.Write(odom);
-    if (sim.ScanDue(&scan)) scan_w.Write(scan);
-    if (sim.TracksDue(&tracks)) tracks_w.Write(tracks);
+    if (sim.OdometryDue(&odom)) {
+      odom_w.Write(odom);
+      if (sink != nullptr) sink->Odometry(odom);
+    }
+    if (sim.ScanDue(&scan)) {
+      scan_w.Write(scan);
+      if (sink != nullptr) sink->Scan(scan);
+    }
+    if (sim.TracksDue(&tracks)) {
+      tracks_w.Write(tracks);
+      if (sink != nullptr) sink->Tracks(tracks);
+    }
     // The goal once the daemon has had a first odometry sample and the map.
     if (!goal_sent && sim.time_s() >= 0.2) {
       goal_w.Write(sim.Goal());
+      if (sink != nullptr) sink->Goal(sim.Goal());
       goal_sent = true;
     }
     if (cmd_r) {
-      while (auto c = cmd_r->queue().TryPop()) command = c->msg.twist;
+      while (auto c = cmd_r->queue().TryPop()) {
+        command = c->msg.twist;
+        if (sink != nullptr) sink->Command(command, sim.Stamp());
+      }
     } else {
-      while (auto c = cmd_stamped_r->queue().TryPop()) command = c->msg.twist;
+      while (auto c = cmd_stamped_r->queue().TryPop()) {
+        command = c->msg.twist;
+        if (sink != nullptr) sink->Command(command, sim.Stamp());
+      }
     }
-    while (auto p = plan_r.queue().TryPop()) sim.OnLocalPlan(p->msg);
+    while (auto p = plan_r.queue().TryPop()) {
+      sim.OnLocalPlan(p->msg);
+      if (sink != nullptr) sink->LocalPlan(p->msg);
+    }
     while (auto s = status_r.queue().TryPop()) {
       if (s->msg.state == NavState::kGoalReached && goal_sent) sim.SetRobotArrived(true);
       if (s->msg.cycle_count > 0 && s->msg.cycle_time_ms > 0.0) {

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "tools/sim/lockstep.h"
+#include "tools/sim/message_sink.h"
 #include "tools/sim/scenario.h"
 
 namespace coopnav::sim {
@@ -20,6 +21,7 @@ struct RealtimeOptions {
   uint64_t seed = 1;
   double daemon_wait_s = 20.0;  // how long to wait for coopnavd's readers to appear
   std::function<void(double)> on_second;
+  MessageSink* sink = nullptr;  // optional copy of every message sent and received
 };
 
 // Plan timings come from the daemon's status messages (its own cycle time and overrun count,

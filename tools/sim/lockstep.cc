@@ -162,6 +162,10 @@ bool RunLockstep(const Scenario& scenario, const LockstepOptions& opts, RunResul
   } else {
     nav = std::make_unique<daemon::Navigator>(nav_options, &clock, /*worker_threaded=*/false);
     nav->OnMap(sim.map());
+    if (opts.sink != nullptr) {
+      opts.sink->Begin(nav_options.daemon.topics);
+      opts.sink->Map(sim.map(), sim.Stamp());
+    }
   }
 
   const double period_s = 1.0 / nav_options.daemon.loop.rate_hz;
@@ -179,11 +183,22 @@ bool RunLockstep(const Scenario& scenario, const LockstepOptions& opts, RunResul
     clock.Set(now);
     const int64_t t_ns = Duration::FromSeconds(sim.time_s()).ns;
     if (nav) {
-      if (sim.OdometryDue(&odom)) nav->OnOdometry(odom, now);
-      if (sim.ScanDue(&scan)) nav->OnScan(scan, now);
-      if (sim.TracksDue(&tracks)) nav->OnTrackedHumans(tracks, now);
+      MessageSink* sink = opts.sink;
+      if (sim.OdometryDue(&odom)) {
+        nav->OnOdometry(odom, now);
+        if (sink != nullptr) sink->Odometry(odom);
+      }
+      if (sim.ScanDue(&scan)) {
+        nav->OnScan(scan, now);
+        if (sink != nullptr) sink->Scan(scan);
+      }
+      if (sim.TracksDue(&tracks)) {
+        nav->OnTrackedHumans(tracks, now);
+        if (sink != nullptr) sink->Tracks(tracks);
+      }
       if (!goal_sent) {
         nav->OnGoal(sim.Goal());
+        if (sink != nullptr) sink->Goal(sim.Goal());
         goal_sent = true;
       }
     }
@@ -195,6 +210,10 @@ bool RunLockstep(const Scenario& scenario, const LockstepOptions& opts, RunResul
         const auto t1 = std::chrono::steady_clock::now();
         command = out.command;
         if (out.publish_local_plan) sim.OnLocalPlan(out.local_plan);
+        if (opts.sink != nullptr) {
+          opts.sink->Command(command, now);
+          if (out.publish_local_plan) opts.sink->LocalPlan(out.local_plan);
+        }
         if (out.publish_status && opts.on_status) opts.on_status(sim.time_s(), out.status);
         if (nav->state() == NavState::kGoalReached) sim.SetRobotArrived(true);
         timing.plan_ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());

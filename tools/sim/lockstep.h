@@ -16,6 +16,7 @@
 
 #include "daemon/navigator.h"
 #include "tools/report/run_log.h"
+#include "tools/sim/message_sink.h"
 #include "tools/sim/scenario.h"
 #include "tools/sim/simulation.h"
 
@@ -50,6 +51,7 @@ struct LockstepOptions {
   std::function<void(double)> on_second;
   // Called with every status the navigator publishes (state changes and the 1 Hz summary).
   std::function<void(double, const PlannerStatusMsg&)> on_status;
+  MessageSink* sink = nullptr;  // optional copy of every message (not for social-force)
 };
 
 bool RunLockstep(const Scenario& scenario, const LockstepOptions& options, RunResult* result,
