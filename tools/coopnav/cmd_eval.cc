@@ -99,8 +99,8 @@ int RunEval(const EvalArgs& a) {
           std::fprintf(stderr, "\ncoopnav eval: %s: %s\n", what.c_str(), error.c_str());
           return 1;
         }
-        const std::string dir = a.out + "/" + s.name + "/" + sim::ToString(k) + "/seed_" +
-                                std::to_string(seed);
+        const std::string dir =
+            a.out + "/" + s.name + "/" + sim::ToString(k) + "/seed_" + std::to_string(seed);
         report::Metrics m;
         if (!WriteRunOutputs(result.log, dir, /*pictures=*/seed == 1, &m, &error)) {
           std::fprintf(stderr, "\ncoopnav eval: %s\n", error.c_str());
@@ -118,9 +118,10 @@ int RunEval(const EvalArgs& a) {
     std::fprintf(stderr, "coopnav eval: %s\n", error.c_str());
     return 1;
   }
-  std::printf("%zu runs in %.0f s; wrote %s/summary.csv, %s/summary.md and the pictures of seed 1 "
-              "(%s/<scenario>/<planner>/seed_1/run.png)\n",
-              runs.size(), elapsed(), a.out.c_str(), a.out.c_str(), a.out.c_str());
+  std::printf(
+      "%zu runs in %.0f s; wrote %s/summary.csv, %s/summary.md and the pictures of seed 1 "
+      "(%s/<scenario>/<planner>/seed_1/run.png)\n",
+      runs.size(), elapsed(), a.out.c_str(), a.out.c_str(), a.out.c_str());
   return 0;
 }
 
@@ -128,7 +129,8 @@ RunFn SetupEval(CLI::App* app) {
   auto a = std::make_shared<EvalArgs>();
   app->add_option("--scenarios", a->scenarios, "scenario files or globs (comma separated)")
       ->capture_default_str();
-  app->add_option("--planners", a->planners, "cooperative, reactive, social-force (comma separated)")
+  app->add_option("--planners", a->planners,
+                  "cooperative, reactive, social-force (comma separated)")
       ->capture_default_str();
   app->add_option("--seeds", a->seeds, "seeds 1..N per scenario and planner")
       ->check(CLI::Range(1, 100000))

@@ -147,7 +147,8 @@ RunFn SetupSim(CLI::App* app) {
 
 }  // namespace
 
-COOPNAV_SUBCOMMAND("sim", "Simulate a scenario (lockstep or over DDS) and write metrics and pictures",
+COOPNAV_SUBCOMMAND("sim",
+                   "Simulate a scenario (lockstep or over DDS) and write metrics and pictures",
                    SetupSim);
 
 }  // namespace coopnav::tools

@@ -65,7 +65,8 @@ std::string FormatRunTable(const report::Metrics& m, const sim::RunResult& resul
   row("plan_ms_max", "%.2f", m.plan_ms_max);
   row("cycles", "%.0f", static_cast<double>(m.cycles));
   row("overruns", "%.0f", static_cast<double>(m.overruns));
-  if (result.stats.wall_contacts > 0) row("wall_contacts (steps)", "%.0f", result.stats.wall_contacts);
+  if (result.stats.wall_contacts > 0)
+    row("wall_contacts (steps)", "%.0f", result.stats.wall_contacts);
   return s;
 }
 

@@ -37,8 +37,9 @@ bool RunRealtime(const Scenario& scenario, const RealtimeOptions& opts, RunResul
       return false;
     }
     if (daemon_view.daemon.robot.name != nav.daemon.robot.name) {
-      *error = "scenario robot.profile '" + scenario.robot.profile + "' differs from the daemon's '" +
-               daemon_view.daemon.robot.name + "' (" + opts.config_path + ")";
+      *error = "scenario robot.profile '" + scenario.robot.profile +
+               "' differs from the daemon's '" + daemon_view.daemon.robot.name + "' (" +
+               opts.config_path + ")";
       return false;
     }
   }
@@ -53,8 +54,10 @@ bool RunRealtime(const Scenario& scenario, const RealtimeOptions& opts, RunResul
   transport::Writer<TrackedHumansMsg> tracks_w(*participant, t.human_tracks, TopicKind::kSensor);
   transport::Writer<OccupancyGridMsg> map_w(*participant, t.map, TopicKind::kLatched);
   transport::Writer<PoseStampedMsg> goal_w(*participant, t.goal_pose, TopicKind::kEvent);
-  transport::Reader<CooperativePlanMsg> plan_r(*participant, t.local_plan, QueueOf(TopicKind::kEvent, 64));
-  transport::Reader<PlannerStatusMsg> status_r(*participant, t.status, QueueOf(TopicKind::kLatched, 256));
+  transport::Reader<CooperativePlanMsg> plan_r(*participant, t.local_plan,
+                                               QueueOf(TopicKind::kEvent, 64));
+  transport::Reader<PlannerStatusMsg> status_r(*participant, t.status,
+                                               QueueOf(TopicKind::kLatched, 256));
   std::unique_ptr<transport::Reader<TwistMsg>> cmd_r;
   std::unique_ptr<transport::Reader<TwistStampedMsg>> cmd_stamped_r;
   if (t.cmd_vel_stamped) {
@@ -62,7 +65,7 @@ bool RunRealtime(const Scenario& scenario, const RealtimeOptions& opts, RunResul
         *participant, t.cmd_vel, QueueOf(TopicKind::kCommand, 256));
   } else {
     cmd_r = std::make_unique<transport::Reader<TwistMsg>>(*participant, t.cmd_vel,
-                                                           QueueOf(TopicKind::kCommand, 256));
+                                                          QueueOf(TopicKind::kCommand, 256));
   }
   for (const std::string* e : {&odom_w.error(), &scan_w.error(), &tracks_w.error(), &map_w.error(),
                                &goal_w.error(), &plan_r.error(), &status_r.error()}) {

@@ -6,7 +6,7 @@
 namespace coopnav::sim {
 namespace {
 
-constexpr double kSfmGoalReachedM = 0.3;     // the social force model only gets close
+constexpr double kSfmGoalReachedM = 0.3;  // the social force model only gets close
 constexpr double kSfmLookaheadM = 1.0;
 constexpr double kProposalMaxStartGapM = 0.7;  // a proposal must start where the person is
 constexpr double kProposalMaxDeviationM = 1.5;
@@ -102,7 +102,8 @@ void SimHuman::SocialForceStep(double dt, const World& world, std::span<const Ne
   if (d < 3.0) {
     const Vec2 away = position_ - closest;
     const double n = away.Norm();
-    if (n > 1e-9) force = force + ObstacleForce(d - spec_.radius_m, (d >= 0 ? 1.0 : -1.0) / n * away, sfm_);
+    if (n > 1e-9)
+      force = force + ObstacleForce(d - spec_.radius_m, (d >= 0 ? 1.0 : -1.0) / n * away, sfm_);
   }
   // Everyone else is a social agent and, like any body a person sees, an obstacle (on the
   // surface distance): the social term alone, on centre distances, lets a walker run into a
@@ -112,7 +113,8 @@ void SimHuman::SocialForceStep(double dt, const World& world, std::span<const Ne
     force = force + SocialForce(self, {o.position, o.velocity}, sfm_);
     const Vec2 away = position_ - o.position;
     const double n = away.Norm();
-    if (n > 1e-9) force = force + ObstacleForce(n - o.radius_m - spec_.radius_m, (1.0 / n) * away, sfm_);
+    if (n > 1e-9)
+      force = force + ObstacleForce(n - o.radius_m - spec_.radius_m, (1.0 / n) * away, sfm_);
   };
   for (const Neighbour& o : others) push(o);
   push(robot);

@@ -18,15 +18,19 @@ namespace coopnav::sim {
 
 const char* ToString(PlannerKind kind) {
   switch (kind) {
-    case PlannerKind::kCooperative: return "cooperative";
-    case PlannerKind::kReactive: return "reactive";
-    case PlannerKind::kSocialForce: return "social-force";
+    case PlannerKind::kCooperative:
+      return "cooperative";
+    case PlannerKind::kReactive:
+      return "reactive";
+    case PlannerKind::kSocialForce:
+      return "social-force";
   }
   return "?";
 }
 
 bool ParsePlannerKind(const std::string& name, PlannerKind* kind) {
-  for (PlannerKind k : {PlannerKind::kCooperative, PlannerKind::kReactive, PlannerKind::kSocialForce}) {
+  for (PlannerKind k :
+       {PlannerKind::kCooperative, PlannerKind::kReactive, PlannerKind::kSocialForce}) {
     if (name == ToString(k)) {
       *kind = k;
       return true;
@@ -157,7 +161,8 @@ bool RunLockstep(const Scenario& scenario, const LockstepOptions& opts, RunResul
                         sim.log().robot_goal_in_map.Position(), pts)) {
       route = Polyline(pts);
     } else {
-      route = Polyline({sim.log().robot_start_in_map.Position(), sim.log().robot_goal_in_map.Position()});
+      route = Polyline(
+          {sim.log().robot_start_in_map.Position(), sim.log().robot_goal_in_map.Position()});
     }
   } else {
     nav = std::make_unique<daemon::Navigator>(nav_options, &clock, /*worker_threaded=*/false);

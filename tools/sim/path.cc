@@ -12,7 +12,8 @@ Polyline::Polyline(std::vector<Vec2> points) : points_(std::move(points)) {
   }
   points_ = std::move(unique);
   s_.assign(points_.size(), 0.0);
-  for (size_t i = 1; i < points_.size(); ++i) s_[i] = s_[i - 1] + (points_[i] - points_[i - 1]).Norm();
+  for (size_t i = 1; i < points_.size(); ++i)
+    s_[i] = s_[i - 1] + (points_[i] - points_[i - 1]).Norm();
 }
 
 size_t Polyline::Segment(double s) const {
@@ -59,8 +60,6 @@ double Polyline::Project(Vec2 p, double s_min, double s_max) const {
   return best_s;
 }
 
-double Polyline::Lateral(Vec2 p, double s) const {
-  return Tangent(s).Cross(p - At(s));
-}
+double Polyline::Lateral(Vec2 p, double s) const { return Tangent(s).Cross(p - At(s)); }
 
 }  // namespace coopnav::sim

@@ -60,7 +60,8 @@ void ReadWorld(OptionsReader& w, const std::string& base_dir, WorldSpec* out) {
   if (b.size() == 4) {
     out->min_corner_in_map = {b[0], b[1]};
     out->max_corner_in_map = {b[2], b[3]};
-    if (b[2] <= b[0] || b[3] <= b[1]) w.AddError("bounds_m", "needs min_x < max_x and min_y < max_y");
+    if (b[2] <= b[0] || b[3] <= b[1])
+      w.AddError("bounds_m", "needs min_x < max_x and min_y < max_y");
   }
   out->resolution_m = OptDouble(w, "resolution_m", 0.01, 1.0, 0.05);
   if (w.Has("rectangles")) {
@@ -157,10 +158,14 @@ void ReadSensors(OptionsReader& s, SensorSpec* out) {
 
 const char* ToString(HumanModel model) {
   switch (model) {
-    case HumanModel::kPathFollower: return "path_follower";
-    case HumanModel::kCooperative: return "cooperative";
-    case HumanModel::kRefusing: return "refusing";
-    case HumanModel::kSocialForce: return "social_force";
+    case HumanModel::kPathFollower:
+      return "path_follower";
+    case HumanModel::kCooperative:
+      return "cooperative";
+    case HumanModel::kRefusing:
+      return "refusing";
+    case HumanModel::kSocialForce:
+      return "social_force";
   }
   return "?";
 }

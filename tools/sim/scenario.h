@@ -57,11 +57,11 @@ struct HumanSpec {
 // Real pedestrians replayed from an ETH/UCY file (non-reactive).
 struct ReplaySpec {
   bool enabled = false;
-  std::string file;          // resolved against the scenario file's directory
+  std::string file;             // resolved against the scenario file's directory
   double frame_period_s = 0.4;  // seconds per 10 annotation frames
   double window_start_s = 0.0;  // file time that becomes simulation time 0
   double window_length_s = 30.0;
-  double rotate_rad = 0.0;   // about the file's origin, then the offset
+  double rotate_rad = 0.0;  // about the file's origin, then the offset
   Vec2 offset_in_map;
   double radius_m = 0.3;
   double window_start_jitter_s = 0.0;
@@ -95,16 +95,16 @@ struct SensorSpec {
   LaserSpec laser;
   double odom_rate_hz = 50.0;
   double tracks_rate_hz = 100.0;
-  double tracks_noise_m = 0.01;      // Gaussian position noise of the mocap tracks
-  double tracks_range_m = 1000.0;    // humans farther from the robot are not reported
+  double tracks_noise_m = 0.01;    // Gaussian position noise of the mocap tracks
+  double tracks_range_m = 1000.0;  // humans farther from the robot are not reported
 };
 
 struct Scenario {
   std::string name;  // the file stem
   std::string description;
   double time_limit_s = 60.0;
-  double step_s = 0.005;         // physics step (a divisor of every sensor period at defaults)
-  double sample_period_s = 0.05; // RunLog samples
+  double step_s = 0.005;          // physics step (a divisor of every sensor period at defaults)
+  double sample_period_s = 0.05;  // RunLog samples
   WorldSpec world;
   RobotSpec robot;
   std::vector<HumanSpec> humans;

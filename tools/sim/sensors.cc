@@ -29,9 +29,9 @@ void SimulateScan(const World& world, std::span<const Disc> humans, const Pose2D
     double r = world.CastRay(origin, dir, spec.range_max_m + 1.0);
     for (const Disc& h : humans) r = std::min(r, RayCircle(origin, dir, h.centre, h.radius_m));
     if (spec.noise_m > 0.0) r += noise(*rng);
-    out->ranges_m[static_cast<size_t>(i)] =
-        r > spec.range_max_m ? std::numeric_limits<float>::infinity()
-                             : static_cast<float>(std::max(r, spec.range_min_m));
+    out->ranges_m[static_cast<size_t>(i)] = r > spec.range_max_m
+                                                ? std::numeric_limits<float>::infinity()
+                                                : static_cast<float>(std::max(r, spec.range_min_m));
   }
 }
 

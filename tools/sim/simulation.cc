@@ -69,7 +69,8 @@ bool Simulation::Init(const Scenario& scenario, const RobotProfile& profile,
   }
   double window_start = scenario_.replay.window_start_s;
   if (scenario_.replay.enabled) {
-    window_start = std::max(0.0, window_start + Uniform(rng_, scenario_.replay.window_start_jitter_s));
+    window_start =
+        std::max(0.0, window_start + Uniform(rng_, scenario_.replay.window_start_jitter_s));
     if (!crowd_.Load(scenario_.replay, window_start, error)) return false;
     have_crowd_ = true;
   }
@@ -88,7 +89,8 @@ bool Simulation::Init(const Scenario& scenario, const RobotProfile& profile,
   humans_.clear();
   for (const HumanSpec& h : scenario_.humans) {
     if (world_.Blocked(h.start_in_map) || world_.Blocked(h.goal_in_map)) {
-      *error = "human " + std::to_string(h.id) + ": start or goal inside an obstacle or outside the bounds";
+      *error = "human " + std::to_string(h.id) +
+               ": start or goal inside an obstacle or outside the bounds";
       return false;
     }
     humans_.emplace_back(h, HumanGlobalPath(h, world_));
@@ -148,11 +150,15 @@ void Simulation::ComputeNominal(const Scenario& randomised) {
     for (size_t i = 0; i < alone.size(); ++i) {
       others.clear();
       for (size_t j = 0; j < alone.size(); ++j) {
-        if (j != i) others.push_back({true, alone[j].position(), alone[j].velocity(), alone[j].spec().radius_m});
+        if (j != i)
+          others.push_back(
+              {true, alone[j].position(), alone[j].velocity(), alone[j].spec().radius_m});
       }
       for (size_t k = 0; k < crowd_.size(); ++k) {
         const auto st = crowd_.At(k, t);
-        if (st.active) others.push_back({true, st.pose_in_map.Position(), st.velocity_in_map, crowd_.radius_m()});
+        if (st.active)
+          others.push_back(
+              {true, st.pose_in_map.Position(), st.velocity_in_map, crowd_.radius_m()});
       }
       alone[i].Step(t, dt, world_, others, no_robot);
       all_done = all_done && alone[i].done();
@@ -184,7 +190,8 @@ bool Simulation::ScanDue(LaserScanMsg* out) {
   discs_.clear();
   Neighbours(&neighbours_);
   for (size_t i = 0; i < neighbours_.size(); ++i) {
-    if (neighbours_[i].present) discs_.push_back({neighbours_[i].position, neighbours_[i].radius_m});
+    if (neighbours_[i].present)
+      discs_.push_back({neighbours_[i].position, neighbours_[i].radius_m});
   }
   SimulateScan(world_, discs_, robot_->pose(), scenario_.sensors.laser, Stamp(), &rng_, out);
   return true;
@@ -194,7 +201,8 @@ bool Simulation::TracksDue(TrackedHumansMsg* out) {
   if (!tracks_.Due(now_ns())) return false;
   tracked_.clear();
   for (const SimHuman& h : humans_) {
-    tracked_.push_back({h.spec().id, h.pose(), h.velocity(), h.yaw_rate_radps(), h.spec().radius_m});
+    tracked_.push_back(
+        {h.spec().id, h.pose(), h.velocity(), h.yaw_rate_radps(), h.spec().radius_m});
   }
   const double t = time_s();
   for (size_t k = 0; k < crowd_.size(); ++k) {
@@ -211,7 +219,8 @@ bool Simulation::TracksDue(TrackedHumansMsg* out) {
 
 void Simulation::Neighbours(std::vector<Neighbour>* out) const {
   out->clear();
-  for (const SimHuman& h : humans_) out->push_back({true, h.position(), h.velocity(), h.spec().radius_m});
+  for (const SimHuman& h : humans_)
+    out->push_back({true, h.position(), h.velocity(), h.spec().radius_m});
   const double t = time_s();
   for (size_t k = 0; k < crowd_.size(); ++k) {
     const auto st = crowd_.At(k, t);
@@ -263,11 +272,14 @@ void Simulation::StepHumans(double t, double dt, bool with_robot) {
   for (size_t i = 0; i < humans_.size(); ++i) {
     others.clear();
     for (size_t j = 0; j < humans_.size(); ++j) {
-      if (j != i) others.push_back({true, humans_[j].position(), humans_[j].velocity(), humans_[j].spec().radius_m});
+      if (j != i)
+        others.push_back(
+            {true, humans_[j].position(), humans_[j].velocity(), humans_[j].spec().radius_m});
     }
     for (size_t k = 0; k < crowd_.size(); ++k) {
       const auto st = crowd_.At(k, t);
-      if (st.active) others.push_back({true, st.pose_in_map.Position(), st.velocity_in_map, crowd_.radius_m()});
+      if (st.active)
+        others.push_back({true, st.pose_in_map.Position(), st.velocity_in_map, crowd_.radius_m()});
     }
     humans_[i].Step(t, dt, world_, others, robot);
   }
@@ -283,7 +295,8 @@ double Simulation::ClosestSurface() const {
   const double t = time_s();
   for (size_t k = 0; k < crowd_.size(); ++k) {
     const auto st = crowd_.At(k, t);
-    if (st.active) best = std::min(best, (st.pose_in_map.Position() - r).Norm() - rr - crowd_.radius_m());
+    if (st.active)
+      best = std::min(best, (st.pose_in_map.Position() - r).Norm() - rr - crowd_.radius_m());
   }
   return best;
 }
@@ -307,7 +320,8 @@ void Simulation::Step(const Twist2D& command) {
   }
   ++step_;
   const double now = time_s();
-  if ((robot_->pose().Position() - goal_.Position()).Norm() <= goal_tolerance_m_) SetRobotArrived(true);
+  if ((robot_->pose().Position() - goal_.Position()).Norm() <= goal_tolerance_m_)
+    SetRobotArrived(true);
   if (ClosestSurface() < 0.0) {
     stats_.collision = true;
     stats_.end_reason = "collision";
@@ -320,8 +334,9 @@ void Simulation::Step(const Twist2D& command) {
     finished_ = true;
   }
   if (!finished_ && now >= scenario_.time_limit_s - 1e-9) {
-    stats_.end_reason = stats_.robot_arrived ? "goal reached, people still walking at the time limit"
-                                             : "time limit";
+    stats_.end_reason = stats_.robot_arrived
+                            ? "goal reached, people still walking at the time limit"
+                            : "time limit";
     finished_ = true;
   }
   if (finished_ || step_ % sample_every_ == 0) LogSample();

@@ -25,11 +25,11 @@ namespace coopnav::sim {
 
 // What the sim knows about how the run went beyond the RunLog.
 struct SimStats {
-  bool collision = false;      // robot and a person overlapped (the run stops)
-  int wall_contacts = 0;       // steps whose robot motion was refused because of a wall
+  bool collision = false;  // robot and a person overlapped (the run stops)
+  int wall_contacts = 0;   // steps whose robot motion was refused because of a wall
   bool robot_arrived = false;
   double robot_arrival_s = 0.0;
-  std::string end_reason;      // "goal reached", "time limit", "collision"
+  std::string end_reason;  // "goal reached", "time limit", "collision"
 };
 
 class Simulation {

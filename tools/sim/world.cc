@@ -31,7 +31,7 @@ double RaySegment(Vec2 origin, Vec2 dir, Vec2 a, Vec2 b) {
   const double denom = dir.Cross(e);
   if (std::abs(denom) < 1e-12) return kInf;  // parallel (grazing a wall end-on hits its ends)
   const Vec2 w = a - origin;
-  const double t = w.Cross(e) / denom;  // along the ray
+  const double t = w.Cross(e) / denom;    // along the ray
   const double u = w.Cross(dir) / denom;  // along the segment
   if (t < 0.0 || u < 0.0 || u > 1.0) return kInf;
   return t;
@@ -71,7 +71,9 @@ bool World::Build(const WorldSpec& spec, std::string* error) {
   spec_ = spec;
   polygons_ = spec.polygons;
   for (const Rectangle& r : spec.rectangles) {
-    polygons_.push_back({r.min_corner, {r.max_corner.x, r.min_corner.y}, r.max_corner,
+    polygons_.push_back({r.min_corner,
+                         {r.max_corner.x, r.min_corner.y},
+                         r.max_corner,
                          {r.min_corner.x, r.max_corner.y}});
   }
   have_file_map_ = false;
@@ -103,7 +105,8 @@ bool World::Build(const WorldSpec& spec, std::string* error) {
   for (uint32_t iy = 0; iy < grid_.height; ++iy) {
     for (uint32_t ix = 0; ix < grid_.width; ++ix) {
       const Vec2 c{grid_.origin.x + (ix + 0.5) * res, grid_.origin.y + (iy + 0.5) * res};
-      if (Distance(c, res) <= 0.5 * res) grid_.data[static_cast<size_t>(iy) * grid_.width + ix] = 100;
+      if (Distance(c, res) <= 0.5 * res)
+        grid_.data[static_cast<size_t>(iy) * grid_.width + ix] = 100;
     }
   }
   return true;

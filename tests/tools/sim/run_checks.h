@@ -16,7 +16,9 @@ namespace coopnav::sim::testing {
 inline std::string ScenarioPath(const std::string& name) {
   return std::string(COOPNAV_SOURCE_DIR) + "/config/scenarios/" + name + ".yaml";
 }
-inline std::string ConfigPath() { return std::string(COOPNAV_SOURCE_DIR) + "/config/coopnavd.yaml"; }
+inline std::string ConfigPath() {
+  return std::string(COOPNAV_SOURCE_DIR) + "/config/coopnavd.yaml";
+}
 
 inline RunResult Run(const std::string& scenario_name, PlannerKind planner, uint64_t seed,
                      double time_limit_s = 0.0) {

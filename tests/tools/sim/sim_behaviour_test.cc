@@ -2,10 +2,11 @@
 // run logs: the real daemon::Navigator with the shipped coopnavd.yaml, >= 20 seeds each
 // (COOPNAV_SIM_SEEDS overrides for a quick look). Labelled `long`.
 //
-// Measured 2026-12-14 (seeds 1-20 where stated, else seeds 1-3) with the shipped planner: the
-// cooperative planner does NOT yet produce these behaviours in closed loop; the failing tests are
-// DISABLED_ with their numbers in the comment so the planner owner can re-enable them after
-// tuning (run with --gtest_also_run_disabled_tests).
+// Measured 2026-12-14 with COOPNAV_SIM_SEEDS=3 (seeds 1-3; `coopnav eval --seeds 5` agrees,
+// docs/simulator.md) and the shipped planner: the cooperative planner does NOT yet produce these
+// behaviours in closed loop, so each test is DISABLED_ with its numbers in the comment for the
+// planner owner to re-enable after tuning (run with --gtest_also_run_disabled_tests). The
+// assertions are the issue's, unweakened.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -28,8 +29,9 @@ constexpr double kCruiseMps = 0.7;  // planner.cycle.cruise_speed_mps (= the PR2
 
 // corridor.yaml: success, no collision, >= 0.6 m, moves aside before the person is within 3 m,
 // slower than cruise while passing, faster again afterwards.
-// Seeds 1-3: success 0/3 (two time-outs, robot still crawling at 0.2 m/s after the pass),
-// min surface distance 0.085 m (seed 1), backward 0.98 m; see docs/simulator.md.
+// Seeds 1-3: success 0/3 (time-outs; the robot stops again for seconds after the person has
+// passed), min surface distance 0.186 m (mean 0.289), lateral offset when the person is 3 m away
+// 0.020 m (min), speed at the closest approach <= 0.18 m/s, best speed within 5 s after >= 0.30.
 TEST(Corridor, DISABLED_CooperativePassesAsInThePaper) {
   int successes = 0;
   Stats min_d, aside, pass_speed, after_speed;
@@ -58,9 +60,8 @@ TEST(Corridor, DISABLED_CooperativePassesAsInThePaper) {
     aside.Add(std::abs(log.samples[near].robot.pose_in_map.y - log.robot_start_in_map.y));
     pass_speed.Add(testing::Speed(log.samples[closest].robot));
     double after = 0.0;
-    for (size_t i = closest; i < log.samples.size() &&
-                             log.samples[i].time_s < log.samples[closest].time_s + 5.0;
-         ++i) {
+    for (size_t i = closest;
+         i < log.samples.size() && log.samples[i].time_s < log.samples[closest].time_s + 5.0; ++i) {
       after = std::max(after, testing::Speed(log.samples[i].robot));
     }
     after_speed.Add(after);
@@ -69,17 +70,19 @@ TEST(Corridor, DISABLED_CooperativePassesAsInThePaper) {
     EXPECT_LT(pass_speed.v.back(), 0.95 * kCruiseMps) << "seed " << seed;
     EXPECT_GT(after, pass_speed.v.back() + 0.1) << "seed " << seed << ": no acceleration after";
   }
-  std::printf("corridor: success %d/%d, min surface %.3f m (mean %.3f), aside at 3 m min %.3f m, "
-              "passing speed max %.2f m/s, speed after max-of-min %.2f m/s\n",
-              successes, Seeds(), min_d.Min(), min_d.Mean(), aside.Min(), pass_speed.Max(),
-              after_speed.Min());
+  std::printf(
+      "corridor: success %d/%d, min surface %.3f m (mean %.3f), aside at 3 m min %.3f m, "
+      "passing speed max %.2f m/s, speed after max-of-min %.2f m/s\n",
+      successes, Seeds(), min_d.Min(), min_d.Mean(), aside.Min(), pass_speed.Max(),
+      after_speed.Min());
   EXPECT_EQ(successes, Seeds());
 }
 
 // confined_corridor.yaml: success, no collision, backward <= 0.1 m, the person's delay smaller
 // than with `reactive`.
-// Seeds 1-3: cooperative collides in 3/3 (the person, blind except for proposals, walks into
-// the robot), backward 1.05 m (seed 1).
+// Seeds 1-3: success 0/3 (collisions: the person, blind except for the proposals it accepts,
+// walks into the robot still in the way), backward up to 0.730 m; the person's "delay" is
+// -6.92 s (cooperative) vs -8.62 s (reactive): both runs end early at the collision.
 TEST(ConfinedCorridor, DISABLED_CooperativeYieldsWithoutBackingUp) {
   int successes = 0;
   Stats backward, delay_coop, delay_reactive;
@@ -93,17 +96,18 @@ TEST(ConfinedCorridor, DISABLED_CooperativeYieldsWithoutBackingUp) {
     delay_coop.Add(testing::HumanDelay(c.log, 0));
     delay_reactive.Add(testing::HumanDelay(r.log, 0));
   }
-  std::printf("confined corridor: success %d/%d, backward max %.3f m, person's delay %.2f s "
-              "(cooperative) vs %.2f s (reactive)\n",
-              successes, Seeds(), backward.Max(), delay_coop.Mean(), delay_reactive.Mean());
+  std::printf(
+      "confined corridor: success %d/%d, backward max %.3f m, person's delay %.2f s "
+      "(cooperative) vs %.2f s (reactive)\n",
+      successes, Seeds(), backward.Max(), delay_coop.Mean(), delay_reactive.Mean());
   EXPECT_EQ(successes, Seeds());
   EXPECT_LT(delay_coop.Mean(), delay_reactive.Mean());
 }
 
 // door.yaml: the robot waits outside the door while the person is in it, path ratio <= 1.15,
 // no collision.
-// Seeds 1-3: time-outs (the robot does not get through the door within 40 s after the person
-// has passed; path ratio 0.15 of the way), min surface 0.35 m.
+// Seeds 1-3: success 1/3 (time-outs otherwise: the robot does not get through the door within
+// 40 s), path ratio 1.006 where it arrived.
 TEST(Door, DISABLED_RobotWaitsOutsideWhileThePersonPasses) {
   constexpr double kWallMinX = 2.9, kWallMaxX = 3.1, kDoorHalfWidth = 0.5;
   int successes = 0;
@@ -131,7 +135,7 @@ TEST(Door, DISABLED_RobotWaitsOutsideWhileThePersonPasses) {
 }
 
 // open_area_two_humans.yaml: success and >= 0.6 m, including seeds where a person refuses.
-// Seeds 1-3: time-outs (1/3 success), min surface 0.38 m (seed 1).
+// Seeds 1-3 (each with at least one refusing person): success 0/3, min surface -0.001 m (contact).
 TEST(OpenArea, DISABLED_TwoPeopleIncludingRefusals) {
   int successes = 0, refusing_seeds = 0;
   Stats min_d;
@@ -152,6 +156,8 @@ TEST(OpenArea, DISABLED_TwoPeopleIncludingRefusals) {
 }
 
 // Cooperative vs reactive on confined corridor and door: higher success or lower human delay.
+// Seeds 1-3: confined corridor 0 vs 0 successes (delay -7.06 vs -8.64 s, runs end at collisions);
+// door 1 vs 1 successes, the person's delay 3.29 vs 0.00 s.
 TEST(CooperativeVsReactive, DISABLED_BetterOnConfinedCorridorAndDoor) {
   for (const char* name : {"confined_corridor", "door"}) {
     int ok_c = 0, ok_r = 0;
@@ -164,9 +170,10 @@ TEST(CooperativeVsReactive, DISABLED_BetterOnConfinedCorridorAndDoor) {
       delay_c.Add(testing::HumanDelay(c.log, 0));
       delay_r.Add(testing::HumanDelay(r.log, 0));
     }
-    std::printf("%s: success %d vs %d of %d, person's delay %.2f vs %.2f s (cooperative vs "
-                "reactive)\n",
-                name, ok_c, ok_r, Seeds(), delay_c.Mean(), delay_r.Mean());
+    std::printf(
+        "%s: success %d vs %d of %d, person's delay %.2f vs %.2f s (cooperative vs "
+        "reactive)\n",
+        name, ok_c, ok_r, Seeds(), delay_c.Mean(), delay_r.Mean());
     EXPECT_TRUE(ok_c > ok_r || (ok_c >= ok_r && delay_c.Mean() < delay_r.Mean())) << name;
   }
 }

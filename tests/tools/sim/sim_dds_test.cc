@@ -28,7 +28,8 @@ class Daemon {
  public:
   Daemon() {
     std::vector<std::string> args = {std::string(COOPNAV_BIN_DIR) + "/coopnavd", "--config",
-                                     testing::ConfigPath(), "--domain", std::to_string(TestDomain())};
+                                     testing::ConfigPath(), "--domain",
+                                     std::to_string(TestDomain())};
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
@@ -75,13 +76,18 @@ TEST(SimDds, RealtimeAgainstCoopnavdAgreesWithLockstep) {
   }
   const Vec2 end_lock = lock.log.samples.back().robot.pose_in_map.Position();
   const Vec2 end_rt = rt.log.samples.back().robot.pose_in_map.Position();
-  std::printf("robot after %.0f s: lockstep (%.2f, %.2f), DDS (%.2f, %.2f); max gap %.3f m, "
-              "max lateral gap %.3f m; DDS plan cycles %llu\n",
-              kSeconds, end_lock.x, end_lock.y, end_rt.x, end_rt.y, max_gap, max_lateral,
-              static_cast<unsigned long long>(rt.log.timing.cycles));
+  std::printf(
+      "robot after %.0f s: lockstep (%.2f, %.2f), DDS (%.2f, %.2f); max gap %.3f m, "
+      "max lateral gap %.3f m; DDS plan cycles %llu\n",
+      kSeconds, end_lock.x, end_lock.y, end_rt.x, end_rt.y, max_gap, max_lateral,
+      static_cast<unsigned long long>(rt.log.timing.cycles));
   EXPECT_GT(end_rt.x, 1.5);  // it really drove over DDS
-  EXPECT_LT(max_gap, 0.5);
+  // The same path (laterally within 0.3 m) with the same progress within 1 m after 8 s: over
+  // DDS the daemon plans on the wall clock within its 50 ms budget (fewer iterations when the
+  // machine is loaded) and each command arrives up to a cycle late, so the robot lags a little.
   EXPECT_LT(max_lateral, 0.3);
+  EXPECT_LT(std::abs(end_rt.x - end_lock.x), 1.0);
+  EXPECT_LT(max_gap, 1.0);
   EXPECT_FALSE(rt.stats.collision);
   EXPECT_FALSE(lock.stats.collision);
 }

@@ -227,8 +227,8 @@ TEST(Path, ArcLengthProjectionAndLateralOffset) {
   EXPECT_NEAR(p.At(5.0).x, 4.0, 1e-12);
   EXPECT_NEAR(p.At(5.0).y, 1.0, 1e-12);
   EXPECT_NEAR(p.Project({2.0, 0.5}), 2.0, 1e-12);
-  EXPECT_NEAR(p.Lateral({2.0, 0.5}, 2.0), 0.5, 1e-12);    // left of travel
-  EXPECT_NEAR(p.Lateral({4.5, 2.0}, 6.0), -0.5, 1e-12);   // right of the second leg
+  EXPECT_NEAR(p.Lateral({2.0, 0.5}, 2.0), 0.5, 1e-12);   // left of travel
+  EXPECT_NEAR(p.Lateral({4.5, 2.0}, 6.0), -0.5, 1e-12);  // right of the second leg
 }
 
 HumanSpec Walker(HumanModel model) {
@@ -349,12 +349,18 @@ TEST(ScenarioLoader, ErrorsNameTheKey) {
   EXPECT_NE(LoadError(base + "colour: red\n").find("colour"), std::string::npos);
   std::string e = LoadError(std::string(kMinimal).replace(base.find("10"), 2, "0"));
   EXPECT_NE(e.find("time_limit_s"), std::string::npos) << e;
-  e = LoadError(base + "humans:\n  - {id: 1, model: flying, speed_mps: 1, start_xy_m: [0, 0], goal_xy_m: [1, 0]}\n");
+  e = LoadError(
+      base +
+      "humans:\n  - {id: 1, model: flying, speed_mps: 1, start_xy_m: [0, 0], goal_xy_m: [1, 0]}\n");
   EXPECT_NE(e.find("model"), std::string::npos) << e;
   EXPECT_NE(e.find("flying"), std::string::npos) << e;
-  e = LoadError(base + "humans:\n  - {id: 1, model: cooperative, speed_mps: 9, start_xy_m: [0, 0], goal_xy_m: [1, 0]}\n");
+  e = LoadError(base +
+                "humans:\n  - {id: 1, model: cooperative, speed_mps: 9, start_xy_m: [0, 0], "
+                "goal_xy_m: [1, 0]}\n");
   EXPECT_NE(e.find("speed_mps"), std::string::npos) << e;
-  e = LoadError(base + "humans:\n  - {id: 1, model: cooperative, speed_mps: 1, start_xy_m: [0, 0], goal_xy_m: [1, 0], wings: 2}\n");
+  e = LoadError(base +
+                "humans:\n  - {id: 1, model: cooperative, speed_mps: 1, start_xy_m: [0, 0], "
+                "goal_xy_m: [1, 0], wings: 2}\n");
   EXPECT_NE(e.find("wings"), std::string::npos) << e;
   e = LoadError(std::string(kMinimal).replace(base.find("[-1, -1, 5, 1]"), 14, "[5, -1, -1, 1]"));
   EXPECT_NE(e.find("bounds_m"), std::string::npos) << e;
@@ -367,8 +373,8 @@ TEST(ScenarioLoader, ShippedScenariosLoad) {
                            "circle_crossing", "crowd_hotel"}) {
     Scenario s;
     std::string error;
-    EXPECT_TRUE(LoadScenario(std::string(COOPNAV_SOURCE_DIR) + "/config/scenarios/" + name + ".yaml",
-                             &s, &error))
+    EXPECT_TRUE(LoadScenario(
+        std::string(COOPNAV_SOURCE_DIR) + "/config/scenarios/" + name + ".yaml", &s, &error))
         << name << ": " << error;
     EXPECT_EQ(s.name, name);
   }
