@@ -134,7 +134,9 @@ void ReadReplay(OptionsReader& r, const std::string& base_dir, ReplaySpec* out) 
   out->offset_in_map = r.Has("offset_xy_m") ? ReadXy(r, "offset_xy_m") : Vec2{};
   out->radius_m = OptDouble(r, "radius_m", 0.1, 1.0, 0.3);
   out->window_start_jitter_s = OptDouble(r, "window_start_jitter_s", 0.0, 1e4, 0.0);
-  out->first_track_id = static_cast<uint64_t>(OptDouble(r, "first_track_id", 1000, 1e9, 1000));
+  out->first_track_id = r.Has("first_track_id")
+                            ? static_cast<uint64_t>(r.GetInt("first_track_id", 1000, 1000000000))
+                            : 1000;
 }
 
 void ReadSensors(OptionsReader& s, SensorSpec* out) {
