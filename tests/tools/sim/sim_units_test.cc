@@ -163,6 +163,41 @@ TEST(World, DistanceGridAndRayHelpers) {
   EXPECT_TRUE(std::isinf(RayCircle({0, 0}, {1, 0}, {5, 2}, 1.0)));
 }
 
+TEST(World, MapServerFileCellsAreWallsForRaysAndDistances) {
+  // A 40 x 20 map at 0.1 m with origin (-1, -1): one occupied column at image x = 30, i.e. the
+  // cells [2.0, 2.1) in x, the whole height.
+  const std::string base = "/tmp/coopnav_sim_map_" + std::to_string(getpid());
+  {
+    std::ofstream pgm(base + ".pgm");
+    pgm << "P2\n40 20\n255\n";
+    for (int row = 0; row < 20; ++row) {
+      for (int col = 0; col < 40; ++col) pgm << (col == 30 ? 0 : 254) << " ";
+      pgm << "\n";
+    }
+    std::ofstream yaml(base + ".yaml");
+    yaml << "image: " << base << ".pgm\nresolution: 0.1\norigin: [-1.0, -1.0, 0.0]\n"
+         << "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
+  }
+  WorldSpec spec;
+  spec.min_corner_in_map = {-1, -1};
+  spec.max_corner_in_map = {3, 1};
+  spec.map_file = base + ".yaml";
+  World w;
+  std::string error;
+  ASSERT_TRUE(w.Build(spec, &error)) << error;
+  std::remove((base + ".pgm").c_str());
+  std::remove((base + ".yaml").c_str());
+  EXPECT_NEAR(w.CastRay({0.0, 0.0}, {1.0, 0.0}, 10.0), 2.0, 0.03);  // quarter-cell marching
+  EXPECT_NEAR(w.Distance({0.5, 0.3}, 10.0), 1.5, 1e-6);  // the map stores its resolution as float
+  EXPECT_TRUE(w.Blocked({2.05, 0.0}));
+  EXPECT_FALSE(w.Blocked({1.9, 0.0}));
+  // ... and in the daemon's grid (0.05 m cells of the scenario).
+  const OccupancyGridMsg& g = w.grid();
+  const auto ix = static_cast<uint32_t>((2.05 - g.origin.x) / g.resolution_m);
+  const auto iy = static_cast<uint32_t>((0.0 - g.origin.y) / g.resolution_m);
+  EXPECT_EQ(g.data[iy * g.width + ix], 100);
+}
+
 TEST(SocialForce, HeadOnRepulsionAndGoalForceAreTheFormulas) {
   const SocialForceParams p;
   // Head-on at 2 m, 1 m/s each: e = (1, 0), I = 2 (2, 0) + e = (5, 0), t = e, theta = 0,
