@@ -1,6 +1,6 @@
-# Door crossing (paper Fig. 5d): two rooms 3.9 m deep (5 m wide) joined by a 1.0 m door in a 0.2 m wall at
-# x = 3. The person comes through the door towards the robot's side; the robot should stop near
-# the door and let the person through, then pass without a detour.
+# Door crossing (paper Fig. 5d): two rooms 3.9 m deep (5 m wide) joined by a 1.0 m door in a
+# 0.2 m wall at x = 3. The person comes through the door towards the robot's side; the robot
+# should stop near the door and let the person through, then pass without a detour.
 description: door crossing, 1.0 m door; one cooperative person coming through it
 time_limit_s: 40.0
 world:
