@@ -2,8 +2,8 @@
 // run logs: the real daemon::Navigator with the shipped coopnavd.yaml, >= 20 seeds each
 // (COOPNAV_SIM_SEEDS overrides for a quick look). Labelled `long`.
 //
-// Measured 2026-12-14 with COOPNAV_SIM_SEEDS=3 (seeds 1-3; `coopnav eval --seeds 5` agrees,
-// docs/simulator.md) and the shipped planner: the cooperative planner does NOT yet produce these
+// Measured 2026-12-14 over seeds 1-20 (the default; `coopnav eval --seeds 5` agrees,
+// docs/simulator.md) with the shipped planner: the cooperative planner does NOT yet produce these
 // behaviours in closed loop, so each test is DISABLED_ with its numbers in the comment for the
 // planner owner to re-enable after tuning (run with --gtest_also_run_disabled_tests). The
 // assertions are the issue's, unweakened.
@@ -29,9 +29,10 @@ constexpr double kCruiseMps = 0.7;  // planner.cycle.cruise_speed_mps (= the PR2
 
 // corridor.yaml: success, no collision, >= 0.6 m, moves aside before the person is within 3 m,
 // slower than cruise while passing, faster again afterwards.
-// Seeds 1-3: success 0/3 (time-outs; the robot stops again for seconds after the person has
-// passed), min surface distance 0.186 m (mean 0.289), lateral offset when the person is 3 m away
-// 0.020 m (min), speed at the closest approach <= 0.18 m/s, best speed within 5 s after >= 0.30.
+// Seeds 1-20: success 0/20 (11 collisions, 9 time-outs; the robot stops again for seconds after
+// the person has passed), min surface distance -0.004 m (mean 0.098), >= 0.6 m in 0/20, lateral
+// offset when the person is 3 m away < 0.1 m in 20/20 (min 0.003 m); slower than cruise at the
+// closest approach in 20/20 (<= 0.25 m/s), but no acceleration within 5 s after in 11/20.
 TEST(Corridor, DISABLED_CooperativePassesAsInThePaper) {
   int successes = 0;
   Stats min_d, aside, pass_speed, after_speed;
@@ -80,9 +81,9 @@ TEST(Corridor, DISABLED_CooperativePassesAsInThePaper) {
 
 // confined_corridor.yaml: success, no collision, backward <= 0.1 m, the person's delay smaller
 // than with `reactive`.
-// Seeds 1-3: success 0/3 (collisions: the person, blind except for the proposals it accepts,
-// walks into the robot still in the way), backward up to 0.730 m; the person's "delay" is
-// -6.92 s (cooperative) vs -8.62 s (reactive): both runs end early at the collision.
+// Seeds 1-20: success 0/20 (20 collisions: the person, blind except for the proposals it
+// accepts, walks into the robot still in the way), backward > 0.1 m in 20/20 (max 1.389 m); the
+// person's "delay" -6.73 s (cooperative) vs -8.17 s (reactive): both end early at the collision.
 TEST(ConfinedCorridor, DISABLED_CooperativeYieldsWithoutBackingUp) {
   int successes = 0;
   Stats backward, delay_coop, delay_reactive;
@@ -106,8 +107,9 @@ TEST(ConfinedCorridor, DISABLED_CooperativeYieldsWithoutBackingUp) {
 
 // door.yaml: the robot waits outside the door while the person is in it, path ratio <= 1.15,
 // no collision.
-// Seeds 1-3: success 1/3 (time-outs otherwise: the robot does not get through the door within
-// 40 s), path ratio 1.006 where it arrived.
+// Seeds 1-20: the robot is never in the door while the person is (20/20 hold), path ratio
+// <= 1.009 where it arrived, 1 collision; but success 3/20 (time-outs: after the person has
+// passed, the robot does not get through the door within 40 s).
 TEST(Door, DISABLED_RobotWaitsOutsideWhileThePersonPasses) {
   constexpr double kWallMinX = 2.9, kWallMaxX = 3.1, kDoorHalfWidth = 0.5;
   int successes = 0;
@@ -135,7 +137,8 @@ TEST(Door, DISABLED_RobotWaitsOutsideWhileThePersonPasses) {
 }
 
 // open_area_two_humans.yaml: success and >= 0.6 m, including seeds where a person refuses.
-// Seeds 1-3 (each with at least one refusing person): success 0/3, min surface -0.001 m (contact).
+// Seeds 1-20 (12 with at least one refusing person): success 0/20, min surface -0.005 m,
+// >= 0.6 m in 0/20.
 TEST(OpenArea, DISABLED_TwoPeopleIncludingRefusals) {
   int successes = 0, refusing_seeds = 0;
   Stats min_d;
@@ -156,8 +159,8 @@ TEST(OpenArea, DISABLED_TwoPeopleIncludingRefusals) {
 }
 
 // Cooperative vs reactive on confined corridor and door: higher success or lower human delay.
-// Seeds 1-3: confined corridor 0 vs 0 successes (delay -7.06 vs -8.64 s, runs end at collisions);
-// door 1 vs 1 successes, the person's delay 3.29 vs 0.00 s.
+// Seeds 1-20: confined corridor 0 vs 0 successes (delays -6.82 vs -8.24 s, both runs end at the
+// collision); door 1 vs 15 successes, the person's delay 3.86 vs 0.00 s: reactive is better.
 TEST(CooperativeVsReactive, DISABLED_BetterOnConfinedCorridorAndDoor) {
   for (const char* name : {"confined_corridor", "door"}) {
     int ok_c = 0, ok_r = 0;
