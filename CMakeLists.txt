@@ -18,6 +18,7 @@ option(COOPNAV_BUILD_BENCH "Build the benchmarks" ON)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(CoopnavWarnings)
+include(CoopnavFuzzing)
 include(CoopnavDependencies)
 include(CoopnavFastddsgen)
 
@@ -46,6 +47,8 @@ endforeach()
 if(COOPNAV_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
+# libFuzzer harnesses (COOPNAV_FUZZ=ON) or their corpus replay tests (normal build).
+add_subdirectory(fuzz)
 if(COOPNAV_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
 endif()

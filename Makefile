@@ -3,7 +3,7 @@ BUILD_DIR ?= build
 JOBS ?= 2
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=RelWithDebInfo
 
-.PHONY: demo test deps configure build bench clean
+.PHONY: demo test deps configure build bench fuzz clean
 
 demo: build
 	./scripts/demo
@@ -22,6 +22,11 @@ build: configure
 
 bench: build
 	./scripts/run-bench
+
+# libFuzzer harnesses in a separate clang build (build-fuzz): FUZZ_TIME seconds per harness.
+FUZZ_TIME ?= 600
+fuzz: deps
+	./scripts/fuzz --time $(FUZZ_TIME)
 
 clean:
 	rm -rf $(BUILD_DIR)

@@ -10,6 +10,9 @@ find_package(fmt REQUIRED)
 # Fast DDS 2.x: packages "fastcdr" and "fastrtps" (no "fastdds" package before 3.x).
 find_package(fastcdr REQUIRED)
 find_package(fastrtps REQUIRED)
+# OpenSSL: the start-up checks of the DDS Security files (transport/security.cc); the Debian
+# Fast DDS links it for its security plugins anyway.
+find_package(OpenSSL REQUIRED)
 
 # CLI11 ships a CMake config on Debian; fall back to the header if it is missing.
 find_package(CLI11 CONFIG QUIET)

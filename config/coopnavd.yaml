@@ -7,6 +7,14 @@ dds:
   domain_id: 0                              # 0..232
   profiles_file: dds/coopnav_profiles.xml   # Fast DDS XML profiles; "" = Fast DDS defaults
   profile: coopnav_default                  # coopnav_default | coopnav_localhost | coopnav_shm
+  security:                                 # DDS Security (docs/security.md); paths relative to this file
+    enabled: false                          # true: authenticate, access-control and encrypt everything
+    identity_ca: ""                         # PEM CA certificate that signs participant certificates
+    certificate: ""                         # PEM identity certificate of coopnavd
+    private_key: ""                         # PEM private key of that certificate
+    permissions_ca: ""                      # PEM CA certificate that signs governance and permissions
+    governance: ""                          # S/MIME signed governance (.p7s)
+    permissions: ""                         # S/MIME signed permissions (.p7s)
 
 topics:                                     # DDS topic names (ROS 2 topic /x is DDS rt/x)
   scan: rt/scan                             # sensor_msgs/LaserScan in

@@ -20,6 +20,21 @@ DaemonOptions ReadDaemonOptions(OptionsReader& root, const std::string& config_d
   o.dds.profiles_file = Resolve(dds.GetString("profiles_file", true), config_dir);
   o.dds.profile_name = dds.GetString("profile", true);
   o.dds.name = "coopnavd";
+  {
+    // DDS Security (docs/security.md): PKI file paths, relative to the config file's directory.
+    OptionsReader sec = dds.Child("security");
+    transport::SecurityOptions& so = o.dds.security;
+    so.enabled = sec.GetBool("enabled");
+    for (auto [key, path] : {std::pair{"identity_ca", &so.identity_ca},
+                             std::pair{"certificate", &so.certificate},
+                             std::pair{"private_key", &so.private_key},
+                             std::pair{"permissions_ca", &so.permissions_ca},
+                             std::pair{"governance", &so.governance},
+                             std::pair{"permissions", &so.permissions}}) {
+      *path = Resolve(sec.GetString(key, true), config_dir);
+      if (so.enabled && path->empty()) sec.AddError(key, "must be set when security is enabled");
+    }
+  }
 
   OptionsReader t = root.Child("topics");
   o.topics.scan = t.GetString("scan");

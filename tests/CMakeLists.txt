@@ -1,4 +1,4 @@
-foreach(dir common idl transport planner perception_bridge global recording daemon tools)
+foreach(dir common idl transport planner perception_bridge global recording daemon tools security)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

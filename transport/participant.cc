@@ -85,7 +85,39 @@ std::unique_ptr<Participant> Participant::Create(const ParticipantOptions& optio
   factory->load_profiles();
 
   dds::DomainParticipant* participant = nullptr;
-  if (!options.profile_name.empty()) {
+  if (options.security.enabled) {
+    // Security is added as properties to the profile's QoS, so every profile works with it.
+    if (std::string e = CheckSecurityFiles(options.security); !e.empty()) {
+      *error = e;
+      return nullptr;
+    }
+    dds::DomainParticipantQos qos = factory->get_default_participant_qos();
+    if (!options.profile_name.empty()) {
+      if (factory->get_participant_qos_from_profile(options.profile_name, qos) !=
+          ReturnCode_t::RETCODE_OK) {
+        *error = "no participant profile '" + options.profile_name + "'" +
+                 (options.profiles_file.empty() ? "" : " in " + options.profiles_file);
+        return nullptr;
+      }
+    } else {
+      qos.name(options.name);
+    }
+    for (const auto& [name, value] : SecurityProperties(options.security)) {
+      qos.properties().properties().emplace_back(name, value);
+    }
+    participant =
+        factory->create_participant(static_cast<dds::DomainId_t>(options.domain_id), qos);
+    if (participant == nullptr) {
+      // The files passed CheckSecurityFiles, so this is a content problem Fast DDS found (its
+      // log above says which): e.g. a grant's subject not matching the certificate.
+      *error = "cannot create a secure DDS participant on domain " +
+               std::to_string(options.domain_id) +
+               ": Fast DDS rejected the security configuration (governance " +
+               options.security.governance + ", permissions " + options.security.permissions +
+               "; see the log above)";
+      return nullptr;
+    }
+  } else if (!options.profile_name.empty()) {
     participant = factory->create_participant_with_profile(
         static_cast<dds::DomainId_t>(options.domain_id), options.profile_name);
     if (participant == nullptr) {
