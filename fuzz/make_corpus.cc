@@ -174,7 +174,11 @@ void MapCorpus(const fs::path& dir) {
   }
 }
 
-void McapSeed(const fs::path& path, const recording::McapWriterOptions& options) {
+// A recording of odometry, commands and people. With `full_schemas` the channels carry the real
+// ROS 2 message definitions (several kB each); otherwise one-line stand-ins, which keep the
+// seed small (fast to mutate) while exercising the same record structure.
+void McapSeed(const fs::path& path, const recording::McapWriterOptions& options, bool full_schemas,
+              uint32_t messages) {
   using namespace coopnav::testing;
   recording::McapWriter writer;
   const fs::path tmp = path.string() + ".tmp";
@@ -185,7 +189,9 @@ void McapSeed(const fs::path& path, const recording::McapWriterOptions& options)
   }
   std::string text, error;
   const auto add = [&](const char* ros2_type, const char* topic) {
-    if (!recording::Ros2MsgDefinition(ros2_type, &text, &error)) {
+    if (!full_schemas) {
+      text = "float64 x";
+    } else if (!recording::Ros2MsgDefinition(ros2_type, &text, &error)) {
       std::fprintf(stderr, "%s\n", error.c_str());
       std::exit(1);
     }
@@ -193,18 +199,16 @@ void McapSeed(const fs::path& path, const recording::McapWriterOptions& options)
     return writer.AddChannel(schema, topic, "cdr", {{"offered_qos_profiles", ""}});
   };
   const uint16_t odom = add("nav_msgs/msg/Odometry", "/odom");
-  const uint16_t scan = add("sensor_msgs/msg/LaserScan", "/scan");
+  const uint16_t twist = add("geometry_msgs/msg/Twist", "/cmd_vel");
   const uint16_t tracks = add("coopnav_msgs/msg/TrackedHumans", "/humans/tracks");
-  for (uint32_t i = 0; i < 6; ++i) {
+  for (uint32_t i = 0; i < messages; ++i) {
     const uint64_t t = 1'700'000'000'000'000'000ull + i * 20'000'000ull;
     const Bytes o = Cdr(MakeOdometry(static_cast<int>(i)));
     writer.WriteMessage(odom, i, t, t, o.data(), o.size());
-    if (i % 2 == 0) {
-      const Bytes s = Cdr(MakeScan(32, static_cast<int>(i)));
-      writer.WriteMessage(scan, i / 2, t + 5, t + 5, s.data(), s.size());
-    }
+    const Bytes v = Cdr(TwistMsg{{0.1 * i, 0.0, 0.01}});
+    writer.WriteMessage(twist, i, t + 5, t + 5, v.data(), v.size());
     // Out of log-time order on purpose: readers sort.
-    const Bytes h = Cdr(MakeTrackedHumans(2, static_cast<int>(i)));
+    const Bytes h = Cdr(MakeTrackedHumans(1, static_cast<int>(i)));
     writer.WriteMessage(tracks, i, t - 3, t - 3, h.data(), h.size());
   }
   if (!writer.Close()) {
@@ -216,15 +220,16 @@ void McapSeed(const fs::path& path, const recording::McapWriterOptions& options)
 
 void McapCorpus(const fs::path& dir) {
   recording::McapWriterOptions o;
-  o.chunk_size_bytes = 2048;  // several chunks, so the indexes matter
+  o.chunk_size_bytes = 600;  // several chunks, so the indexes matter
   o.compression = recording::Compression::kZstd;
-  McapSeed(dir / "chunked_zstd", o);
+  McapSeed(dir / "chunked_zstd", o, false, 3);
+  McapSeed(dir / "ros2_schemas_zstd", o, true, 2);
   o.compression = recording::Compression::kLz4;
-  McapSeed(dir / "chunked_lz4", o);
+  McapSeed(dir / "chunked_lz4", o, false, 3);
   o.compression = recording::Compression::kNone;
-  McapSeed(dir / "chunked_none", o);
+  McapSeed(dir / "chunked_none", o, false, 3);
   o.chunked = false;
-  McapSeed(dir / "unchunked", o);
+  McapSeed(dir / "unchunked", o, false, 2);
 }
 
 }  // namespace
