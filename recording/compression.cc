@@ -11,6 +11,10 @@ namespace {
 // A chunk's declared size comes from the file; refuse absurd values before allocating so a
 // corrupt length cannot exhaust memory. Our writer's chunks are a few MiB.
 constexpr uint64_t kMaxUncompressedChunk = uint64_t{1} << 31;
+// Largest expansions the formats allow: a zstd RLE block turns 4 bytes into 128 KiB; an lz4
+// sequence encodes at most 255 bytes of match length per byte.
+constexpr uint64_t kMaxZstdRatio = 32768;
+constexpr uint64_t kMaxLz4Ratio = 256;
 
 // zstd level 3: its default, the usual speed/size balance for logs written in real time.
 constexpr int kZstdLevel = 3;
@@ -86,6 +90,34 @@ bool Decompress(std::string_view compression, const uint8_t* data, size_t size,
     }
     out->assign(data, data + size);
     return true;
+  }
+  // The declared size comes from the file: check it against what the compressed bytes can
+  // possibly hold before allocating it, or a 1 kB file makes the reader allocate and clear
+  // 2 GiB (found by fuzz/mcap_fuzzer.cc; fuzz/regressions/mcap/).
+  if (compression == "zstd") {
+    if (ZSTD_findFrameCompressedSize(data, size) == size) {  // one frame: its header knows
+      const unsigned long long content = ZSTD_getFrameContentSize(data, size);
+      if (content != ZSTD_CONTENTSIZE_UNKNOWN && content != ZSTD_CONTENTSIZE_ERROR &&
+          content != uncompressed_size) {
+        *error = "zstd chunk frame holds " + std::to_string(content) + " bytes, declared " +
+                 std::to_string(want);
+        return false;
+      }
+    }
+    if (want / kMaxZstdRatio > size) {
+      *error = "chunk declares " + std::to_string(want) + " uncompressed bytes from " +
+               std::to_string(size) + " zstd bytes, beyond zstd's maximum ratio";
+      return false;
+    }
+  } else if (compression == "lz4") {
+    if (want / kMaxLz4Ratio > size) {
+      *error = "chunk declares " + std::to_string(want) + " uncompressed bytes from " +
+               std::to_string(size) + " lz4 bytes, beyond lz4's maximum ratio";
+      return false;
+    }
+  } else {
+    *error = "unsupported chunk compression \"" + std::string(compression) + "\"";
+    return false;
   }
   out->resize(want);
   if (compression == "zstd") {

@@ -184,22 +184,28 @@ TEST_F(SecureDaemon, OnlyTheAuthorisedClientCanSendGoalsAndReadCommands) {
 
   // No security at all: not authenticated, so never matched (governance allows no
   // unauthenticated participants).
-  Attacker open(MakeParticipant(transport::SecurityOptions{}, "unauthenticated"));
+  auto open_participant = MakeParticipant(transport::SecurityOptions{}, "unauthenticated");
+  ASSERT_NE(open_participant, nullptr);
+  Attacker open(std::move(open_participant));
   ASSERT_TRUE(open.goal.ok() && open.cmd.ok());
   // A valid certificate whose permissions grant neither: Fast DDS refuses the endpoints locally.
   auto intruder_participant = MakeParticipant(TestPki::Get().For("intruder"), "intruder");
+  ASSERT_NE(intruder_participant, nullptr);
   transport::Writer<PoseStampedMsg> intruder_goal(*intruder_participant, "rt/goal_pose",
                                                   transport::TopicKind::kEvent);
   transport::Reader<TwistMsg> intruder_cmd(*intruder_participant, "rt/cmd_vel",
                                            Queue(transport::TopicKind::kCommand, 16));
   EXPECT_FALSE(intruder_goal.ok()) << "a participant without a goal grant created a goal writer";
   EXPECT_FALSE(intruder_cmd.ok()) << "a participant without a cmd_vel grant created a reader";
-  // The same certificate with self-made permissions granting everything (signed by a rogue CA,
-  // which its own plugin trusts): endpoints exist, but coopnavd rejects its permissions.
+  // The same certificate with self-made governance and permissions granting everything (signed
+  // by a rogue CA, which its own plugin trusts): endpoints exist, but coopnavd rejects it.
   auto rogue = TestPki::Get().For("intruder");
   rogue.permissions_ca = TestPki::Get().File("rogue_ca.pem");
+  rogue.governance = TestPki::Get().File("rogue_governance.p7s");
   rogue.permissions = TestPki::Get().File("rogue_permissions.p7s");
-  Attacker forged(MakeParticipant(rogue, "forged"));
+  auto forged_participant = MakeParticipant(rogue, "forged");
+  ASSERT_NE(forged_participant, nullptr);
+  Attacker forged(std::move(forged_participant));
   ASSERT_TRUE(forged.goal.ok() && forged.cmd.ok());
 
   for (int i = 0; i < 10; ++i) {
