@@ -75,6 +75,22 @@ LoadResult<GrayImage> ReadPgm(const std::string& path) {
   image.height = static_cast<uint32_t>(height);
   image.max_value = static_cast<uint32_t>(max_value);
   const size_t count = static_cast<size_t>(width * height);
+  // The header is untrusted: a 20-byte file may declare 100000 x 100000 pixels. Check that the
+  // file can hold that many before allocating (P5: 1 or 2 bytes a pixel; P2: at least a digit
+  // and a separator each), so a bad map fails with a message instead of exhausting memory.
+  const size_t bytes_per_pixel = max_value > 255 ? 2 : 1;
+  const size_t available = pos > data.size() ? 0 : data.size() - pos;
+  if (binary && available < count * bytes_per_pixel + 1) {
+    result.error = path + ": truncated P5 raster (" + std::to_string(available == 0 ? 0 : available - 1) +
+                   " bytes, expected " + std::to_string(count * bytes_per_pixel) + ")";
+    return result;
+  }
+  if (!binary && available < 2 * count - 1) {
+    result.error = path + ": truncated or malformed P2 raster (" + std::to_string(count) +
+                   " pixels need at least " + std::to_string(2 * count - 1) + " bytes, the file has " +
+                   std::to_string(available) + ")";
+    return result;
+  }
   image.pixels.resize(count);
   if (binary) {
     // Exactly one whitespace byte separates maxval from the raster.
@@ -83,7 +99,6 @@ LoadResult<GrayImage> ReadPgm(const std::string& path) {
       return result;
     }
     ++pos;
-    const size_t bytes_per_pixel = max_value > 255 ? 2 : 1;
     if (data.size() - pos < count * bytes_per_pixel) {
       result.error = path + ": truncated P5 raster (" + std::to_string(data.size() - pos) +
                      " bytes, expected " + std::to_string(count * bytes_per_pixel) + ")";
