@@ -145,6 +145,13 @@ void ObstacleMap::EnsureShadow(Vec2 scan_origin) {
   };
   fit(x0, x1, scan_origin.x);
   fit(y0, y1, scan_origin.y);
+  // coordToKeyChecked converts to int before its range check: a static map with a huge or
+  // non-finite extent (origin 1e30, resolution 3e38) would be undefined behaviour there
+  // (found by fuzz/cdr_fuzzer.cc; fuzz/regressions/cdr/). Such boxes take the slow path.
+  const double key_range = 32000.0 * options_.resolution_m;
+  for (const double v : {x0, y0, x1, y1}) {
+    if (!(std::abs(v) < key_range)) return;  // also false for NaN
+  }
   octomap::OcTreeKey k0, k1;
   const auto z = static_cast<float>(plane_z_m());
   if (!tree_->coordToKeyChecked(octomap::point3d(static_cast<float>(x0), static_cast<float>(y0), z),
