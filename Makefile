@@ -3,7 +3,7 @@ BUILD_DIR ?= build
 JOBS ?= 2
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=RelWithDebInfo
 
-.PHONY: demo test deps configure build bench package clean
+.PHONY: demo test deps configure build bench package fuzz clean
 
 demo: build
 	./scripts/demo
@@ -27,6 +27,11 @@ bench: build
 package: configure
 	cmake --build $(BUILD_DIR) -j$(JOBS) --target coopnavd coopnav
 	cd $(BUILD_DIR) && cpack -G DEB
+
+# libFuzzer harnesses in a separate clang build (build-fuzz): FUZZ_TIME seconds per harness.
+FUZZ_TIME ?= 600
+fuzz: deps
+	./scripts/fuzz --time $(FUZZ_TIME)
 
 clean:
 	rm -rf $(BUILD_DIR)
