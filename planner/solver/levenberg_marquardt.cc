@@ -22,39 +22,121 @@ const char* ToString(SolverStatus status) {
   return "unknown";
 }
 
-LevenbergMarquardt::LevenbergMarquardt(const SolverOptions& options)
-    : options_(options),
-      linear_solver_(MakeLinearSolver(options.linear_solver, options.use_cholmod_amd)) {}
+namespace {
+
+// The structure as a flat list: everything NormalEquations::Build and the symbolic analysis
+// depend on (block sizes, fixed flags and keys in block order; each term's residual dimension
+// and block ids in term order; the ordering). Values, weights, bounds and the term objects
+// themselves are read at assembly time and may differ.
+void WriteSignature(const Problem& problem, VariableOrdering ordering, std::vector<int>* out) {
+  out->clear();
+  out->push_back(static_cast<int>(ordering));
+  out->push_back(problem.num_blocks());
+  out->push_back(problem.num_terms());
+  for (int b = 0; b < problem.num_blocks(); ++b) {
+    const Problem::Block& block = problem.block(b);
+    out->push_back(block.size + (block.fixed ? 16 : 0));
+    out->push_back(block.key.agent);
+    out->push_back(block.key.time);
+  }
+  for (Problem::TermId t = 0; t < problem.num_terms(); ++t) {
+    const auto ids = problem.term_blocks(t);
+    out->push_back(problem.term(t).term->residual_dim() * 64 + static_cast<int>(ids.size()));
+    out->insert(out->end(), ids.begin(), ids.end());
+  }
+}
+
+// WriteSignature's list compared in place (no allocation).
+bool SignatureMatches(const std::vector<int>& signature, const Problem& problem,
+                      VariableOrdering ordering) {
+  size_t k = 0;
+  auto next = [&](int v) { return k < signature.size() && signature[k++] == v; };
+  if (!next(static_cast<int>(ordering)) || !next(problem.num_blocks()) ||
+      !next(problem.num_terms())) {
+    return false;
+  }
+  for (int b = 0; b < problem.num_blocks(); ++b) {
+    const Problem::Block& block = problem.block(b);
+    if (!next(block.size + (block.fixed ? 16 : 0)) || !next(block.key.agent) ||
+        !next(block.key.time)) {
+      return false;
+    }
+  }
+  for (Problem::TermId t = 0; t < problem.num_terms(); ++t) {
+    const auto ids = problem.term_blocks(t);
+    if (!next(problem.term(t).term->residual_dim() * 64 + static_cast<int>(ids.size()))) {
+      return false;
+    }
+    for (int id : ids) {
+      if (!next(id)) return false;
+    }
+  }
+  return k == signature.size();
+}
+
+}  // namespace
+
+LevenbergMarquardt::LevenbergMarquardt(const SolverOptions& options) : options_(options) {
+  slots_.resize(static_cast<size_t>(std::max(options_.structure_cache_size, 1)));
+  for (StructureSlot& slot : slots_) {
+    slot.linear_solver = MakeLinearSolver(options.linear_solver, options.use_cholmod_amd);
+  }
+  equations_ = &slots_[0].equations;
+  linear_solver_ = slots_[0].linear_solver.get();
+}
 
 LevenbergMarquardt::~LevenbergMarquardt() = default;
 
+bool LevenbergMarquardt::SelectStructure(const Problem& problem, SolverSummary* summary) {
+  StructureSlot* victim = &slots_[0];
+  for (StructureSlot& slot : slots_) {
+    if (!slot.signature.empty() && SignatureMatches(slot.signature, problem, options_.ordering)) {
+      slot.last_used = ++use_counter_;
+      slot.equations.Rebind(problem);
+      equations_ = &slot.equations;
+      linear_solver_ = slot.linear_solver.get();
+      summary->structure_reused = true;
+      return Rebuild(problem);
+    }
+    if (slot.last_used < victim->last_used) victim = &slot;
+  }
+  summary->structure_rebuilt = true;
+  victim->last_used = ++use_counter_;
+  WriteSignature(problem, options_.ordering, &victim->signature);
+  victim->equations.Build(problem, options_.ordering);
+  equations_ = &victim->equations;
+  linear_solver_ = victim->linear_solver.get();
+  if (!Rebuild(problem)) return false;
+  return linear_solver_->Analyze(equations_->pattern());
+}
+
+// The per-solve buffers for the current slot (no allocation once they had this size).
 bool LevenbergMarquardt::Rebuild(const Problem& problem) {
-  equations_.Build(problem, options_.ordering);
   free_blocks_.clear();
   for (int b = 0; b < problem.num_blocks(); ++b) {
     if (!problem.block(b).fixed) free_blocks_.push_back(b);
   }
-  const size_t n = static_cast<size_t>(equations_.num_variables());
+  const size_t n = static_cast<size_t>(equations_->num_variables());
   x_.assign(n, 0.0);
   step_.assign(n, 0.0);
   applied_.assign(n, 0.0);
   rhs_.assign(n, 0.0);
   product_.assign(n, 0.0);
-  damped_.assign(static_cast<size_t>(equations_.pattern().nnz()), 0.0);
-  return linear_solver_->Analyze(equations_.pattern());
+  damped_.assign(static_cast<size_t>(equations_->pattern().nnz()), 0.0);
+  return true;
 }
 
 void LevenbergMarquardt::Gather(const Problem& problem, double* x) const {
   for (int b : free_blocks_) {
     const Problem::Block& block = problem.block(b);
-    std::copy(block.values, block.values + block.size, x + equations_.offset(b));
+    std::copy(block.values, block.values + block.size, x + equations_->offset(b));
   }
 }
 
 void LevenbergMarquardt::ScatterStep(Problem& problem) const {
   for (int b : free_blocks_) {
     const Problem::Block& block = problem.block(b);
-    const int offset = equations_.offset(b);
+    const int offset = equations_->offset(b);
     for (int k = 0; k < block.size; ++k) {
       double v = x_[offset + k] + step_[offset + k];
       if (block.size == kTimeBlockSize) v = std::max(v, block.min_value);
@@ -66,15 +148,15 @@ void LevenbergMarquardt::ScatterStep(Problem& problem) const {
 void LevenbergMarquardt::Restore(Problem& problem) const {
   for (int b : free_blocks_) {
     const Problem::Block& block = problem.block(b);
-    std::copy(x_.data() + equations_.offset(b), x_.data() + equations_.offset(b) + block.size,
+    std::copy(x_.data() + equations_->offset(b), x_.data() + equations_->offset(b) + block.size,
               block.values);
   }
 }
 
 double LevenbergMarquardt::PredictedReduction() {
   // product = H * applied with H stored as its upper triangle.
-  const SymmetricPattern pattern = equations_.pattern();
-  const double* values = equations_.hessian_values();
+  const SymmetricPattern pattern = equations_->pattern();
+  const double* values = equations_->hessian_values();
   std::fill(product_.begin(), product_.end(), 0.0);
   for (int c = 0; c < pattern.n; ++c) {
     double column_sum = 0.0;
@@ -85,7 +167,7 @@ double LevenbergMarquardt::PredictedReduction() {
     }
     product_[c] += column_sum;
   }
-  const double* g = equations_.gradient();
+  const double* g = equations_->gradient();
   double hg = 0.0;
   double hHh = 0.0;
   for (int i = 0; i < pattern.n; ++i) {
@@ -110,14 +192,15 @@ SolverSummary LevenbergMarquardt::Solve(Problem& problem, const Clock& clock, Du
     return summary;
   };
 
-  if (!equations_.IsBuiltFor(problem, options_.ordering)) {
-    summary.structure_rebuilt = true;
-    if (!Rebuild(problem)) return finish(SolverStatus::kNumericalFailure, ConvergenceReason::kNone);
+  if (!equations_->IsBuiltFor(problem, options_.ordering)) {
+    if (!SelectStructure(problem, &summary)) {
+      return finish(SolverStatus::kNumericalFailure, ConvergenceReason::kNone);
+    }
   }
-  const int n = equations_.num_variables();
+  const int n = equations_->num_variables();
 
   double cost = 0.0;
-  if (!equations_.Assemble(problem, &cost)) {
+  if (!equations_->Assemble(problem, &cost)) {
     return finish(SolverStatus::kNumericalFailure, ConvergenceReason::kNone);
   }
   summary.initial_cost = cost;
@@ -125,7 +208,7 @@ SolverSummary LevenbergMarquardt::Solve(Problem& problem, const Clock& clock, Du
   Gather(problem, x_.data());
 
   auto gradient_small = [&]() {
-    const double* g = equations_.gradient();
+    const double* g = equations_->gradient();
     double norm = 0.0;
     for (int i = 0; i < n; ++i) norm = std::max(norm, std::abs(g[i]));
     return norm <= options_.gradient_tolerance;
@@ -141,7 +224,7 @@ SolverSummary LevenbergMarquardt::Solve(Problem& problem, const Clock& clock, Du
     double max_diagonal = 0.0;
     for (int i = 0; i < n; ++i) {
       max_diagonal =
-          std::max(max_diagonal, equations_.hessian_values()[equations_.diagonal_index(i)]);
+          std::max(max_diagonal, equations_->hessian_values()[equations_->diagonal_index(i)]);
     }
     mu = options_.initial_damping_factor * (max_diagonal > 0.0 ? max_diagonal : 1.0);
   }
@@ -175,24 +258,24 @@ SolverSummary LevenbergMarquardt::Solve(Problem& problem, const Clock& clock, Du
     } step_timer{clock, step_start, last_step};
 
     // Solve (H + mu D) h = -g (D = I or the clamped diagonal of H).
-    const double* g = equations_.gradient();
+    const double* g = equations_->gradient();
     for (int i = 0; i < n; ++i) rhs_[i] = -g[i];
     const Time linear_start = clock.Now();
     bool solved = true;
     if (!options_.reuse_symbolic_factorisation) {
-      solved = linear_solver_->Analyze(equations_.pattern());
+      solved = linear_solver_->Analyze(equations_->pattern());
     }
     if (diagonal_damping) {
       // H + mu D, D = clamped diag(H): each variable damped relative to its own curvature.
-      const double* values = equations_.hessian_values();
+      const double* values = equations_->hessian_values();
       std::copy(values, values + damped_.size(), damped_.begin());
       for (int i = 0; i < n; ++i) {
-        const int k = equations_.diagonal_index(i);
+        const int k = equations_->diagonal_index(i);
         damped_[k] += mu * std::clamp(values[k], options_.min_diagonal, options_.max_diagonal);
       }
       solved = solved && linear_solver_->Factorize(damped_.data(), 0.0);
     } else {
-      solved = solved && linear_solver_->Factorize(equations_.hessian_values(), mu);
+      solved = solved && linear_solver_->Factorize(equations_->hessian_values(), mu);
     }
     solved = solved && linear_solver_->Solve(rhs_.data(), step_.data());
     summary.linear_solver_time = summary.linear_solver_time + (clock.Now() - linear_start);
@@ -216,7 +299,7 @@ SolverSummary LevenbergMarquardt::Solve(Problem& problem, const Clock& clock, Du
     ScatterStep(problem);
     for (int b : free_blocks_) {
       const Problem::Block& block = problem.block(b);
-      const int offset = equations_.offset(b);
+      const int offset = equations_->offset(b);
       for (int k = 0; k < block.size; ++k) {
         applied_[offset + k] = block.values[k] - x_[offset + k];
       }
@@ -225,7 +308,7 @@ SolverSummary LevenbergMarquardt::Solve(Problem& problem, const Clock& clock, Du
     // straight away into the second buffer set: kept if accepted, dropped otherwise.
     const double predicted = 2.0 * PredictedReduction();
     double new_cost = 0.0;
-    const bool evaluated = equations_.AssembleCandidate(problem, &new_cost);
+    const bool evaluated = equations_->AssembleCandidate(problem, &new_cost);
     const double rho = evaluated && predicted > 0.0 ? (cost - new_cost) / predicted : -1.0;
     if (!(rho > 0.0)) {
       Restore(problem);
@@ -235,7 +318,7 @@ SolverSummary LevenbergMarquardt::Solve(Problem& problem, const Clock& clock, Du
 
     // Accepted. Headings are normalised after the linearisation; the terms are 2 pi periodic
     // in theta, so H and g do not change.
-    equations_.AcceptCandidate();
+    equations_->AcceptCandidate();
     for (int b : free_blocks_) {
       const Problem::Block& block = problem.block(b);
       if (block.size == kPoseBlockSize) block.values[2] = NormalizeAngle(block.values[2]);

@@ -85,6 +85,14 @@ struct SolverOptions {
   // Off only for the benchmark: redo the symbolic analysis before every factorisation.
   bool reuse_symbolic_factorisation = true;
   bool use_cholmod_amd = false;  // see MakeLinearSolver
+  // Structures (pattern, block-AMD order, symbolic factorisation) kept for reuse: a problem
+  // rebuilt with a structure identical to a cached one (compared exactly, block for block and
+  // term for term) reuses it instead of Build + Analyze. The cycle rebuilds the problem on a
+  // re-initialisation and whenever a resize changes the band lengths, and the lengths a band
+  // passes through recur (split / merge around dt_ref). 1 keeps only the current structure
+  // (still reused when the rebuild produced the same graph). Each slot holds H's pattern, two
+  // value sets and the factor's pattern (about 5 MB at 32 humans).
+  int structure_cache_size = 4;
 };
 
 struct SolverSummary {
@@ -95,6 +103,7 @@ struct SolverSummary {
   double initial_cost = 0.0;  // sum of weight * ||r||^2
   double final_cost = 0.0;
   bool structure_rebuilt = false;  // this call recomputed pattern and symbolic factorisation
+  bool structure_reused = false;   // a changed structure version matched a cached structure
   Duration elapsed;
   Duration linear_solver_time;  // factorisations and solves
 };
@@ -115,10 +124,20 @@ class LevenbergMarquardt {
   double damping() const { return carried_damping_; }  // mu at the end of the last Solve
 
   const SolverOptions& options() const { return options_; }
-  const NormalEquations& normal_equations() const { return equations_; }
+  const NormalEquations& normal_equations() const { return *equations_; }
   const LinearSolver& linear_solver() const { return *linear_solver_; }
 
  private:
+  // One cached structure: its exact description, layout and symbolic factorisation.
+  struct StructureSlot {
+    std::vector<int> signature;  // see WriteSignature
+    NormalEquations equations;
+    std::unique_ptr<LinearSolver> linear_solver;
+    uint64_t last_used = 0;
+  };
+  // Selects a cached slot for the problem's structure or rebuilds the least recently used one.
+  // Returns false if the symbolic analysis failed.
+  bool SelectStructure(const Problem& problem, SolverSummary* summary);
   bool Rebuild(const Problem& problem);
   void Gather(const Problem& problem, double* x) const;
   // Writes x + h into the blocks (projected on the time blocks' lower bounds).
@@ -128,8 +147,11 @@ class LevenbergMarquardt {
   double PredictedReduction();
 
   SolverOptions options_;
-  std::unique_ptr<LinearSolver> linear_solver_;
-  NormalEquations equations_;
+  std::vector<StructureSlot> slots_;
+  uint64_t use_counter_ = 0;
+  // The current slot's layout and solver.
+  NormalEquations* equations_ = nullptr;
+  LinearSolver* linear_solver_ = nullptr;
   std::vector<int> free_blocks_;  // in problem order, with their offsets in equations_
   std::vector<double> x_;         // values at the current (accepted) point
   std::vector<double> step_;      // solution of the damped system

@@ -40,6 +40,11 @@ class NormalEquations {
   bool IsBuiltFor(const Problem& problem, VariableOrdering ordering) const {
     return built_version_ == problem.structure_version() && ordering_ == ordering;
   }
+  // Declares this layout valid for the problem's current structure version: for a caller that
+  // has checked the structure is identical to the one Build() saw (LevenbergMarquardt's
+  // structure cache), so a problem rebuilt block for block and term for term keeps its pattern.
+  void Rebind(const Problem& problem) { built_version_ = problem.structure_version(); }
+  VariableOrdering ordering() const { return ordering_; }
 
   // Evaluates every term with Jacobians at the current values and fills H, g and the cost
   // sum w ||r||^2. Returns false if a term could not be evaluated or produced a non-finite

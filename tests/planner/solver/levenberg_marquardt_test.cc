@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <random>
 #include <tuple>
@@ -295,6 +296,82 @@ TEST(LevenbergMarquardtTest, FixingABlockChangesTheStructureAndIsRespected) {
   EXPECT_NEAR(pose_a[0], 3.5, 1e-8);
   EXPECT_NEAR(pose_a[1], 0.5, 1e-8);
   EXPECT_NEAR(pose_a[2], 0.375, 1e-8);
+}
+
+// A chain a0 - a1 - ... of `poses` poses: a prior on a0, unit steps along x between
+// neighbours (or, with `skip`, from a0 straight to every other pose: same counts, other graph).
+void BuildChain(Problem& problem, std::vector<std::array<double, 3>>& storage, int poses,
+                const PosePriorTerm& prior, const PoseBetweenTerm& between, bool skip = false) {
+  problem.Clear();
+  for (int i = 0; i < poses; ++i) {
+    storage[i] = {0.3 * i, 0.1 * (i % 3), 0.05 * i};
+    problem.AddPoseBlock(storage[i].data(), {0, i});
+  }
+  problem.AddTerm(&prior, 1.0, {0});
+  for (int i = 1; i < poses; ++i) problem.AddTerm(&between, 1.0, {skip ? 0 : i - 1, i});
+}
+
+TEST(LevenbergMarquardtTest, RebuiltIdenticalStructureReusesTheCachedPatternExactly) {
+  PosePriorTerm prior(1.0, 2.0, 0.5);
+  PoseBetweenTerm between(1.0, 0.0, 0.0);
+  std::vector<std::array<double, 3>> storage(8);
+  Problem problem;
+  LevenbergMarquardt lm(Options(3));  // 3 iterations: not converged, so values show any change
+  BuildChain(problem, storage, 6, prior, between);
+  SolverSummary summary = lm.Solve(problem, kClock, Duration::Max());
+  EXPECT_TRUE(summary.structure_rebuilt);
+  EXPECT_FALSE(summary.structure_reused);
+
+  BuildChain(problem, storage, 7, prior, between);  // another length: a new structure
+  summary = lm.Solve(problem, kClock, Duration::Max());
+  EXPECT_TRUE(summary.structure_rebuilt);
+  EXPECT_EQ(lm.normal_equations().num_variables(), 21);
+
+  BuildChain(problem, storage, 6, prior, between, /*skip=*/true);  // same counts, other graph
+  summary = lm.Solve(problem, kClock, Duration::Max());
+  EXPECT_TRUE(summary.structure_rebuilt);
+  EXPECT_FALSE(summary.structure_reused);
+  const std::vector<std::array<double, 3>> skip_result(storage.begin(), storage.begin() + 6);
+
+  BuildChain(problem, storage, 6, prior, between);  // the first structure again: cached
+  summary = lm.Solve(problem, kClock, Duration::Max());
+  EXPECT_FALSE(summary.structure_rebuilt);
+  EXPECT_TRUE(summary.structure_reused);
+  EXPECT_EQ(lm.normal_equations().num_variables(), 18);
+  const std::vector<std::array<double, 3>> cached(storage.begin(), storage.begin() + 6);
+
+  // The same solve by a fresh solver: bit-identical values.
+  LevenbergMarquardt fresh(Options(3));
+  BuildChain(problem, storage, 6, prior, between);
+  const SolverSummary reference = fresh.Solve(problem, kClock, Duration::Max());
+  EXPECT_EQ(summary.final_cost, reference.final_cost);
+  for (int i = 0; i < 6; ++i) {
+    for (int k = 0; k < 3; ++k) EXPECT_EQ(cached[i][k], storage[i][k]) << i << " " << k;
+  }
+  // And the skip graph was really solved as a different problem.
+  EXPECT_NE(skip_result[5][0], cached[5][0]);
+}
+
+TEST(LevenbergMarquardtTest, StructureCacheOfOneKeepsOnlyTheCurrentStructure) {
+  PosePriorTerm prior(1.0, 2.0, 0.5);
+  PoseBetweenTerm between(1.0, 0.0, 0.0);
+  std::vector<std::array<double, 3>> storage(8);
+  Problem problem;
+  SolverOptions options = Options(3);
+  options.structure_cache_size = 1;
+  LevenbergMarquardt lm(options);
+  BuildChain(problem, storage, 6, prior, between);
+  lm.Solve(problem, kClock, Duration::Max());
+  BuildChain(problem, storage, 6, prior, between);  // rebuilt, identical: reused
+  SolverSummary summary = lm.Solve(problem, kClock, Duration::Max());
+  EXPECT_TRUE(summary.structure_reused);
+  BuildChain(problem, storage, 7, prior, between);
+  summary = lm.Solve(problem, kClock, Duration::Max());
+  EXPECT_TRUE(summary.structure_rebuilt);
+  BuildChain(problem, storage, 6, prior, between);  // evicted by the 7-pose chain
+  summary = lm.Solve(problem, kClock, Duration::Max());
+  EXPECT_TRUE(summary.structure_rebuilt);
+  EXPECT_FALSE(summary.structure_reused);
 }
 
 TEST(LevenbergMarquardtTest, HeadingIsNormalisedAfterAcceptedSteps) {
