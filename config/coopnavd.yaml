@@ -271,6 +271,7 @@ planner:
       initial_damping_factor: 1.0e-4    # tau in mu0 = tau max diag(H) [1e-12, 1e6]
       linear_solver: eigen_simplicial_ldlt  # | cholmod_simplicial | cholmod_supernodal
       ordering: amd                     # amd | time_major | agent_major
+      structure_cache_size: 4           # structures (pattern + symbolic factor) kept [1, 16]
 
   # The optimiser's cost terms (planner/terms, docs/planner_terms.md). Every term has `enabled`
   # and `weight`: its cost is weight * e^2 (gamma in paper eq. 1; the graph applies

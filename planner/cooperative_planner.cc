@@ -42,6 +42,7 @@ SolverOptions ReadSolverOptions(OptionsReader& r) {
   o.ordering = r.GetEnum<VariableOrdering>("ordering", {{"amd", VariableOrdering::kAmd},
                                                         {"time_major", VariableOrdering::kTimeMajor},
                                                         {"agent_major", VariableOrdering::kAgentMajor}});
+  o.structure_cache_size = static_cast<int>(r.GetInt("structure_cache_size", 1, 16));
   return o;
 }
 
@@ -318,6 +319,7 @@ PlannerOutput CooperativePlanner::Plan(const PlannerInput& input) {
     out.status = result.status;
     out.humans_in_band = result.humans_in_band;
     out.lm_iterations = result.lm_iterations;
+    out.solver_structure_builds = result.solver_structure_builds;
     out.final_cost = result.final_cost;
     if (IsUsable(result.status)) out.command_in_base = CommandFromBand();
   } catch (...) {

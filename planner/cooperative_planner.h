@@ -82,6 +82,7 @@ struct PlannerOutput {
   Twist2D command_in_base;  // vx, vy (omnidirectional only), omega; zero unless usable
   int humans_in_band = 0;
   int lm_iterations = 0;
+  int solver_structure_builds = 0;  // CycleResult::solver_structure_builds
   double final_cost = 0.0;
   Duration elapsed;
 };

@@ -261,6 +261,7 @@ CycleResult CyclePlanner::Plan(const CycleInput& input) {
     const SolverSummary summary = solver_.Solve(problem_, *clock_, remaining);
     ++result.outer_iterations;
     result.lm_iterations += summary.iterations;
+    if (summary.structure_rebuilt) ++result.solver_structure_builds;
     result.final_cost = summary.final_cost;
     if (summary.status == SolverStatus::kNumericalFailure) {
       have_plan_ = false;  // start afresh next cycle

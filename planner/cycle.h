@@ -156,7 +156,10 @@ struct CycleResult {
   int num_poses = 0;
   int outer_iterations = 0;
   int lm_iterations = 0;
-  int structure_rebuilds = 0;
+  int structure_rebuilds = 0;  // problem graphs rebuilt (term provider's AddTerms)
+  // Of those, the ones the solver had to analyse afresh (pattern, AMD, symbolic factorisation):
+  // a rebuilt graph identical to a cached structure is not (SolverOptions::structure_cache_size).
+  int solver_structure_builds = 0;
   bool reinitialized = false;  // the robot band was initialised afresh this cycle
   double final_cost = 0.0;
   Duration elapsed;

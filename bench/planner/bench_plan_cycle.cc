@@ -52,6 +52,7 @@ void PlanCycle(benchmark::State& state, const PlannerOptions& options) {
   const PlannerInput in_a = a.Input();
   const PlannerInput in_b = b.Input();
   long iterations = 0;
+  long builds = 0;
   long cycles = 0;
   double cost = 0.0;
   bool flip = false;
@@ -63,10 +64,12 @@ void PlanCycle(benchmark::State& state, const PlannerOptions& options) {
       return;
     }
     iterations += out.lm_iterations;
+    builds += out.solver_structure_builds;
     cost += out.final_cost;
     ++cycles;
   }
   state.counters["lm_iterations"] = static_cast<double>(iterations) / std::max(cycles, 1L);
+  state.counters["structure_builds"] = static_cast<double>(builds) / std::max(cycles, 1L);
   state.counters["final_cost"] = cost / std::max(cycles, 1L);
   state.counters["poses"] = planner.bands().num_poses();
 }
@@ -75,17 +78,39 @@ void BM_PlanCycle(benchmark::State& state) {
 }
 BENCHMARK(BM_PlanCycle)->DenseRange(0, 2)->Arg(4)->Arg(8)->Arg(16)->Arg(32)->Unit(benchmark::kMillisecond);
 
-// BM_PlanCycleVariant/h/d/k: BM_PlanCycle with damping d (0 identity, 1 diagonal) and
+// BM_PlanCycleVariant/h/d/k: BM_PlanCycle with damping d (0 identity, 1 diagonal, 2 hybrid) and
 // keep_damping k (0, 1): the damping choices measured in docs/planner_solver.md.
 void BM_PlanCycleVariant(benchmark::State& state) {
   PlannerOptions options = BenchOptions(static_cast<int>(state.range(0)));
-  options.cycle.solver.damping =
-      state.range(1) == 0 ? DampingType::kIdentity : DampingType::kDiagonal;
+  options.cycle.solver.damping = static_cast<DampingType>(state.range(1));
   options.cycle.solver.keep_damping = state.range(2) != 0;
   PlanCycle(state, options);
 }
 BENCHMARK(BM_PlanCycleVariant)
-    ->ArgsProduct({{2, 4, 8, 16}, {0, 1}, {0, 1}})
+    ->ArgsProduct({{2, 4, 8, 16}, {0, 1, 2}, {0, 1}})
+    ->Unit(benchmark::kMillisecond);
+
+// BM_PlanCycleShape/h/o: BM_PlanCycle with o outer x (20 / o) inner iterations (o = 1: one
+// solve of the first structure, no resizing): where the outer loop's cost comes from.
+void BM_PlanCycleShape(benchmark::State& state) {
+  PlannerOptions options = BenchOptions(static_cast<int>(state.range(0)));
+  options.cycle.outer_iterations = static_cast<int>(state.range(1));
+  options.cycle.inner_iterations = kIterations / static_cast<int>(state.range(1));
+  PlanCycle(state, options);
+}
+BENCHMARK(BM_PlanCycleShape)
+    ->ArgsProduct({{2, 4, 8, 16}, {1, 2, 4}})
+    ->Unit(benchmark::kMillisecond);
+
+// BM_PlanCycleCache/h/c: BM_PlanCycle with a structure cache of c slots (1: only an
+// identical consecutive rebuild is reused; every length change is a full Build + Analyze).
+void BM_PlanCycleCache(benchmark::State& state) {
+  PlannerOptions options = BenchOptions(static_cast<int>(state.range(0)));
+  options.cycle.solver.structure_cache_size = static_cast<int>(state.range(1));
+  PlanCycle(state, options);
+}
+BENCHMARK(BM_PlanCycleCache)
+    ->ArgsProduct({{2, 8, 16}, {1, 4}})
     ->Unit(benchmark::kMillisecond);
 
 void BM_PlanCycleWarm(benchmark::State& state) {
@@ -187,8 +212,8 @@ void BM_PlanSolve(benchmark::State& state) {
   options.relative_cost_tolerance = 0.0;
   // Second argument: -log10 of the initial damping factor tau (4 = the solver's default).
   options.initial_damping_factor = std::pow(10.0, -static_cast<double>(state.range(1)));
-  // Third argument: 0 identity damping (mu0 = tau max diag H), 1 Marquardt's diag(H).
-  options.damping = state.range(2) == 0 ? DampingType::kIdentity : DampingType::kDiagonal;
+  // Third argument: 0 identity damping (mu0 = tau max diag H), 1 Marquardt's diag(H), 2 hybrid.
+  options.damping = static_cast<DampingType>(state.range(2));
   // Optional fourth argument: the linear solver (LinearSolverType), default Eigen LDLT.
   if (state.range(3) >= 0) options.linear_solver = static_cast<LinearSolverType>(state.range(3));
   LevenbergMarquardt lm(options);
@@ -325,7 +350,7 @@ void BM_PlanCycleCeres(benchmark::State& state) {
 }
 
 BENCHMARK(BM_PlanSolve)
-    ->ArgsProduct({{0, 1, 2, 4, 8, 16, 32}, {4, 8}, {0, 1}, {-1}})
+    ->ArgsProduct({{0, 1, 2, 4, 8, 16, 32}, {4, 8}, {0, 1, 2}, {-1}})
     ->ArgsProduct({{8, 16, 32}, {4}, {0}, {1, 2}})
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PlanCycleCeres)->DenseRange(0, 2)->Arg(4)->Arg(8)->Arg(16)->Arg(32)->Unit(benchmark::kMillisecond);

@@ -123,6 +123,10 @@ bool LevenbergMarquardt::Rebuild(const Problem& problem) {
   rhs_.assign(n, 0.0);
   product_.assign(n, 0.0);
   damped_.assign(static_cast<size_t>(equations_->pattern().nnz()), 0.0);
+  is_time_.assign(n, 0);
+  for (int b : free_blocks_) {
+    if (problem.block(b).size == kTimeBlockSize) is_time_[equations_->offset(b)] = 1;
+  }
   return true;
 }
 
@@ -217,16 +221,18 @@ SolverSummary LevenbergMarquardt::Solve(Problem& problem, const Clock& clock, Du
     return finish(SolverStatus::kConverged, ConvergenceReason::kGradient);
   }
 
-  const bool diagonal_damping = options_.damping == DampingType::kDiagonal;
+  const bool diagonal_damping = options_.damping != DampingType::kIdentity;
+  const bool hybrid_damping = options_.damping == DampingType::kHybrid;
+  double max_diagonal = 0.0;
+  for (int i = 0; i < n; ++i) {
+    max_diagonal =
+        std::max(max_diagonal, equations_->hessian_values()[equations_->diagonal_index(i)]);
+  }
+  if (max_diagonal <= 0.0) max_diagonal = 1.0;
   if (diagonal_damping) {
     mu = options_.initial_damping_factor;
   } else {
-    double max_diagonal = 0.0;
-    for (int i = 0; i < n; ++i) {
-      max_diagonal =
-          std::max(max_diagonal, equations_->hessian_values()[equations_->diagonal_index(i)]);
-    }
-    mu = options_.initial_damping_factor * (max_diagonal > 0.0 ? max_diagonal : 1.0);
+    mu = options_.initial_damping_factor * max_diagonal;
   }
   // Re-seeded: the previous solve's damping when it is lower (it learned that the problem
   // takes larger steps), never more than a fresh start would use (a damping driven up by
@@ -271,7 +277,8 @@ SolverSummary LevenbergMarquardt::Solve(Problem& problem, const Clock& clock, Du
       std::copy(values, values + damped_.size(), damped_.begin());
       for (int i = 0; i < n; ++i) {
         const int k = equations_->diagonal_index(i);
-        damped_[k] += mu * std::clamp(values[k], options_.min_diagonal, options_.max_diagonal);
+        const double d = hybrid_damping && is_time_[i] != 0 ? max_diagonal : values[k];
+        damped_[k] += mu * std::clamp(d, options_.min_diagonal, options_.max_diagonal);
       }
       solved = solved && linear_solver_->Factorize(damped_.data(), 0.0);
     } else {

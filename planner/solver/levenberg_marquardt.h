@@ -58,6 +58,12 @@ enum class ConvergenceReason : uint8_t {
 enum class DampingType : uint8_t {
   kIdentity = 0,
   kDiagonal = 1,
+  // Marquardt's clamped diag(H) on the pose variables, the identity damping's scale
+  // (max diag(H) at the start of the solve) on the time intervals: scale-free steps for poses,
+  // whose curvatures span orders of magnitude (collision hinges vs. smoothness), while the
+  // shared intervals, whose low curvature lets a scale-free step stretch the whole band, stay
+  // as stiff as under the identity damping. mu0 = tau.
+  kHybrid = 2,
 };
 
 struct SolverOptions {
@@ -158,7 +164,8 @@ class LevenbergMarquardt {
   std::vector<double> applied_;   // step actually applied (after projection)
   std::vector<double> rhs_;       // -g
   std::vector<double> product_;   // H * applied
-  std::vector<double> damped_;    // kDiagonal: H + mu D (values in H's pattern)
+  std::vector<double> damped_;    // kDiagonal, kHybrid: H + mu D (values in H's pattern)
+  std::vector<char> is_time_;     // per variable: belongs to a time block (kHybrid)
   double carried_damping_ = 0.0;  // 0: none
 };
 
