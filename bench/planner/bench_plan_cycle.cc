@@ -230,6 +230,7 @@ void BM_PlanSolve(benchmark::State& state) {
     iterations += summary.iterations;
   }
   state.counters["lm_iterations"] = summary.iterations;
+  state.counters["accepted_steps"] = summary.accepted_steps;
   state.counters["final_cost"] = summary.final_cost;
   state.counters["initial_cost"] = summary.initial_cost;
   state.counters["ms_per_iteration"] = 1e3 * total / std::max(iterations, 1L);
@@ -343,6 +344,7 @@ void BM_PlanCycleCeres(benchmark::State& state) {
     iterations += summary.num_successful_steps + summary.num_unsuccessful_steps;
   }
   state.counters["lm_iterations"] = summary.num_successful_steps + summary.num_unsuccessful_steps;
+  state.counters["accepted_steps"] = summary.num_successful_steps;
   state.counters["final_cost"] = 2.0 * summary.final_cost;  // Ceres: 1/2 sum r^2
   state.counters["initial_cost"] = 2.0 * summary.initial_cost;
   state.counters["ms_per_iteration"] = 1e3 * total / std::max(iterations, 1L);
