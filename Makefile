@@ -3,13 +3,17 @@ BUILD_DIR ?= build
 JOBS ?= 2
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=RelWithDebInfo
 
-.PHONY: demo test deps configure build bench package fuzz clean
+.PHONY: demo test test-long deps configure build bench package fuzz clean
 
 demo: build
 	./scripts/demo
 
+# Tests labelled `long` (the simulator's 20-seed behaviour runs) are left to `make test-long`.
 test: build
-	cd $(BUILD_DIR) && ctest -j$(JOBS) --output-on-failure --timeout 300
+	cd $(BUILD_DIR) && ctest -j$(JOBS) --output-on-failure --timeout 300 -LE long
+
+test-long: build
+	cd $(BUILD_DIR) && ctest -j$(JOBS) --output-on-failure --timeout 3600 -L long
 
 deps:
 	./scripts/install-deps
