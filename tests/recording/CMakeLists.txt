@@ -4,14 +4,21 @@ coopnav_add_test(NAME recording_mcap_golden_test SOURCES mcap_golden_test.cc LIB
 coopnav_add_test(NAME recording_ros2_schemas_test SOURCES ros2_schemas_test.cc
                  LIBS coopnav_recording)
 
-# Optional cross-check with Foxglove's @mcap/core (npm), not required by CI: configure with
-# -DCOOPNAV_MCAP_NODE_MODULES=/path/to/node_modules (containing @mcap/core) to enable it.
-set(COOPNAV_MCAP_NODE_MODULES "" CACHE PATH "node_modules holding @mcap/core, for an optional test")
+# Cross-check with a third-party reader, Foxglove's @mcap/core, and ROS 2 CDR decoding by our
+# schema (@foxglove/rosmsg2-serialization), from npm with the machine's Node.js: the test itself
+# installs the packages into the build tree once (mcap_core_check.sh), and SKIPs (77) when npm
+# cannot reach a registry; a disagreement with our file FAILs.
 find_program(COOPNAV_NODE node)
-if(COOPNAV_MCAP_NODE_MODULES AND COOPNAV_NODE AND EXISTS ${COOPNAV_MCAP_NODE_MODULES}/@mcap/core)
-  set(_mcap_check_file ${CMAKE_CURRENT_BINARY_DIR}/mcap_core_check_students003.mcap)
+find_program(COOPNAV_NPM npm)
+if(COOPNAV_NODE AND COOPNAV_NPM)
   add_test(NAME recording_mcap_core_crosscheck
-           COMMAND sh -c "'$<TARGET_FILE:coopnav>' import-crowd '${COOPNAV_SHARED_DIR}/data/pedestrians/students003.txt' --compression none --out '${_mcap_check_file}' 2>/dev/null && '${COOPNAV_NODE}' '${CMAKE_CURRENT_SOURCE_DIR}/mcap_core_check.js' '${_mcap_check_file}' rt/humans/tracks coopnav_msgs/msg/TrackedHumans 2161")
-  set_tests_properties(recording_mcap_core_crosscheck PROPERTIES
-    ENVIRONMENT "NODE_PATH=${COOPNAV_MCAP_NODE_MODULES}" TIMEOUT 60)
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/mcap_core_check.sh ${COOPNAV_NODE} ${COOPNAV_NPM}
+                   ${CMAKE_CURRENT_BINARY_DIR}/npm $<TARGET_FILE:coopnav>
+                   ${COOPNAV_SHARED_DIR}/data/pedestrians/students003.txt
+                   ${CMAKE_CURRENT_SOURCE_DIR}/mcap_core_check.js)
+  set_tests_properties(recording_mcap_core_crosscheck PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 400
+                       LABELS network)
+else()
+  message(STATUS "node or npm not found: recording_mcap_core_crosscheck not added "
+                 "(scripts/install-deps installs them)")
 endif()

@@ -1,7 +1,9 @@
 // Cross-check with a third-party reader: Foxglove's @mcap/core (npm). Reads an uncompressed
 // MCAP file written by coopnav twice, once streaming every record with CRC validation and once
 // through the summary and indexes, and checks both agree with what the caller expects.
-// Usage: node mcap_core_check.js FILE.mcap TOPIC TYPE COUNT   (NODE_PATH finds @mcap/core)
+// Then decodes one message by its ros2msg schema (@foxglove/rosmsg, rosmsg2-serialization).
+// Usage: node mcap_core_check.js FILE.mcap TOPIC TYPE COUNT   (NODE_PATH finds the packages;
+// tests/recording/mcap_core_check.sh installs them)
 "use strict";
 const fs = require("fs");
 const { McapStreamReader, McapIndexedReader } = require("@mcap/core");
@@ -55,25 +57,22 @@ async function main() {
   }
   if (n !== expected) fail("indexed reader read " + n);
 
-  // Decode one message by its ros2msg schema, if @foxglove/rosmsg{,2-serialization} are there.
-  let parse, MessageReader;
-  try {
-    ({ parse } = require("@foxglove/rosmsg"));
-    ({ MessageReader } = require("@foxglove/rosmsg2-serialization"));
-  } catch (e) {
-    console.log("(no @foxglove/rosmsg2-serialization: schema decode not checked)");
+  // Decode one message by its ros2msg schema with Foxglove's parser and CDR reader.
+  const { parse } = require("@foxglove/rosmsg");
+  const { MessageReader } = require("@foxglove/rosmsg2-serialization");
+  const reader = new MessageReader(parse(new TextDecoder().decode(schema.data), { ros2: true }));
+  let decoded = 0;
+  for await (const m of indexed.readMessages({ topics: [topic] })) {
+    const msg = reader.readMessage(m.data);
+    const stampNs = BigInt(msg.header.stamp.sec) * 1000000000n + BigInt(msg.header.stamp.nanosec);
+    if (stampNs !== m.logTime) fail("decoded header stamp " + stampNs + " != log time " + m.logTime);
+    if (typeof msg.header.frame_id !== "string" || msg.header.frame_id.length === 0)
+      fail("decoded message has no header.frame_id");
+    console.log("decoded one message: frame " + msg.header.frame_id + ", stamp " + stampNs);
+    decoded += 1;
+    break;
   }
-  if (parse) {
-    const reader = new MessageReader(parse(new TextDecoder().decode(schema.data), { ros2: true }));
-    for await (const m of indexed.readMessages({ topics: [topic] })) {
-      const msg = reader.readMessage(m.data);
-      const stampNs = BigInt(msg.header.stamp.sec) * 1000000000n + BigInt(msg.header.stamp.nanosec);
-      if (stampNs !== m.logTime) fail("decoded header stamp " + stampNs + " != log time " + m.logTime);
-      if (typeof msg.header.frame_id !== "string") fail("decoded message has no header.frame_id");
-      console.log("decoded one message: frame " + msg.header.frame_id + ", stamp " + stampNs);
-      break;
-    }
-  }
+  if (decoded !== 1) fail("no message to decode");
   console.log("ok: " + n + " messages on " + topic + " (" + type + "), streamed with CRCs and read by index");
 }
 

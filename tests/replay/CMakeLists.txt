@@ -8,3 +8,9 @@ target_compile_definitions(make_recordings PRIVATE COOPNAV_SHARED_DIR="${COOPNAV
 coopnav_add_test(NAME replay_daemon_test SOURCES replay_test.cc
                  LIBS coopnav_recording coopnav_transport)
 add_dependencies(replay_daemon_test coopnavd)
+
+# `coopnav sim --record` (tests/tools/sim/record_test.cc; registered here with the replay data
+# it records from, tests/replay/data/sim_corridor.yaml).
+coopnav_add_test(NAME tools_sim_record_test SOURCES ${PROJECT_SOURCE_DIR}/tests/tools/sim/record_test.cc
+                 LIBS coopnav_recording coopnav_transport)
+add_dependencies(tools_sim_record_test coopnav)

@@ -16,11 +16,14 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <map>
 #include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
 #include "common/messages.h"
+#include "recording/mcap_reader.h"
 #include "recording/mcap_writer.h"
 #include "recording/ros2_schemas.h"
 #include "tools/coopnav/crowd_import.h"
@@ -267,6 +270,52 @@ std::vector<Scenario> Scenarios(const std::string& pedestrians_dir, bool* ok) {
   return out;
 }
 
+// make_recordings --strip IN OUT TOPIC...: copies a recording without the channels of the given
+// topics (schemas, channels with their metadata, sequences and times kept). The simulator's
+// recordings carry the planner's local plans, which the replay does not read and which make up
+// most of a file's size (docs/replay.md).
+bool Strip(const std::string& in, const std::string& out, const std::set<std::string>& drop) {
+  recording::McapReader reader;
+  if (!reader.Open(in)) {
+    std::fprintf(stderr, "make_recordings: %s\n", reader.error().c_str());
+    return false;
+  }
+  recording::McapWriter writer;
+  if (!writer.Open(out, recording::McapWriterOptions{})) {
+    std::fprintf(stderr, "make_recordings: %s\n", writer.error().c_str());
+    return false;
+  }
+  std::map<uint16_t, uint16_t> schema_ids, channel_ids;  // input id -> output id
+  for (const auto& [id, channel] : reader.channels()) {
+    if (drop.contains(channel.topic)) continue;
+    const recording::mcap::Schema* schema = reader.SchemaOf(channel);
+    uint16_t schema_id = 0;
+    if (schema != nullptr) {
+      if (!schema_ids.contains(schema->id)) {
+        schema_ids[schema->id] = writer.AddSchema(schema->name, schema->encoding, schema->data);
+      }
+      schema_id = schema_ids[schema->id];
+    }
+    channel_ids[id] =
+        writer.AddChannel(schema_id, channel.topic, channel.message_encoding, channel.metadata);
+  }
+  bool ok = reader.ReadMessages([&](const recording::McapMessageView& m) {
+    const auto it = channel_ids.find(m.channel->id);
+    if (it == channel_ids.end()) return true;
+    return writer.WriteMessage(it->second, m.sequence, m.log_time, m.publish_time, m.data.data(),
+                               m.data.size());
+  });
+  if (!ok) {
+    std::fprintf(stderr, "make_recordings: %s%s\n", reader.error().c_str(),
+                 writer.error().c_str());
+  }
+  if (!writer.Close()) {
+    std::fprintf(stderr, "make_recordings: %s\n", writer.error().c_str());
+    return false;
+  }
+  return ok;
+}
+
 }  // namespace
 }  // namespace coopnav::replay_data
 
@@ -274,8 +323,15 @@ int main(int argc, char** argv) {
   if (argc < 2 || std::string(argv[1]) == "--help") {
     std::printf(
         "usage: make_recordings OUT_DIR [--pedestrians DIR]\n"
-        "Writes the synthetic input recordings of tests/replay/data/ (see the source).\n");
+        "       make_recordings --strip IN.mcap OUT.mcap TOPIC...\n"
+        "Writes the synthetic input recordings of tests/replay/data/ (see the source), or copies\n"
+        "a recording without the given topics' channels.\n");
     return argc < 2 ? 2 : 0;
+  }
+  if (std::string(argv[1]) == "--strip") {
+    if (argc < 4) return 2;
+    const std::set<std::string> drop(argv + 4, argv + argc);
+    return coopnav::replay_data::Strip(argv[2], argv[3], drop) ? 0 : 1;
   }
   std::string pedestrians = COOPNAV_SHARED_DIR "/data/pedestrians";
   if (argc >= 4 && std::string(argv[2]) == "--pedestrians") pedestrians = argv[3];

@@ -134,6 +134,63 @@ Output ReplayTwiceAndCheck(const std::string& name) {
   return o;
 }
 
+// What the input recording says about the world: the robot's recorded (simulated) poses and the
+// tracked people, both in the map frame, on the recording's timeline.
+struct World {
+  std::vector<std::pair<double, Pose2D>> robot;
+  std::vector<std::pair<double, std::vector<HumanTrack>>> humans;
+};
+
+World ReadWorld(const std::string& in) {
+  World w;
+  recording::McapReader input;
+  EXPECT_TRUE(input.Open(in)) << input.error();
+  const uint64_t t0 = input.statistics().message_start_time;
+  input.ReadMessages({{"rt/odom", "rt/humans/tracks"}}, [&](const recording::McapMessageView& m) {
+    const double t = static_cast<double>(m.log_time - t0) * 1e-9;
+    if (m.channel->topic == "rt/odom") {
+      OdometryMsg msg;
+      EXPECT_TRUE(transport::DeserializeCdr(m.data.data(), m.data.size(), &msg));
+      w.robot.push_back({t, msg.pose});
+    } else {
+      TrackedHumansMsg msg;
+      EXPECT_TRUE(transport::DeserializeCdr(m.data.data(), m.data.size(), &msg));
+      w.humans.push_back({t, msg.humans});
+    }
+    return true;
+  });
+  return w;
+}
+
+// The newest sample at or before t (the first one before the first sample).
+template <typename T>
+const T& At(const std::vector<std::pair<double, T>>& samples, double t) {
+  size_t k = 0;
+  while (k + 1 < samples.size() && samples[k + 1].first <= t) ++k;
+  return samples[k].second;
+}
+
+// The simulator's recordings (docs/replay.md, "The recordings"): the scenario's one person.
+struct Situation {
+  double t_s;
+  Twist2D command;
+  Pose2D robot;
+  Pose2D person;
+};
+
+std::vector<Situation> Situations(const Output& o, const World& w) {
+  std::vector<Situation> s;
+  for (const auto& c : o.commands) {
+    const auto& humans = At(w.humans, c.t_s);
+    EXPECT_EQ(humans.size(), 1u) << "at " << c.t_s << " s";
+    if (humans.empty()) continue;
+    s.push_back({c.t_s, c.twist, At(w.robot, c.t_s), humans[0].pose});
+  }
+  return s;
+}
+
+double Speed(const Twist2D& v) { return std::hypot(v.vx, v.vy); }
+
 bool SawState(const Output& o, NavState s) {
   return std::any_of(o.statuses.begin(), o.statuses.end(),
                      [&](const auto& st) { return st.second.state == s; });
@@ -296,6 +353,61 @@ TEST(Replay, CrowdSegment) {
   const Output o = ReplayTwiceAndCheck("crowd_students003");
   EXPECT_TRUE(SawState(o, NavState::kNavigating));
   CheckOrRefresh("crowd_students003", o);
+}
+
+// Recorded with the simulator (docs/replay.md): tests/replay/data/sim_corridor.yaml, seed 3.
+// The person walks towards the robot along the 2.5 m corridor; they meet after about 8 s.
+TEST(Replay, SimulatedCorridorCrossingSlowsDownNearThePerson) {
+  const std::string name = "sim_corridor";
+  const Output o = ReplayTwiceAndCheck(name);
+  const World w = ReadWorld(kData + "/" + name + ".mcap");
+  const std::vector<NavState> transitions = Transitions(o);
+  ASSERT_FALSE(transitions.empty());
+  EXPECT_EQ(transitions.back(), NavState::kNavigating);  // 14 s are not enough for 12 m
+  EXPECT_FALSE(SawState(o, NavState::kFailed));
+  double max_far = 0.0, sum_near = 0.0;
+  int near = 0;
+  for (const Situation& s : Situations(o, w)) {
+    const double gap = s.person.x - s.robot.x;  // the person ahead along the corridor
+    if (gap > 6.0) max_far = std::max(max_far, s.command.vx);
+    if (gap > 0.0 && gap < 2.0) {
+      sum_near += Speed(s.command);
+      ++near;
+    }
+  }
+  ASSERT_GE(near, 3) << "the person never came within 2 m ahead of the robot";
+  EXPECT_GT(max_far, 0.2) << "the robot is not commanded along the free corridor";
+  // Where the person blocks the way, the commanded speed is well below the free-corridor speed.
+  EXPECT_LT(sum_near / near, 0.5 * max_far);
+  CheckOrRefresh(name, o);
+}
+
+// Recorded with the simulator (docs/replay.md): tests/replay/data/sim_door.yaml, seed 1. The
+// person comes through the 1 m door (x = 3, |y| < 0.5) towards the robot's room.
+TEST(Replay, SimulatedDoorWaitsWhileThePersonIsInTheDoor) {
+  const std::string name = "sim_door";
+  const Output o = ReplayTwiceAndCheck(name);
+  const World w = ReadWorld(kData + "/" + name + ".mcap");
+  const std::vector<NavState> transitions = Transitions(o);
+  ASSERT_FALSE(transitions.empty());
+  EXPECT_TRUE(SawState(o, NavState::kNavigating));
+  EXPECT_FALSE(SawState(o, NavState::kFailed));
+  int in_door = 0;
+  for (const Situation& s : Situations(o, w)) {
+    const bool person_in_door = std::abs(s.person.x - 3.0) < 0.6 && std::abs(s.person.y) < 0.6;
+    if (person_in_door && s.robot.x < 2.9) {  // the robot in its room, the person in the door
+      // Not towards the door while the person is in it.
+      const double towards_door = s.command.vx * std::cos(s.robot.theta) -
+                                  s.command.vy * std::sin(s.robot.theta);
+      EXPECT_LE(towards_door, 0.1) << "at " << s.t_s << " s";
+      ++in_door;
+    }
+  }
+  EXPECT_GE(in_door, 3) << "the person was never in the door";
+  // The recorded run times out at 25 s in front of the door (docs/simulator.md: the robot often
+  // does not get through after the person), so the replay ends NAVIGATING, never FAILED.
+  EXPECT_EQ(transitions.back(), NavState::kNavigating);
+  CheckOrRefresh(name, o);
 }
 
 }  // namespace
