@@ -1,5 +1,5 @@
-// coopnavd --replay on the recordings of tests/replay/data/ (made by make_recordings.cc; see
-// docs/replay.md): each is replayed twice in two processes and the two output files must be
+// coopnavd --replay on the recordings of tests/replay/data/ (made by make_recordings.cc or by
+// `coopnav sim --record`; see docs/replay.md): each is replayed twice in two processes and the two output files must be
 // byte-identical; then the commands and statuses are checked for behaviour (limits, the stop
 // after an odometry dropout, the stop in front of a blocking person, status transitions) and
 // against the stored expectations in data/expectations.txt (command statistics, with
