@@ -306,8 +306,7 @@ bool Strip(const std::string& in, const std::string& out, const std::set<std::st
                                m.data.size());
   });
   if (!ok) {
-    std::fprintf(stderr, "make_recordings: %s%s\n", reader.error().c_str(),
-                 writer.error().c_str());
+    std::fprintf(stderr, "make_recordings: %s%s\n", reader.error().c_str(), writer.error().c_str());
   }
   if (!writer.Close()) {
     std::fprintf(stderr, "make_recordings: %s\n", writer.error().c_str());

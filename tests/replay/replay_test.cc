@@ -1,9 +1,10 @@
 // coopnavd --replay on the recordings of tests/replay/data/ (made by make_recordings.cc or by
-// `coopnav sim --record`; see docs/replay.md): each is replayed twice in two processes and the two output files must be
-// byte-identical; then the commands and statuses are checked for behaviour (limits, the stop
-// after an odometry dropout, the stop in front of a blocking person, status transitions) and
-// against the stored expectations in data/expectations.txt (command statistics, with
-// tolerances).
+// `coopnav sim --record`; see docs/replay.md): each is replayed twice in two processes and the
+// two output files must be byte-identical; then the commands and statuses are checked for
+// behaviour (limits, the stop after an odometry dropout, the stop in front of a blocking person,
+// the slow-down near a person in the corridor, waiting while a person is in the door, status
+// transitions) and against the stored expectations in data/expectations.txt (command
+// statistics, with tolerances).
 //
 // Refreshing the expectations after an intended behaviour change:
 //   build/bin/tests/replay_daemon_test --refresh
@@ -397,8 +398,8 @@ TEST(Replay, SimulatedDoorWaitsWhileThePersonIsInTheDoor) {
     const bool person_in_door = std::abs(s.person.x - 3.0) < 0.6 && std::abs(s.person.y) < 0.6;
     if (person_in_door && s.robot.x < 2.9) {  // the robot in its room, the person in the door
       // Not towards the door while the person is in it.
-      const double towards_door = s.command.vx * std::cos(s.robot.theta) -
-                                  s.command.vy * std::sin(s.robot.theta);
+      const double towards_door =
+          s.command.vx * std::cos(s.robot.theta) - s.command.vy * std::sin(s.robot.theta);
       EXPECT_LE(towards_door, 0.1) << "at " << s.t_s << " s";
       ++in_door;
     }
