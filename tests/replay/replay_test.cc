@@ -364,7 +364,8 @@ TEST(Replay, SimulatedCorridorCrossingSlowsDownNearThePerson) {
   const World w = ReadWorld(kData + "/" + name + ".mcap");
   const std::vector<NavState> transitions = Transitions(o);
   ASSERT_FALSE(transitions.empty());
-  EXPECT_EQ(transitions.back(), NavState::kNavigating);  // 14 s are not enough for 12 m
+  // The goal arrives with the first messages; 14 s are not enough for 12 m.
+  EXPECT_EQ(transitions, std::vector<NavState>{NavState::kNavigating});
   EXPECT_FALSE(SawState(o, NavState::kFailed));
   double max_far = 0.0, sum_near = 0.0;
   int near = 0;
@@ -377,13 +378,17 @@ TEST(Replay, SimulatedCorridorCrossingSlowsDownNearThePerson) {
     }
   }
   ASSERT_GE(near, 3) << "the person never came within 2 m ahead of the robot";
+  std::printf(
+      "%s: max forward command with the person > 6 m ahead %.3f m/s, mean speed with"
+      " the person < 2 m ahead %.3f m/s (%d cycles)\n",
+      name.c_str(), max_far, sum_near / near, near);
   EXPECT_GT(max_far, 0.2) << "the robot is not commanded along the free corridor";
   // Where the person blocks the way, the commanded speed is well below the free-corridor speed.
   EXPECT_LT(sum_near / near, 0.5 * max_far);
   CheckOrRefresh(name, o);
 }
 
-// Recorded with the simulator (docs/replay.md): tests/replay/data/sim_door.yaml, seed 1. The
+// Recorded with the simulator (docs/replay.md): tests/replay/data/sim_door.yaml, seed 4. The
 // person comes through the 1 m door (x = 3, |y| < 0.5) towards the robot's room.
 TEST(Replay, SimulatedDoorWaitsWhileThePersonIsInTheDoor) {
   const std::string name = "sim_door";
@@ -394,6 +399,7 @@ TEST(Replay, SimulatedDoorWaitsWhileThePersonIsInTheDoor) {
   EXPECT_TRUE(SawState(o, NavState::kNavigating));
   EXPECT_FALSE(SawState(o, NavState::kFailed));
   int in_door = 0;
+  double max_towards = -1e9;
   for (const Situation& s : Situations(o, w)) {
     const bool person_in_door = std::abs(s.person.x - 3.0) < 0.6 && std::abs(s.person.y) < 0.6;
     if (person_in_door && s.robot.x < 2.9) {  // the robot in its room, the person in the door
@@ -401,13 +407,17 @@ TEST(Replay, SimulatedDoorWaitsWhileThePersonIsInTheDoor) {
       const double towards_door =
           s.command.vx * std::cos(s.robot.theta) - s.command.vy * std::sin(s.robot.theta);
       EXPECT_LE(towards_door, 0.1) << "at " << s.t_s << " s";
+      max_towards = std::max(max_towards, towards_door);
       ++in_door;
     }
   }
   EXPECT_GE(in_door, 3) << "the person was never in the door";
-  // The recorded run times out at 25 s in front of the door (docs/simulator.md: the robot often
-  // does not get through after the person), so the replay ends NAVIGATING, never FAILED.
-  EXPECT_EQ(transitions.back(), NavState::kNavigating);
+  std::printf("%s: %d cycles with the person in the door, fastest command towards it %.3f m/s\n",
+              name.c_str(), in_door, max_towards);
+  // The recorded run ends when the simulator sees the robot within the goal tolerance (28.35 s),
+  // after the replay's last cycle (28.3 s): the replay never sees that odometry and ends
+  // NAVIGATING, having been NAVIGATING from the goal at the first message on.
+  EXPECT_EQ(transitions, std::vector<NavState>{NavState::kNavigating});
   CheckOrRefresh(name, o);
 }
 

@@ -1,10 +1,10 @@
 # A copy of config/scenarios/door.yaml cut down for a checked-in recording
 # (tests/replay/data/sim_door.mcap, docs/replay.md says how it is made): a 180-beam laser at
 # 10 Hz instead of 720 beams at 40 Hz, odometry at 20 Hz instead of 50 Hz, tracks at
-# 10 Hz instead of 100 Hz, 25 s instead of 40 s.
+# 10 Hz instead of 100 Hz, 30 s instead of 40 s.
 # World, robot and person are the original's.
 description: door crossing (replay recording cut), 1.0 m door; one cooperative person
-time_limit_s: 25.0
+time_limit_s: 30.0
 world:
   bounds_m: [-1.0, -2.5, 7.0, 2.5]
   rectangles:
