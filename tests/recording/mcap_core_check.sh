@@ -12,7 +12,12 @@ packages="@mcap/core@2.2.2 @foxglove/rosmsg@5.0.5 @foxglove/rosmsg2-serializatio
 modules=$prefix/node_modules
 stamp=$prefix/installed-packages.txt
 
-if [ "$(cat "$stamp" 2>/dev/null)" != "$packages" ]; then
+installed=yes
+[ "$(cat "$stamp" 2>/dev/null)" = "$packages" ] || installed=no
+for dir in @mcap/core @foxglove/rosmsg @foxglove/rosmsg2-serialization; do
+  [ -f "$modules/$dir/package.json" ] || installed=no
+done
+if [ "$installed" = no ]; then
   echo "installing $packages into $prefix (npm, once per build tree)"
   mkdir -p "$prefix" || exit 1
   rm -f "$stamp"
