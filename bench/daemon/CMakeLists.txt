@@ -10,3 +10,11 @@ target_link_libraries(bench_daemon_process PRIVATE coopnav_transport benchmark::
 target_compile_definitions(bench_daemon_process PRIVATE COOPNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                         COOPNAV_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
 add_dependencies(bench_daemon_process coopnavd)
+
+# Soak: 20 people at 10x input rates against a real coopnavd (docs/reliability.md).
+add_executable(bench_soak bench_soak.cc)
+coopnav_common_settings(bench_soak)
+target_link_libraries(bench_soak PRIVATE coopnav_transport)
+target_compile_definitions(bench_soak PRIVATE COOPNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                              COOPNAV_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+add_dependencies(bench_soak coopnavd)

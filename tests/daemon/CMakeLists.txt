@@ -22,3 +22,8 @@ coopnav_add_test(NAME daemon_topic_namespace_test SOURCES topic_namespace_test.c
 coopnav_add_test(NAME daemon_multi_robot_test DDS TIMEOUT 300
                  SOURCES multi_robot_test.cc LIBS coopnav_transport)
 add_dependencies(daemon_multi_robot_test coopnavd)
+# Reliability (docs/reliability.md): bad input in lockstep, publisher faults over DDS.
+coopnav_add_test(NAME daemon_bad_input_test SOURCES bad_input_test.cc LIBS coopnav_navigator)
+coopnav_add_test(NAME daemon_publisher_faults_test DDS TIMEOUT 240
+                 SOURCES publisher_faults_test.cc LIBS coopnav_transport)
+add_dependencies(daemon_publisher_faults_test coopnavd)
