@@ -406,8 +406,10 @@ TEST_F(BadInput, ClockJumpFarBackwardsStops) {
 TEST_F(BadInput, DISABLED_ClockJumpFarBackwardsRecoversWithinASecond) {
   StartMoving();
   clock_.Set(clock_.Now() - Duration::FromSeconds(10.0));
+  EXPECT_TRUE(IsZero(Cycle().command));  // the old arrivals are 10 s ahead: stale
   for (int k = 0; k < 10 && !Moving(); ++k) Cycle();
-  EXPECT_TRUE(Moving()) << ToString(nav_.Tick(clock_.Now()).cycle_status);
+  EXPECT_TRUE(Moving()) << "odometry rejected as out of order: "
+                        << nav_.perception().counters().odometry.out_of_order;
 }
 
 // BUG (reproducer, not fixed: the rule is in daemon/input_freshness.cc): after a backwards
