@@ -8,6 +8,9 @@
 // Reports: loop period p50/p99/max over consecutive cycles, the daemon's overrun counter,
 // VmRSS at start (after warm-up) and end, VmHWM, and coopnavd's CPU time from /proc/<pid>/stat
 // (utime + stime) as a share of one core and of the whole machine. Progress every 10 s.
+// The status topic keeps only the last sample, so some statuses are missed under load: the
+// period is taken over consecutive cycle counts only, and the commands' inter-arrival times
+// (one command per cycle) are reported too.
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
@@ -268,6 +271,8 @@ int Run(const Args& args) {
   Time prev_stamp;
   double rss_start = 0, cpu_start = 0, max_period = 0;
   uint64_t odom_sent = 0, scans_sent = 0, tracks_sent = 0, commands = 0, nonfinite = 0;
+  std::vector<double> cmd_gap_ms;  // command arrival intervals here (steady clock)
+  Time prev_cmd_arrival;
   uint64_t gaps = 0;  // statuses missing between two received ones (not used for periods)
 
   while (Clk::now() < end) {
@@ -286,6 +291,10 @@ int Run(const Args& args) {
     while (auto c = cmd_r.queue().TryPop()) {
       cmd = c->msg.twist;
       ++commands;
+      if (measuring && !prev_cmd_arrival.IsZero()) {
+        cmd_gap_ms.push_back((c->arrival - prev_cmd_arrival).Milliseconds());
+      }
+      prev_cmd_arrival = c->arrival;
       if (!IsFinite(cmd)) ++nonfinite;
     }
     while (auto s = status_r.queue().TryPop()) {
@@ -393,6 +402,9 @@ int Run(const Args& args) {
               static_cast<unsigned long long>(gaps));
   std::printf("loop period: p50 %.2f ms, p99 %.2f ms, max %.2f ms\n", Percentile(period_ms, 0.5),
               Percentile(period_ms, 0.99), max_period);
+  std::printf("command inter-arrival (DDS included): p50 %.2f ms, p99 %.2f ms, max %.2f ms\n",
+              Percentile(cmd_gap_ms, 0.5), Percentile(cmd_gap_ms, 0.99),
+              cmd_gap_ms.empty() ? 0.0 : *std::max_element(cmd_gap_ms.begin(), cmd_gap_ms.end()));
   std::printf("overruns during the measurement: %llu (total %llu)\n",
               static_cast<unsigned long long>(last_overruns - first_overruns),
               static_cast<unsigned long long>(last_overruns));
