@@ -208,8 +208,8 @@ int Run(const Args& args) {
   transport::Reader<PlannerStatusMsg> status_r(*participant, "rt/coopnav/status", ro);
   map_w.Write(HallMap());
 
-  std::vector<std::string> argv_s = {std::string(COOPNAV_BIN_DIR) + "/coopnavd", "--config",
-                                     config, "--domain", std::to_string(args.domain)};
+  std::vector<std::string> argv_s = {std::string(COOPNAV_BIN_DIR) + "/coopnavd", "--config", config,
+                                     "--domain", std::to_string(args.domain)};
   std::vector<char*> argv;
   for (auto& a : argv_s) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -229,10 +229,11 @@ int Run(const Args& args) {
     waitpid(pid, nullptr, 0);
     return 3;
   }
-  std::printf("bench_soak: coopnavd pid %d, %d people, inputs x%.1f (odom %.0f Hz, scan and "
-              "tracks %.0f Hz), warm-up %.0f s, measuring %.0f s; load %s\n",
-              pid, args.humans, args.rate_multiplier, 50 * args.rate_multiplier,
-              20 * args.rate_multiplier, args.warmup_s, args.duration_s, LoadAverage().c_str());
+  std::printf(
+      "bench_soak: coopnavd pid %d, %d people, inputs x%.1f (odom %.0f Hz, scan and "
+      "tracks %.0f Hz), warm-up %.0f s, measuring %.0f s; load %s\n",
+      pid, args.humans, args.rate_multiplier, 50 * args.rate_multiplier, 20 * args.rate_multiplier,
+      args.warmup_s, args.duration_s, LoadAverage().c_str());
   std::fflush(stdout);
 
   SystemClock system_clock;
@@ -338,10 +339,10 @@ int Run(const Args& args) {
     if (t >= next_sensor) {
       scan.header.stamp = now;
       for (size_t i = 0; i < scan.ranges_m.size(); ++i) {
-        scan.ranges_m[i] = Beam(robot.Position(),
-                                robot.theta + scan.angle_min_rad +
-                                    static_cast<double>(i) * scan.angle_increment_rad,
-                                people);
+        scan.ranges_m[i] = Beam(
+            robot.Position(),
+            robot.theta + scan.angle_min_rad + static_cast<double>(i) * scan.angle_increment_rad,
+            people);
       }
       scan_w.Write(scan);
       ++scans_sent;
@@ -366,13 +367,14 @@ int Run(const Args& args) {
     }
     if (measuring && t >= next_progress) {
       next_progress += std::chrono::seconds(10);
-      std::printf("%5.0f s: cycles %llu, period p50 %.1f p99 %.1f max %.1f ms, overruns %llu, "
-                  "VmRSS %.1f MB, load %s\n",
-                  std::chrono::duration<double>(t - measure_from).count(),
-                  static_cast<unsigned long long>(cycles), Percentile(period_ms, 0.5),
-                  Percentile(period_ms, 0.99), max_period,
-                  static_cast<unsigned long long>(last_overruns - first_overruns),
-                  ProcStatusMb(pid, "VmRSS:"), LoadAverage().c_str());
+      std::printf(
+          "%5.0f s: cycles %llu, period p50 %.1f p99 %.1f max %.1f ms, overruns %llu, "
+          "VmRSS %.1f MB, load %s\n",
+          std::chrono::duration<double>(t - measure_from).count(),
+          static_cast<unsigned long long>(cycles), Percentile(period_ms, 0.5),
+          Percentile(period_ms, 0.99), max_period,
+          static_cast<unsigned long long>(last_overruns - first_overruns),
+          ProcStatusMb(pid, "VmRSS:"), LoadAverage().c_str());
       std::fflush(stdout);
     }
     if (waitpid(pid, nullptr, WNOHANG) == pid) {
@@ -410,8 +412,8 @@ int Run(const Args& args) {
               static_cast<unsigned long long>(last_overruns));
   std::printf("VmRSS start %.1f MB, end %.1f MB (%+.1f MB), VmHWM %.1f MB\n", rss_start, rss_end,
               rss_end - rss_start, hwm);
-  std::printf("coopnavd CPU: %.1f s over %.0f s = %.1f %% of one core, %.1f %% of %ld cores\n",
-              cpu, elapsed, 100.0 * cpu / elapsed, 100.0 * cpu / elapsed / cores, cores);
+  std::printf("coopnavd CPU: %.1f s over %.0f s = %.1f %% of one core, %.1f %% of %ld cores\n", cpu,
+              elapsed, 100.0 * cpu / elapsed, 100.0 * cpu / elapsed / cores, cores);
   std::printf("commands received %llu, non-finite %llu; coopnavd exit %d; load %s\n",
               static_cast<unsigned long long>(commands), static_cast<unsigned long long>(nonfinite),
               WIFEXITED(status) ? WEXITSTATUS(status) : -1, LoadAverage().c_str());

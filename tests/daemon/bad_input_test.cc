@@ -76,8 +76,10 @@ double ResidentMb() {
 // A Navigator plus a robot that does what it is told, with switches for each input.
 class BadInput : public ::testing::Test {
  protected:
-  BadInput() : options_(TestOptions()), clock_(Time::FromSeconds(1000.0)),
-               nav_(options_, &clock_, /*worker_threaded=*/false) {}
+  BadInput()
+      : options_(TestOptions()),
+        clock_(Time::FromSeconds(1000.0)),
+        nav_(options_, &clock_, /*worker_threaded=*/false) {}
 
   OdometryMsg GoodOdom(Time now) const {
     OdometryMsg o;
@@ -164,7 +166,10 @@ TEST_F(BadInput, NonFiniteOdometryIsDroppedThenStale) {
     clock_.Advance(Duration::FromSeconds(0.1));
     const Time now = clock_.Now();
     OdometryMsg o = GoodOdom(now);
-    if (k % 2 == 0) o.pose.theta = fields[k % 3]; else o.twist.vx = fields[(k + 1) % 3];
+    if (k % 2 == 0)
+      o.pose.theta = fields[k % 3];
+    else
+      o.twist.vx = fields[(k + 1) % 3];
     nav_.OnOdometry(o, now);
     const TickOutput& out = CycleAt(now);
     ASSERT_TRUE(IsFinite(*nav_.perception().odometry().Newest()));
@@ -173,8 +178,7 @@ TEST_F(BadInput, NonFiniteOdometryIsDroppedThenStale) {
     if (k >= 2) {
       EXPECT_EQ(out.cycle_status, CycleStatus::kStaleInput) << "cycle " << k;
       EXPECT_TRUE(IsZero(out.command)) << "cycle " << k;
-      EXPECT_NE(out.status.reason.find("odometry stale"), std::string::npos)
-          << out.status.reason;
+      EXPECT_NE(out.status.reason.find("odometry stale"), std::string::npos) << out.status.reason;
     }
   }
   EXPECT_EQ(nav_.state(), NavState::kNavigating);  // stale is a stop, not a failure
@@ -204,18 +208,25 @@ TEST_F(BadInput, ScanGeometryGarbageIsStaleButBadRangesAreTolerated) {
     const Time now = clock_.Now();
     LaserScanMsg s = GoodScan(now);
     switch (k % 4) {
-      case 0: s.angle_increment_rad = NAN; break;
-      case 1: s.angle_min_rad = INFINITY; break;
-      case 2: s.range_max_m = -1.0f; break;
-      default: s.range_min_m = NAN; break;
+      case 0:
+        s.angle_increment_rad = NAN;
+        break;
+      case 1:
+        s.angle_min_rad = INFINITY;
+        break;
+      case 2:
+        s.range_max_m = -1.0f;
+        break;
+      default:
+        s.range_min_m = NAN;
+        break;
     }
     const TickOutput& out = CycleAt(now, [&](Time at) { nav_.OnScan(s, at); });
     // scan_timeout_s 0.5: from the 5th cycle (0.5 s < age) on, zero.
     if (k >= 5) {
       EXPECT_EQ(out.cycle_status, CycleStatus::kStaleInput);
       EXPECT_TRUE(IsZero(out.command));
-      EXPECT_NE(out.status.reason.find("laser scan stale"), std::string::npos)
-          << out.status.reason;
+      EXPECT_NE(out.status.reason.find("laser scan stale"), std::string::npos) << out.status.reason;
     }
   }
   EXPECT_EQ(nav_.perception().counters().obstacle_map.scans_rejected, rejected_before + 8);
@@ -236,8 +247,8 @@ TEST_F(BadInput, HundredThousandBeamScan) {
     const TickOutput& out = CycleAt(now, [&](Time at) {
       const auto t0 = std::chrono::steady_clock::now();
       nav_.OnScan(s, at);
-      insert_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
-                      .count();
+      insert_ms =
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     });
     std::printf("100000-beam scan inserted in %.1f ms, cycle status %s\n", insert_ms,
                 std::string(ToString(out.cycle_status)).c_str());
@@ -275,9 +286,9 @@ TEST_F(BadInput, ThousandHertzTracksWithTwoHundredPeopleAreBounded) {
       }
       const auto t0 = std::chrono::steady_clock::now();
       const TickOutput& out = Cycle();
-      *max_tick_ms = std::max(*max_tick_ms, std::chrono::duration<double, std::milli>(
-                                                std::chrono::steady_clock::now() - t0)
-                                                .count());
+      *max_tick_ms = std::max(
+          *max_tick_ms,
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
       // max_humans caps each message (the nearest are kept); people dropped from later messages
       // stay until lost_timeout_s, so the total is bounded by the ids seen within that time.
       size_t updated = 0;
@@ -299,11 +310,11 @@ TEST_F(BadInput, ThousandHertzTracksWithTwoHundredPeopleAreBounded) {
   const double rss_before = ResidentMb();
   flood(40, &max_ms);
   const double rss_after = ResidentMb();
-  std::printf("tracks flood: max cycle %.1f ms, RSS %.1f -> %.1f MB, tracks max %zu, over "
-              "capacity %llu\n",
-              max_ms, rss_before, rss_after, max_tracks_seen,
-              static_cast<unsigned long long>(
-                  nav_.perception().counters().tracks.over_capacity));
+  std::printf(
+      "tracks flood: max cycle %.1f ms, RSS %.1f -> %.1f MB, tracks max %zu, over "
+      "capacity %llu\n",
+      max_ms, rss_before, rss_after, max_tracks_seen,
+      static_cast<unsigned long long>(nav_.perception().counters().tracks.over_capacity));
   EXPECT_GE(nav_.perception().tracks().size(), cap);
   // Every message had 200 - 32 too many (a few fewer when one stood inside the robot).
   EXPECT_GE(nav_.perception().counters().tracks.over_capacity, 60u * 100u * (200u - cap) * 9 / 10);
@@ -424,8 +435,8 @@ TEST_F(BadInput, DISABLED_ClockJumpSlightlyBackwardsThenInputsStopStopsWithinTim
     const TickOutput& out = Cycle();
     // 0.3 s of loop time without any odometry (timeout 0.25 s) must stop the robot.
     if (k >= 3) {
-      EXPECT_TRUE(IsZero(out.command)) << "cycle " << k << " after the jump: "
-                                       << ToString(out.cycle_status);
+      EXPECT_TRUE(IsZero(out.command))
+          << "cycle " << k << " after the jump: " << ToString(out.cycle_status);
     }
   }
 }

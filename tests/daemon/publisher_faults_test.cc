@@ -65,8 +65,7 @@ class FaultyRobot {
         tracks_(*participant_, "rt/humans/tracks", transport::TopicKind::kSensor),
         map_(*participant_, "rt/map", transport::TopicKind::kLatched),
         goal_(*participant_, "rt/goal_pose", transport::TopicKind::kEvent),
-        cmd_(*participant_, "rt/cmd_vel",
-             FakeRobot::Opts(transport::TopicKind::kCommand, 4096)),
+        cmd_(*participant_, "rt/cmd_vel", FakeRobot::Opts(transport::TopicKind::kCommand, 4096)),
         status_(*participant_, "rt/coopnav/status",
                 FakeRobot::Opts(transport::TopicKind::kLatched, 4096)) {
     OccupancyGridMsg map;  // 16 x 8 m, walls along the long sides
@@ -148,9 +147,7 @@ class FaultyRobot {
   };
   const std::vector<Command>& commands() const { return commands_; }
   const std::vector<Status>& statuses() const { return statuses_; }
-  bool Moving() const {
-    return !commands_.empty() && std::abs(commands_.back().twist.vx) > 0.05;
-  }
+  bool Moving() const { return !commands_.empty() && std::abs(commands_.back().twist.vx) > 0.05; }
 
  private:
   Clk::duration Period(double nominal_hz) const {
@@ -186,8 +183,8 @@ class FaultyRobot {
 struct StopCase {
   Input input;
   const char* name;
-  double timeout_s;        // safety.<input>_timeout_s in the shipped configuration
-  const char* reason;      // InputFreshness's description of it
+  double timeout_s;    // safety.<input>_timeout_s in the shipped configuration
+  const char* reason;  // InputFreshness's description of it
 };
 
 class PublisherStops : public ::testing::TestWithParam<StopCase> {};
@@ -218,9 +215,9 @@ TEST_P(PublisherStops, ZeroWithinOneCycleOfTheTimeoutThenResumes) {
     const auto& cmd = robot.commands()[k];
     ASSERT_TRUE(IsFinite(cmd.twist));
     if (cmd.at > deadline && cmd.at < resumed) {
-      EXPECT_EQ(cmd.twist, Twist2D{}) << "moving "
-                                      << std::chrono::duration<double>(cmd.at - fault).count()
-                                      << " s after the fault";
+      EXPECT_EQ(cmd.twist, Twist2D{})
+          << "moving " << std::chrono::duration<double>(cmd.at - fault).count()
+          << " s after the fault";
       ++zero_after_deadline;
     }
   }
@@ -283,8 +280,9 @@ TEST(PublisherFaults, RepeatedOdometryStallsStopAndResumeEachTime) {
 
 // Every publisher at 10x its rate (odometry 500 Hz, scans and tracks 200 Hz) for 12 s while
 // navigating: the loop keeps ~10 Hz (cycle_count against the statuses' stamps), the median
-// period is the 100 ms period, no cycle takes 2.5 periods, fewer than 10 % overrun, commands are finite and within the profile's limits, and VmRSS
-// does not grow by more than 16 MB from the flood's 2nd second to its end.
+// period is the 100 ms period, no cycle takes 2.5 periods, fewer than 10 % overrun, commands are
+// finite and within the profile's limits, and VmRSS does not grow by more than 16 MB from the
+// flood's 2nd second to its end.
 TEST(PublisherFaults, FloodAtTenTimesTheRateKeepsTheLoopRateAndMemory) {
   const std::string config = StatusEveryCycleConfig();
   FaultyRobot robot;
@@ -318,17 +316,18 @@ TEST(PublisherFaults, FloodAtTenTimesTheRateKeepsTheLoopRateAndMemory) {
   const double p50 = period_ms[period_ms.size() / 2];
   const double p99 = period_ms[std::min(period_ms.size() - 1, period_ms.size() * 99 / 100)];
   const uint64_t overruns = last.overrun_count - first.overrun_count;
-  std::printf("flood: %.2f Hz over %.1f s, period p50 %.1f p99 %.1f max %.1f ms, overruns %llu, "
-              "VmRSS %.1f -> %.1f MB\n",
-              rate_hz, span_s, p50, p99, period_ms.back(),
-              static_cast<unsigned long long>(overruns), rss_start, rss_end);
+  std::printf(
+      "flood: %.2f Hz over %.1f s, period p50 %.1f p99 %.1f max %.1f ms, overruns %llu, "
+      "VmRSS %.1f -> %.1f MB\n",
+      rate_hz, span_s, p50, p99, period_ms.back(), static_cast<unsigned long long>(overruns),
+      rss_start, rss_end);
   EXPECT_GT(rate_hz, 9.0);
   // An overrun re-anchors the loop (a 150 ms period): on the shared 2-core machine a few happen,
   // so p99 is reported, and the median and the worst case are asserted.
   EXPECT_NEAR(p50, 100.0, 5.0);
   EXPECT_LT(period_ms.back(), 250.0);
-  EXPECT_LT(static_cast<double>(overruns), 0.1 * static_cast<double>(last.cycle_count -
-                                                                       first.cycle_count));
+  EXPECT_LT(static_cast<double>(overruns),
+            0.1 * static_cast<double>(last.cycle_count - first.cycle_count));
   EXPECT_LT(rss_end - rss_start, 16.0);
   const double vmax = 0.7 + 1e-9;  // pr2 profile
   int moving = 0;
