@@ -278,6 +278,8 @@ planner:
     budget_ms: 50.0             # wall-clock budget of one cycle [1, 1000] ms
     cruise_speed_mps: 0.7       # spacing of a new robot band; capped at the robot's max speed
     reinit_goal_moved_m: 1.0    # re-initialise the robot band when the local goal jumps [0.01, 100]
+    reinit_slow_factor: 1.5     # re-initialise when the band takes this x a fresh one [0 = off, 100]
+    keep_right_m: 0.4           # fresh bands start bulged to the right (robot; people walking towards it) [0 = off, 5]
     human_jump_m: 1.0           # re-initialise a human band when its track jumps [0.01, 100]
     feasibility_check_poses: 3  # robot poses checked for collisions before commanding [1, 100]
     solver:                     # Levenberg-Marquardt (planner/solver, docs/planner_solver.md)
@@ -324,6 +326,10 @@ planner:
       # at 1 a backward step of 0.1 m costs 0.01 and the robot backed away from an oncoming
       # person in the confined corridor test; 1000 makes it wait instead (behaviour_test.cc).
       weight: 1000.0
+
+    heading_alignment:            # omnidirectional only: r = lateral displacement in the mean-
+      enabled: true               # heading frame, so the base faces where it drives (without it
+      weight: 20.0                # the PR2 drove crabwise, yaw up to 1 rad off the corridor)
 
     robot_time_optimal:           # r = dt
       enabled: true
