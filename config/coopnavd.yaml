@@ -385,7 +385,10 @@ planner:
       # forward_drive at 1000 (the robot may not back away) 100 still gave 0.54 m; 200 keeps
       # >= 0.6 m at every pose (tests/planner/behaviour_test.cc; tried 20 / 50 / 100 / 200 / 400).
       weight: 200.0
-      min_distance_m: 0.6         # d_s [0, 5]
+      # 0.75, not the references' 0.6: in closed loop the realised distance falls short of the
+      # soft target (tracker lag ~0.25 m, people walking their own path): with 0.6 the corridor
+      # gave 0.46-0.60 m over seeds 1-5, with 0.75 0.61-0.77 m (sim_behaviour_test wants >= 0.6).
+      min_distance_m: 0.75        # d_s [0, 5]
 
     human_human_safety:           # below(|pk - pl| - rk - rl, d_hh, eps)
       enabled: true
