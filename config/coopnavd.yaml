@@ -13,6 +13,14 @@ dds:
   profiles_file: dds/coopnav_profiles.xml   # Fast DDS XML profiles; "" = Fast DDS defaults
   profile: coopnav_default                  # coopnav_default | coopnav_localhost | coopnav_shm
                                             # | coopnav_discovery_client (docs/multi_robot.md)
+  security:                                 # DDS Security (docs/security.md); paths relative to this file
+    enabled: false                          # true: authenticate, access-control and encrypt everything
+    identity_ca: ""                         # PEM CA certificate that signs participant certificates
+    certificate: ""                         # PEM identity certificate of coopnavd
+    private_key: ""                         # PEM private key of that certificate
+    permissions_ca: ""                      # PEM CA certificate that signs governance and permissions
+    governance: ""                          # S/MIME signed governance (.p7s)
+    permissions: ""                         # S/MIME signed permissions (.p7s)
 
 topics:                                     # DDS topic names (ROS 2 topic /x is DDS rt/x)
   # Several robots on one DDS domain: a namespace per robot ("robot1" or "fleet/robot1";
@@ -289,6 +297,7 @@ planner:
       initial_damping_factor: 1.0e-4    # tau in mu0 = tau max diag(H) [1e-12, 1e6]
       linear_solver: eigen_simplicial_ldlt  # | cholmod_simplicial | cholmod_supernodal
       ordering: amd                     # amd | time_major | agent_major
+      structure_cache_size: 4           # structures (pattern + symbolic factor) kept [1, 16]
 
   # The optimiser's cost terms (planner/terms, docs/planner_terms.md). Every term has `enabled`
   # and `weight`: its cost is weight * e^2 (gamma in paper eq. 1; the graph applies
