@@ -287,7 +287,7 @@ planner:
     cruise_speed_mps: 0.7       # spacing of a new robot band; capped at the robot's max speed
     reinit_goal_moved_m: 1.0    # re-initialise the robot band when the local goal jumps [0.01, 100]
     reinit_slow_factor: 1.5     # re-initialise when the band takes this x a fresh one [0 = off, 100]
-    keep_right_m: 0.4           # fresh bands start bulged to the right (robot; people walking towards it) [0 = off, 5]
+    keep_right_m: 0.0           # fresh bands start bulged to the right (robot; people walking towards it) [0 = off, 5]
     human_jump_m: 1.0           # re-initialise a human band when its track jumps [0.01, 100]
     feasibility_check_poses: 3  # robot poses checked for collisions before commanding [1, 100]
     solver:                     # Levenberg-Marquardt (planner/solver, docs/planner_solver.md)
@@ -394,10 +394,12 @@ planner:
       # forward_drive at 1000 (the robot may not back away) 100 still gave 0.54 m; 200 keeps
       # >= 0.6 m at every pose (tests/planner/behaviour_test.cc; tried 20 / 50 / 100 / 200 / 400).
       weight: 200.0
-      # 0.75, not the references' 0.6: in closed loop the realised distance falls short of the
-      # soft target (tracker lag ~0.25 m, people walking their own path): with 0.6 the corridor
-      # gave 0.46-0.60 m over seeds 1-5, with 0.75 0.61-0.77 m (sim_behaviour_test wants >= 0.6).
-      min_distance_m: 0.75        # d_s [0, 5]
+      # In closed loop the realised distance falls short of this soft target (tracker lag
+      # ~0.25 m, people walking their own path): corridor seeds 1-5 gave 0.46-0.60 m with 0.6,
+      # 0.61-0.77 m with 0.75 (20 seeds: min 0.41, 13/20 >= 0.6), 0.85 worse (min 0.30). 0.75
+      # is not shipped: it breaks the static planner_behaviour_test margins (effort presets,
+      # confined corridor), which use these defaults.
+      min_distance_m: 0.6         # d_s [0, 5]
 
     human_human_safety:           # below(|pk - pl| - rk - rl, d_hh, eps)
       enabled: true

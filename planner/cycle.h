@@ -96,7 +96,7 @@ struct CycleOptions {
   // Re-initialise the robot band when its duration exceeds this many times a fresh band's
   // (straight at cruise speed): a warm start that slowed into "retreat and wait" stays in that
   // local minimum after the reason is gone (0: never).
-  double reinit_slow_factor = 0.0;
+  double reinit_slow_factor = 1.5;
   // A freshly initialised robot band with people in band slots, and the fresh band of a person
   // walking towards the robot, start bulged this far to their right (keep right, both agents):
   // the joint problem head-on is nearly symmetric and otherwise flips sides between cycles. 0 = off
