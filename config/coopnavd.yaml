@@ -286,8 +286,13 @@ planner:
     budget_ms: 50.0             # wall-clock budget of one cycle [1, 1000] ms
     cruise_speed_mps: 0.7       # spacing of a new robot band; capped at the robot's max speed
     reinit_goal_moved_m: 1.0    # re-initialise the robot band when the local goal jumps [0.01, 100]
-    reinit_slow_factor: 1.5     # re-initialise when the band takes this x a fresh one [0 = off, 100]
-    keep_right_m: 0.0           # fresh bands start bulged to the right (robot; people walking towards it) [0 = off, 5]
+    # Re-initialise the robot band when it takes this many times a fresh one (a stale
+    # "retreat and wait" band after the person has passed). [0 = off, 100]
+    reinit_slow_factor: 1.5
+    # Fresh bands start bulged this far to their right (robot; people walking towards it) so
+    # re-initialisations agree on the passing side. 0.4 helped the corridor in closed loop but
+    # breaks static planner_behaviour_test cases, so off. [0 = off, 5] m
+    keep_right_m: 0.0
     human_jump_m: 1.0           # re-initialise a human band when its track jumps [0.01, 100]
     feasibility_check_poses: 3  # robot poses checked for collisions before commanding [1, 100]
     solver:                     # Levenberg-Marquardt (planner/solver, docs/planner_solver.md)

@@ -34,7 +34,8 @@ constexpr double kCruiseMps = 0.7;  // planner.cycle.cruise_speed_mps (= the PR2
 // offset when the person is 3 m away < 0.1 m in 20/20 (min 0.003 m); slower than cruise at the
 // closest approach in 20/20 (<= 0.25 m/s), but no acceleration within 5 s after in 11/20.
 // After branch behave (first-interval trim in PrunePassed, heading alignment + forward drive for
-// omnidirectional bases, keep-right fresh bands, slow-band re-initialisation, d_s 0.75), seeds
+// omnidirectional bases, slow-band re-initialisation, and — not shipped — keep_right_m 0.4 and
+// d_s 0.75; the shipped config gives 3/4 successes, min 0.42-0.52 m over seeds 1-4), seeds
 // 1-20: success 20/20, 0 collisions, aside at 3 m >= 0.134 m in 20/20, passing speed <= 0.48
 // m/s, acceleration after in 20/20; min surface 0.407 m (mean 0.640), >= 0.6 m in 13/20 only
 // (d_s 0.85 was worse: min 0.297 m). Still DISABLED_ for the distance alone.
