@@ -150,14 +150,8 @@ CycleResult CyclePlanner::Plan(const CycleInput& input) {
 
   // Robot band: warm start (prune what the elapsed time has consumed, pose 0 := measured) or
   // fresh initialisation when there is no usable previous plan or the goal jumped.
-  bool reinit = !have_plan_ || (input.goal_in_map.Position() - last_goal_.Position()).Norm() >
-                                   options_.reinit_goal_moved_m;
-  if (!reinit && options_.reinit_slow_factor > 0.0) {
-    const double fresh_s = (input.goal_in_map.Position() - input.robot_pose_in_map.Position()).Norm() /
-                           std::max(options_.cruise_speed_mps, 1e-3);
-    const double elapsed_s = std::max((input.stamp - last_stamp_).Seconds(), 0.0);
-    reinit = bands_.duration_s() - elapsed_s > options_.reinit_slow_factor * fresh_s + options_.dt_ref_s;
-  }
+  const bool reinit = !have_plan_ || (input.goal_in_map.Position() - last_goal_.Position()).Norm() >
+                                         options_.reinit_goal_moved_m;
   if (reinit) {
     bands_.InitializeRobot(input.robot_pose_in_map, input.goal_in_map, options_.cruise_speed_mps,
                            options_.dt_ref_s, options_.min_poses);
@@ -210,12 +204,6 @@ CycleResult CyclePlanner::Plan(const CycleInput& input) {
       const int before = bands_.num_poses(agent);
       bands_.InitializeHuman(agent, human.pose_in_map, human.predicted_path,
                              options_.human_horizon_s);
-      const Vec2 to_robot = input.robot_pose_in_map.Position() - human.pose_in_map.Position();
-      const int m = bands_.num_poses(agent);
-      const Vec2 walk = bands_.pose2d(agent, m - 1).Position() - human.pose_in_map.Position();
-      if (options_.keep_right_m > 0.0 && walk.Dot(to_robot) > 0.0) {
-        bands_.BulgeRight(agent, options_.keep_right_m);
-      }
       if (bands_.num_poses(agent) != before) structure_dirty_ = true;
     } else {
       bands_.SetPose(agent, 0, human.pose_in_map);
@@ -226,9 +214,6 @@ CycleResult CyclePlanner::Plan(const CycleInput& input) {
     }
   }
 
-  if (reinit && count > 0 && options_.keep_right_m > 0.0) {
-    bands_.BulgeRight(0, options_.keep_right_m);
-  }
   if (structure_dirty_) {
     RebuildProblem();
     ++result.structure_rebuilds;

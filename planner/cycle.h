@@ -93,14 +93,6 @@ struct CycleOptions {
   double max_backward_speed_mps = 0.2;
   double max_angular_speed_rps = 1.2;
   double reinit_goal_moved_m = 1.0;  // re-initialise the robot band when the goal jumps
-  // Re-initialise the robot band when its duration exceeds this many times a fresh band's
-  // (straight at cruise speed): a warm start that slowed into "retreat and wait" stays in that
-  // local minimum after the reason is gone (0: never).
-  double reinit_slow_factor = 1.5;
-  // A freshly initialised robot band with people in band slots, and the fresh band of a person
-  // walking towards the robot, start bulged this far to their right (keep right, both agents):
-  // the joint problem head-on is nearly symmetric and otherwise flips sides between cycles. 0 = off
-  double keep_right_m = 0.0;
   double human_jump_m = 1.0;         // re-initialise a human band when its track jumps
   double human_horizon_s = 5.0;      // human bands cover their prediction up to this time
   EffortSharing effort_sharing = EffortSharing::kRobotTakesLoad;
