@@ -22,6 +22,9 @@ coopnav_add_test(NAME daemon_topic_namespace_test SOURCES topic_namespace_test.c
 coopnav_add_test(NAME daemon_multi_robot_test DDS TIMEOUT 300
                  SOURCES multi_robot_test.cc LIBS coopnav_transport)
 add_dependencies(daemon_multi_robot_test coopnavd)
+# Two daemons and a discovery server at once: run it alone so that the rest of `ctest -j2` does
+# not starve their planning loops (the planner stall under load, see docs/planner.md, is open).
+set_tests_properties(daemon_multi_robot_test PROPERTIES RUN_SERIAL TRUE)
 # Reliability (docs/reliability.md): bad input in lockstep, publisher faults over DDS.
 coopnav_add_test(NAME daemon_bad_input_test SOURCES bad_input_test.cc LIBS coopnav_navigator)
 coopnav_add_test(NAME daemon_publisher_faults_test DDS TIMEOUT 240
