@@ -31,6 +31,7 @@
 #include <thread>
 #include <vector>
 
+#include "bench/daemon/hall_scene.h"
 #include "common/messages.h"
 #include "transport/participant.h"
 #include "transport/typed.h"
@@ -41,7 +42,10 @@ namespace coopnav {
 namespace {
 
 constexpr int kDomain = 202;
-constexpr double kX0 = -2.0, kX1 = 18.0, kY0 = -5.0, kY1 = 5.0;
+using bench_hall::kX0;
+using bench_hall::kX1;
+using bench_hall::kY0;
+using bench_hall::kY1;
 
 std::string WriteConfig() {
   const std::string dir = std::string(COOPNAV_SOURCE_DIR) + "/config/";
@@ -89,35 +93,7 @@ double Percentile(std::vector<double> v, double p) {
   return v[std::min(v.size() - 1, static_cast<size_t>(p * static_cast<double>(v.size())))];
 }
 
-OccupancyGridMsg HallMap() {
-  OccupancyGridMsg m;
-  m.header.frame_id = "map";
-  m.resolution_m = 0.05f;
-  m.width = static_cast<uint32_t>(std::lround((kX1 - kX0) / 0.05));
-  m.height = static_cast<uint32_t>(std::lround((kY1 - kY0) / 0.05));
-  m.origin = {kX0, kY0, 0.0};
-  m.data.assign(static_cast<size_t>(m.width) * m.height, 0);
-  for (uint32_t x = 0; x < m.width; ++x) m.data[x] = m.data[(m.height - 1) * m.width + x] = 100;
-  for (uint32_t y = 0; y < m.height; ++y)
-    m.data[y * m.width] = m.data[y * m.width + m.width - 1] = 100;
-  return m;
-}
-
-// Distance along a ray to the hall's walls or the nearest person (discs of 0.3 m).
-float Ray(Vec2 p, double a, const std::vector<Vec2>& people) {
-  const double c = std::cos(a), s = std::sin(a);
-  double d = 1e9;
-  if (c > 1e-9) d = std::min(d, (kX1 - p.x) / c);
-  if (c < -1e-9) d = std::min(d, (kX0 - p.x) / c);
-  if (s > 1e-9) d = std::min(d, (kY1 - p.y) / s);
-  if (s < -1e-9) d = std::min(d, (kY0 - p.y) / s);
-  for (const Vec2& h : people) {
-    const double along = (h.x - p.x) * c + (h.y - p.y) * s;
-    const double perp2 = (h - p).SquaredNorm() - along * along;
-    if (along > 0 && perp2 < 0.09) d = std::min(d, along - std::sqrt(0.09 - perp2));
-  }
-  return d > 10.0 ? INFINITY : static_cast<float>(d);
-}
+using bench_hall::HallMap;
 
 void BM_DaemonProcess(benchmark::State& state) {
   const int humans = static_cast<int>(state.range(0));
@@ -226,9 +202,9 @@ void BM_DaemonProcess(benchmark::State& state) {
       if (step % 2 == 0) {
         scan.header.stamp = now;
         for (int i = 0; i < 720; ++i) {
-          scan.ranges_m[static_cast<size_t>(i)] =
-              Ray(robot.Position(), robot.theta + scan.angle_min_rad + i * scan.angle_increment_rad,
-                  people);
+          scan.ranges_m[static_cast<size_t>(i)] = bench_hall::HallRange(
+              robot.Position(), robot.theta + scan.angle_min_rad + i * scan.angle_increment_rad,
+              people);
         }
         scan_w.Write(scan);
         TrackedHumansMsg t;

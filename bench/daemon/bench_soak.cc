@@ -29,6 +29,7 @@
 #include <thread>
 #include <vector>
 
+#include "bench/daemon/hall_scene.h"
 #include "common/messages.h"
 #include "transport/participant.h"
 #include "transport/typed.h"
@@ -38,7 +39,10 @@ extern char** environ;
 namespace coopnav {
 namespace {
 
-constexpr double kX0 = -2.0, kX1 = 18.0, kY0 = -5.0, kY1 = 5.0;
+using bench_hall::kX0;
+using bench_hall::kX1;
+using bench_hall::kY0;
+using bench_hall::kY1;
 
 struct Args {
   double duration_s = 600.0;
@@ -147,40 +151,7 @@ double Percentile(std::vector<double> v, double p) {
   return v[std::min(v.size() - 1, static_cast<size_t>(p * static_cast<double>(v.size())))];
 }
 
-OccupancyGridMsg HallMap() {
-  OccupancyGridMsg m;
-  m.header.frame_id = "map";
-  m.resolution_m = 0.05f;
-  m.width = static_cast<uint32_t>(std::lround((kX1 - kX0) / 0.05));
-  m.height = static_cast<uint32_t>(std::lround((kY1 - kY0) / 0.05));
-  m.origin = {kX0, kY0, 0.0};
-  m.data.assign(static_cast<size_t>(m.width) * m.height, 0);
-  for (uint32_t x = 0; x < m.width; ++x) {
-    m.data[x] = 100;
-    m.data[(m.height - 1) * m.width + x] = 100;
-  }
-  for (uint32_t y = 0; y < m.height; ++y) {
-    m.data[y * m.width] = 100;
-    m.data[y * m.width + m.width - 1] = 100;
-  }
-  return m;
-}
-
-// Range along a beam to the walls or the nearest person (discs of radius 0.3 m).
-float Beam(Vec2 from, double angle, const std::vector<Vec2>& people) {
-  const double c = std::cos(angle), s = std::sin(angle);
-  double d = 1e9;
-  if (c > 1e-9) d = std::min(d, (kX1 - from.x) / c);
-  if (c < -1e-9) d = std::min(d, (kX0 - from.x) / c);
-  if (s > 1e-9) d = std::min(d, (kY1 - from.y) / s);
-  if (s < -1e-9) d = std::min(d, (kY0 - from.y) / s);
-  for (const Vec2& h : people) {
-    const double ahead = (h.x - from.x) * c + (h.y - from.y) * s;
-    const double off2 = (h - from).SquaredNorm() - ahead * ahead;
-    if (ahead > 0 && off2 < 0.09) d = std::min(d, ahead - std::sqrt(0.09 - off2));
-  }
-  return d > 10.0 ? INFINITY : static_cast<float>(d);
-}
+using bench_hall::HallMap;
 
 int Run(const Args& args) {
   const std::string config = WriteConfig();
@@ -339,7 +310,7 @@ int Run(const Args& args) {
     if (t >= next_sensor) {
       scan.header.stamp = now;
       for (size_t i = 0; i < scan.ranges_m.size(); ++i) {
-        scan.ranges_m[i] = Beam(
+        scan.ranges_m[i] = bench_hall::HallRange(
             robot.Position(),
             robot.theta + scan.angle_min_rad + static_cast<double>(i) * scan.angle_increment_rad,
             people);
