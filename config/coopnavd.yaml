@@ -272,6 +272,11 @@ planner:
 
   cycle:
     max_humans_in_band: 8       # the K nearest humans get bands [0, 32]
+    # ... among those within this distance of the robot and not behind it walking away; the
+    # others are moving obstacles. A band shares the robot's time intervals, so any person's
+    # band sets the robot's pace (one standing 11 m behind held the PR2 at 0.1-0.3 m/s in the
+    # corridor). 8 m was worse (corridor seeds 1-6: min distance 0.12 vs 0.39 m). [0.5, 1000] m
+    human_band_radius_m: 20.0
     max_poses: 100              # per band [3, 1000]
     min_poses: 3                # [2, 100]
     # Resizing splits the robot band only up to this many times the poses a straight drive to
@@ -286,6 +291,15 @@ planner:
     budget_ms: 50.0             # wall-clock budget of one cycle [1, 1000] ms
     cruise_speed_mps: 0.7       # spacing of a new robot band; capped at the robot's max speed
     reinit_goal_moved_m: 1.0    # re-initialise the robot band when the local goal jumps [0.01, 100]
+    # Re-initialise the robot band when it takes this many times a fresh one (a stale
+    # "retreat and wait" band after the person has passed). Gating it on nobody being ahead was
+    # worse (corridor seeds 1-6: 3 collisions instead of 0). [0 = off, 100]
+    reinit_slow_factor: 1.5
+    # Fresh bands of a head-on encounter start bulged this far to their right (the robot and
+    # the person walking towards it) so re-initialisations agree on the passing side. 0.4 (with
+    # d_s 0.75) helped the corridor in closed loop but breaks the static planner_behaviour_test
+    # cases (passing below cruise, waiting in the confined corridor), so off. [0 = off, 5] m
+    keep_right_m: 0.0
     human_jump_m: 1.0           # re-initialise a human band when its track jumps [0.01, 100]
     feasibility_check_poses: 3  # robot poses checked for collisions before commanding [1, 100]
     solver:                     # Levenberg-Marquardt (planner/solver, docs/planner_solver.md)
@@ -333,6 +347,10 @@ planner:
       # at 1 a backward step of 0.1 m costs 0.01 and the robot backed away from an oncoming
       # person in the confined corridor test; 1000 makes it wait instead (behaviour_test.cc).
       weight: 1000.0
+
+    heading_alignment:            # omnidirectional only: r = lateral displacement in the mean-
+      enabled: true               # heading frame, so the base faces where it drives (without it
+      weight: 20.0                # the PR2 drove crabwise, yaw up to 1 rad off the corridor)
 
     robot_time_optimal:           # r = dt
       enabled: true
@@ -388,6 +406,11 @@ planner:
       # forward_drive at 1000 (the robot may not back away) 100 still gave 0.54 m; 200 keeps
       # >= 0.6 m at every pose (tests/planner/behaviour_test.cc; tried 20 / 50 / 100 / 200 / 400).
       weight: 200.0
+      # In closed loop the realised distance falls short of this soft target (tracker lag
+      # ~0.25 m, people walking their own path): corridor seeds 1-5 gave 0.46-0.60 m with 0.6,
+      # 0.61-0.77 m with 0.75 (20 seeds: min 0.41, 13/20 >= 0.6), 0.85 worse (min 0.30). 0.75
+      # is not shipped: it breaks the static planner_behaviour_test margins (effort presets,
+      # confined corridor), which use these defaults.
       min_distance_m: 0.6         # d_s [0, 5]
 
     human_human_safety:           # below(|pk - pl| - rk - rl, d_hh, eps)

@@ -131,6 +131,25 @@ bool BandSet::ExtendHuman(int agent, std::span<const PredictedSample> path, doub
   return true;
 }
 
+void BandSet::BulgeRight(int agent, double offset_m) {
+  const int m = num_poses(agent);
+  if (m < 3 || offset_m == 0.0) return;
+  const double* a = pose(agent, 0);
+  const double* b = pose(agent, m - 1);
+  const double dx = b[0] - a[0];
+  const double dy = b[1] - a[1];
+  const double len = std::hypot(dx, dy);
+  if (len < 1e-6) return;
+  const double rx = dy / len;  // right of the chord
+  const double ry = -dx / len;
+  for (int i = 1; i + 1 < m; ++i) {
+    const double f = std::sin(M_PI * static_cast<double>(i) / (m - 1));
+    double* p = pose(agent, i);
+    p[0] += offset_m * f * rx;
+    p[1] += offset_m * f * ry;
+  }
+}
+
 void BandSet::InsertPose(int after) {
   assert(num_poses_ < max_poses_ && after + 1 < num_poses_);
   for (int a = 0; a < num_agents_; ++a) {
@@ -195,6 +214,13 @@ bool BandSet::PrunePassed(double elapsed_s, int min_poses) {
     t += dts_[k];
     ++k;
   }
+  // The robot is now part-way into interval k, and pose 0 is about to become its measured
+  // pose: shorten that interval by the time already spent in it. Without this the first
+  // interval kept its whole duration for a shorter distance, so the commanded velocity (taken
+  // from it) fell by the consumed fraction every cycle — the robot crawled at ~2/3 of its plan,
+  // and with no solver iterations left to repair it (a loaded machine) decayed to ~0.
+  const double into = elapsed_s - t;
+  if (into > 0.0 && k + 1 < num_poses_) dts_[k] = std::max(dts_[k] - into, 0.1 * dts_[k]);
   if (k == 0) return false;
   for (int a = 0; a < num_agents_; ++a) {
     const int m = num_poses(a);

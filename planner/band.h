@@ -75,6 +75,10 @@ class BandSet {
   // Warm start of a human band: appends poses from the prediction (times relative to now) at
   // the grid times up to horizon_s, after the poses it still has. Returns true if it grew.
   bool ExtendHuman(int agent, std::span<const PredictedSample> path, double horizon_s);
+  // Shifts the interior poses of `agent`'s band to the right of its chord (first -> last pose)
+  // by offset_m * sin(pi s), s = 0..1 along the band (0 at both ends): a passing-side
+  // convention for a fresh band, so that re-initialisations all start in the same homotopy.
+  void BulgeRight(int agent, double offset_m);
 
   // Keeps every interval near dt_ref: splits dt_i > dt_ref + hysteresis (a new pose in every
   // band at the midpoint), merges dt_i < dt_ref - hysteresis with its successor (removes pose

@@ -50,6 +50,7 @@ CycleOptions ReadCycleOptions(OptionsReader& r) {
   CycleOptions o;
   o.max_humans_in_band =
       static_cast<int>(r.GetInt("max_humans_in_band", 0, CycleOptions::kMaxHumansInBand));
+  o.human_band_radius_m = r.GetDouble("human_band_radius_m", 0.5, 1000.0);
   o.max_poses = static_cast<int>(r.GetInt("max_poses", 3, 1000));
   o.min_poses = static_cast<int>(r.GetInt("min_poses", 2, 100));
   o.reach_pose_factor = r.GetDouble("reach_pose_factor", 1.0, 100.0);
@@ -66,6 +67,8 @@ CycleOptions ReadCycleOptions(OptionsReader& r) {
   o.budget = Duration::FromMilliseconds(r.GetDouble("budget_ms", 1.0, 1000.0));
   o.cruise_speed_mps = r.GetDouble("cruise_speed_mps", 0.01, 10.0);
   o.reinit_goal_moved_m = r.GetDouble("reinit_goal_moved_m", 0.01, 100.0);
+  o.reinit_slow_factor = r.GetDouble("reinit_slow_factor", 0.0, 100.0);
+  o.keep_right_m = r.GetDouble("keep_right_m", 0.0, 5.0);
   o.human_jump_m = r.GetDouble("human_jump_m", 0.01, 100.0);
   o.feasibility_check_poses = static_cast<int>(r.GetInt("feasibility_check_poses", 1, 100));
   OptionsReader solver = r.Child("solver");

@@ -8,6 +8,7 @@
 
 #include "planner/terms/directional_term.h"
 #include "planner/terms/forward_drive_term.h"
+#include "planner/terms/heading_alignment_term.h"
 #include "planner/terms/human_acceleration_term.h"
 #include "planner/terms/human_human_safety_term.h"
 #include "planner/terms/human_nominal_speed_term.h"
@@ -103,6 +104,7 @@ CooperativeTerms::CooperativeTerms(const TermsOptions& terms,
     holonomic_goal_ = Make<RobotHolonomicBoundaryAccelerationTerm>(
         RobotHolonomicBoundaryAccelerationTerm::Boundary::kGoal, ra.max_linear_mps2,
         ra.max_angular_radps2, eps);
+    heading_alignment_ = Make<HeadingAlignmentTerm>();
   } else {
     robot_velocity_ =
         Make<RobotVelocityTerm>(rv.max_forward_mps, rv.max_backward_mps, rv.max_angular_radps, eps);
@@ -110,9 +112,11 @@ CooperativeTerms::CooperativeTerms(const TermsOptions& terms,
     robot_start_ = Make<RobotStartAccelerationTerm>(ra.max_linear_mps2, ra.max_angular_radps2, eps);
     robot_goal_ = Make<RobotGoalAccelerationTerm>(ra.max_linear_mps2, ra.max_angular_radps2, eps);
     kinematics_ = Make<KinematicsTerm>();
-    // Forward drive is a one-sided preference with no tolerance band: eps = 0 (terms engineer).
-    forward_drive_ = Make<ForwardDriveTerm>(0.0);
   }
+  // Forward drive is a one-sided preference with no tolerance band: eps = 0 (terms engineer).
+  // Omnidirectional bases get it too: without it the PR2 backed up to 1.4 m from an oncoming
+  // person in the confined corridor (velocity limits alone allow 0.2 m/s backwards).
+  forward_drive_ = Make<ForwardDriveTerm>(0.0);
   robot_time_ = Make<TimeOptimalTerm>("robot_time_optimal");
   human_velocity_ = Make<HumanVelocityTerm>(terms_.human_velocity.max_speed_mps,
                                             terms_.human_velocity.max_angular_radps, eps);
@@ -245,8 +249,9 @@ void CooperativeTerms::AddRobotTerms(const BandGraph& graph, Problem& problem) {
       AddScaled(problem, robot_velocity_, o.robot_velocity.weight, true, b);
     }
     if (!holonomic && o.kinematics.enabled) problem.AddTerm(kinematics_, o.kinematics.weight, {p, q});
-    if (!holonomic && o.forward_drive.enabled) {
-      problem.AddTerm(forward_drive_, o.forward_drive.weight, {p, q});
+    if (o.forward_drive.enabled) problem.AddTerm(forward_drive_, o.forward_drive.weight, {p, q});
+    if (holonomic && o.heading_alignment.enabled) {
+      problem.AddTerm(heading_alignment_, o.heading_alignment.weight, {p, q});
     }
     if (o.robot_time_optimal.enabled) problem.AddTerm(robot_time_, o.robot_time_optimal.weight, {t});
   }

@@ -184,6 +184,7 @@ class CooperativeTerms final : public BandTermProvider {
   const Term* robot_acceleration_ = nullptr;
   const Term* kinematics_ = nullptr;
   const Term* forward_drive_ = nullptr;
+  const Term* heading_alignment_ = nullptr;  // omnidirectional only
   const Term* robot_time_ = nullptr;
   const Term* human_velocity_ = nullptr;
   const Term* human_acceleration_ = nullptr;

@@ -31,6 +31,34 @@ bool InputIsValid(const CycleInput& input) {
   return true;
 }
 
+// Head-on: the person walks towards the robot and the robot drives towards the person, both
+// within ~25 degrees. That is the nearly symmetric case in which the joint problem has almost no
+// lateral gradient and re-initialisations flip the passing side; a crossing or overtaking
+// person already breaks the symmetry and gets no bias.
+bool IsHeadOn(Vec2 robot, Vec2 robot_goal, Vec2 human, Vec2 human_band_end) {
+  constexpr double kCosHeadOn = 0.9;
+  const Vec2 to_human = human - robot;
+  const Vec2 drive = robot_goal - robot;
+  const Vec2 walk = human_band_end - human;
+  const double d = to_human.Norm();
+  if (d < 1e-6 || drive.Norm() < 1e-6 || walk.Norm() < 1e-6) return false;
+  return drive.Dot(to_human) > kCosHeadOn * drive.Norm() * d &&
+         walk.Dot(to_human * -1.0) > kCosHeadOn * walk.Norm() * d;
+}
+
+// A person behind the robot (relative to its line to the local goal) whose prediction takes
+// them further away: nothing left to negotiate, and a band would still pull the robot's shared
+// time intervals towards that person's pace.
+bool IsBehindAndLeaving(const CycleInput& input, const HumanInput& human) {
+  const Vec2 robot = input.robot_pose_in_map.Position();
+  const Vec2 drive = input.goal_in_map.Position() - robot;
+  const Vec2 from_robot = human.pose_in_map.Position() - robot;
+  if (drive.Dot(from_robot) >= 0.0) return false;
+  if (human.predicted_path.empty()) return false;
+  const Vec2 end = human.predicted_path.back().position;
+  return (end - robot).Norm() >= from_robot.Norm();
+}
+
 }  // namespace
 
 CyclePlanner::CyclePlanner(const CycleOptions& options, BandTermProvider* provider,
@@ -61,6 +89,7 @@ int CyclePlanner::SelectHumans(const CycleInput& input,
   const Vec2 robot = input.robot_pose_in_map.Position();
   for (int h = 0; h < static_cast<int>(input.humans.size()); ++h) {
     const double d = (input.humans[h].pose_in_map.Position() - robot).Norm();
+    if (d > options_.human_band_radius_m || IsBehindAndLeaving(input, input.humans[h])) continue;
     if (count == k_max && (k_max == 0 || d >= best_distance[count - 1])) continue;
     int pos = count < k_max ? count++ : count - 1;
     while (pos > 0 && best_distance[pos - 1] > d) {
@@ -150,8 +179,15 @@ CycleResult CyclePlanner::Plan(const CycleInput& input) {
 
   // Robot band: warm start (prune what the elapsed time has consumed, pose 0 := measured) or
   // fresh initialisation when there is no usable previous plan or the goal jumped.
-  const bool reinit = !have_plan_ || (input.goal_in_map.Position() - last_goal_.Position()).Norm() >
-                                         options_.reinit_goal_moved_m;
+  bool reinit = !have_plan_ || (input.goal_in_map.Position() - last_goal_.Position()).Norm() >
+                                   options_.reinit_goal_moved_m;
+  if (!reinit && options_.reinit_slow_factor > 0.0) {
+    const double fresh_s = (input.goal_in_map.Position() - input.robot_pose_in_map.Position()).Norm() /
+                           std::max(options_.cruise_speed_mps, 1e-3);
+    const double elapsed_s = std::max((input.stamp - last_stamp_).Seconds(), 0.0);
+    reinit = bands_.duration_s() - elapsed_s >
+                 options_.reinit_slow_factor * fresh_s + options_.dt_ref_s;
+  }
   if (reinit) {
     bands_.InitializeRobot(input.robot_pose_in_map, input.goal_in_map, options_.cruise_speed_mps,
                            options_.dt_ref_s, options_.min_poses);
@@ -196,6 +232,7 @@ CycleResult CyclePlanner::Plan(const CycleInput& input) {
     for (int s = 0; s < count; ++s) human_ids_.push_back(input.humans[selected[s]].track_id);
     structure_dirty_ = true;
   }
+  bool head_on = false;  // a fresh human band walks head-on towards the robot
   for (int s = 0; s < count; ++s) {
     const HumanInput& human = input.humans[selected[s]];
     const int agent = s + 1;
@@ -204,6 +241,13 @@ CycleResult CyclePlanner::Plan(const CycleInput& input) {
       const int before = bands_.num_poses(agent);
       bands_.InitializeHuman(agent, human.pose_in_map, human.predicted_path,
                              options_.human_horizon_s);
+      const int m = bands_.num_poses(agent);
+      if (options_.keep_right_m > 0.0 &&
+          IsHeadOn(input.robot_pose_in_map.Position(), input.goal_in_map.Position(),
+                   human.pose_in_map.Position(), bands_.pose2d(agent, m - 1).Position())) {
+        bands_.BulgeRight(agent, options_.keep_right_m);
+        head_on = true;
+      }
       if (bands_.num_poses(agent) != before) structure_dirty_ = true;
     } else {
       bands_.SetPose(agent, 0, human.pose_in_map);
@@ -214,6 +258,9 @@ CycleResult CyclePlanner::Plan(const CycleInput& input) {
     }
   }
 
+  if (reinit && head_on && options_.keep_right_m > 0.0) {
+    bands_.BulgeRight(0, options_.keep_right_m);
+  }
   if (structure_dirty_) {
     RebuildProblem();
     ++result.structure_rebuilds;

@@ -74,6 +74,12 @@ struct CycleOptions {
   static constexpr int kMaxHumansInBand = 32;  // capacity of the band set (storage is static)
 
   int max_humans_in_band = 8;  // K nearest humans get bands (issue: no hard cap below this)
+  // ... among those within this distance of the robot and not behind it walking away
+  // (IsBehindAndLeaving in cycle.cc). A band's intervals are the robot's (one shared time grid),
+  // so any person's band pulls the robot's timing: one who had passed and stood 11 m behind held
+  // the PR2 at 0.1-0.3 m/s in the corridor. The others are moving obstacles on their predicted
+  // paths. (8 m was worse in closed loop: a person entering the band set late in a corridor.)
+  double human_band_radius_m = 20.0;
   int max_poses = 100;         // per band (capacity)
   // Resizing does not split the robot band beyond this many times the poses a straight drive
   // to the local goal at cruise speed needs (dt_ref apart). Without the cap the band grows to
@@ -93,6 +99,15 @@ struct CycleOptions {
   double max_backward_speed_mps = 0.2;
   double max_angular_speed_rps = 1.2;
   double reinit_goal_moved_m = 1.0;  // re-initialise the robot band when the goal jumps
+  // Re-initialise the robot band when its duration exceeds this many times a fresh band's
+  // (straight at cruise speed): a warm start that slowed into "retreat and wait" stays in that
+  // local minimum after the reason is gone (0: never).
+  double reinit_slow_factor = 1.5;
+  // When a person walks head-on towards the robot (IsHeadOn in cycle.cc), that person's fresh
+  // band, and a fresh robot band, start bulged this far to their right (keep right, both
+  // agents): the head-on joint problem is nearly symmetric and otherwise flips sides between
+  // re-initialisations. 0 = off
+  double keep_right_m = 0.0;
   double human_jump_m = 1.0;         // re-initialise a human band when its track jumps
   double human_horizon_s = 5.0;      // human bands cover their prediction up to this time
   EffortSharing effort_sharing = EffortSharing::kRobotTakesLoad;
@@ -183,6 +198,7 @@ class CyclePlanner {
   VelocityCommand CommandFromBand() const;
   // Poses the robot band may be split up to (CycleOptions::reach_pose_factor).
   int ReachPoseCap() const;
+
 
   CycleOptions options_;
   BandTermProvider* provider_;

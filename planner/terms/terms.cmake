@@ -8,6 +8,7 @@ add_library(coopnav_planner_terms STATIC
   ${CMAKE_CURRENT_LIST_DIR}/../social/visibility.cc
   ${CMAKE_CURRENT_LIST_DIR}/directional_term.cc
   ${CMAKE_CURRENT_LIST_DIR}/forward_drive_term.cc
+  ${CMAKE_CURRENT_LIST_DIR}/heading_alignment_term.cc
   ${CMAKE_CURRENT_LIST_DIR}/human_acceleration_term.cc
   ${CMAKE_CURRENT_LIST_DIR}/human_human_safety_term.cc
   ${CMAKE_CURRENT_LIST_DIR}/human_nominal_speed_term.cc

@@ -65,6 +65,7 @@ TermsOptions ReadTermsOptions(OptionsReader& reader) {
   }
   o.kinematics = ReadWeight(reader, "kinematics");
   o.forward_drive = ReadWeight(reader, "forward_drive");
+  o.heading_alignment = ReadWeight(reader, "heading_alignment");
   o.robot_time_optimal = ReadWeight(reader, "robot_time_optimal");
   o.robot_via_point = ReadWeight(reader, "robot_via_point");
   o.robot_obstacle = ReadObstacle(reader, "robot_obstacle");

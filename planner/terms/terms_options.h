@@ -56,7 +56,8 @@ struct TermsOptions {
     friend bool operator==(const Acceleration&, const Acceleration&) = default;
   } robot_acceleration;
   WeightOptions kinematics{true, 1000.0};  // differential drive only
-  WeightOptions forward_drive{true, 1000.0};  // differential drive only; hinge eps is 0
+  WeightOptions forward_drive{true, 1000.0};  // every drive; hinge eps is 0
+  WeightOptions heading_alignment{true, 20.0};  // omnidirectional only
   WeightOptions robot_time_optimal{true, 1.0};
   WeightOptions robot_via_point{true, 1.0};
   struct Obstacle {

@@ -108,9 +108,26 @@ TEST(BandSetTest, PruneDropsTheElapsedPosesFromEveryBand) {
   EXPECT_EQ(bands.num_poses(), 19);
   EXPECT_NEAR(bands.pose(0, 0)[0], 0.3, 1e-12);
   EXPECT_EQ(bands.pose(1, 0)[0], 8.0);
-  EXPECT_FALSE(bands.PrunePassed(0.2, 3));
+  // 0.05 s into the third interval: it keeps only what is left of it (pose 0 becomes the
+  // measured pose part-way along it; with the whole 0.3 s the first interval's velocity, the
+  // command, would drop by the consumed fraction every cycle).
+  EXPECT_NEAR(bands.dt_value(0), 0.25, 1e-12);
+  EXPECT_NEAR(bands.dt_value(1), 0.3, 1e-12);
+  EXPECT_FALSE(bands.PrunePassed(0.2, 3));  // no pose passed, the first interval shrinks
+  EXPECT_NEAR(bands.dt_value(0), 0.05, 1e-12);
   EXPECT_TRUE(bands.PrunePassed(100.0, 3));  // never below min_poses
   EXPECT_EQ(bands.num_poses(), 3);
+}
+
+TEST(BandSetTest, BulgeRightShiftsInteriorPosesToTheRightOfTheChord) {
+  BandSet bands(1, 30);
+  bands.InitializeRobot({0.0, 0.0, 0.0}, {3.0, 0.0, 0.0}, 0.5, 0.3, 3);  // 21 poses along +x
+  bands.BulgeRight(0, 0.4);
+  const int n = bands.num_poses();
+  EXPECT_EQ(bands.pose(0, 0)[1], 0.0);      // the ends stay
+  EXPECT_EQ(bands.pose(0, n - 1)[1], 0.0);
+  EXPECT_NEAR(bands.pose(0, n / 2)[1], -0.4, 1e-9);  // right of +x is -y
+  for (int i = 1; i + 1 < n; ++i) EXPECT_LT(bands.pose(0, i)[1], 0.0);
 }
 
 TEST(BandSetTest, HumanBandCoversOnlyItsHorizonAndFollowsTheGridThroughResizes) {

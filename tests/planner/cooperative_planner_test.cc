@@ -125,7 +125,11 @@ TEST(CooperativePlanner, LocalGoalIsTheEndOfTheWindowOnTheGlobalPath) {
 TEST(CooperativePlanner, OmnidirectionalRobotGetsALateralCommand) {
   Scene s;
   s.goal = {0.0, 2.0, 0.0};  // to the robot's left, same heading
-  CooperativePlanner planner(scenarios::OmniRobot(), TestOptions(), &kClock);
+  // The base-frame vy mapping, without the heading-alignment preference (which, on, makes a
+  // 2 m sideways move cheaper by turning: its own test is in planner_terms_test).
+  PlannerOptions o = TestOptions();
+  o.terms.heading_alignment.enabled = false;
+  CooperativePlanner planner(scenarios::OmniRobot(), o, &kClock);
   PlannerOutput out;
   for (int k = 0; k < 3; ++k) out = planner.Plan(s.Input());
   ASSERT_TRUE(IsUsable(out.status)) << ToString(out.status);

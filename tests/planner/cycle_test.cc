@@ -401,6 +401,30 @@ TEST(CyclePlannerTest, BudgetExhaustionIsATimeoutWithAUsableCommand) {
   EXPECT_GT(result.command.linear_mps, 0.0);
 }
 
+// The stall of a loaded machine (coopnavd at x = 0.43 m with ~1e-15 commands): when the budget
+// is gone before any solve, the command comes from the warm band as pruned. The robot part-way
+// into the first interval must not make that interval slower (same duration, shorter distance).
+TEST(CyclePlannerTest, CommandDoesNotDecayWhenNoSolverIterationsAreLeft) {
+  StandInProvider provider;
+  CycleOptions options = Options();
+  options.budget = Duration::FromMilliseconds(5.0);
+  testing::SteppingClock clock(Duration::FromMilliseconds(10.0));  // spent before any solve
+  CyclePlanner planner(options, &provider, &clock);
+  CycleInput input = StraightInput(6.0);
+  CycleResult result = planner.Plan(input);
+  ASSERT_EQ(result.status, CycleStatus::kTimeout);
+  EXPECT_EQ(result.lm_iterations, 0);
+  const double first = result.command.linear_mps;
+  EXPECT_NEAR(first, 0.5, 1e-6);  // the fresh band at cruise
+  for (int k = 0; k < 20; ++k) {  // 10 Hz, the robot drives the command
+    input.stamp = input.stamp + Duration::FromSeconds(0.1);
+    input.robot_pose_in_map.x += 0.1 * result.command.linear_mps;
+    result = planner.Plan(input);
+    ASSERT_TRUE(IsUsable(result.status));
+    EXPECT_NEAR(result.command.linear_mps, first, 1e-6) << "cycle " << k;
+  }
+}
+
 TEST(CyclePlannerTest, InfeasibleStartSendsZero) {
   StandInProvider provider;
   provider.feasible = false;

@@ -17,6 +17,10 @@ TEST(PlannerAllocation, SteadyStateWarmStartedPlanDoesNotAllocate) {
   PlannerOptions o;
   o.cycle.budget = Duration::Max();
   o.cycle.max_humans_in_band = 3;  // the fourth person is a moving obstacle
+  // The scene is frozen (the robot never moves), so the crowd's slow band would be
+  // re-initialised every cycle by the slow-band rule: that path rebuilds by design. This test is
+  // about the warm path.
+  o.cycle.reinit_slow_factor = 0.0;
   CooperativePlanner planner(scenarios::DiffDriveRobot(), o, &kClock);
   CooperativePlanMsg msg;
   Time stamp = Time::FromSeconds(100.0);

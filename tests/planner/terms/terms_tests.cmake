@@ -7,6 +7,7 @@ coopnav_add_test(NAME planner_terms_test
     ${_terms_test_dir}/all_terms_test.cc
     ${_terms_test_dir}/directional_term_test.cc
     ${_terms_test_dir}/forward_drive_term_test.cc
+    ${_terms_test_dir}/heading_alignment_term_test.cc
     ${_terms_test_dir}/human_acceleration_term_test.cc
     ${_terms_test_dir}/human_human_safety_term_test.cc
     ${_terms_test_dir}/human_nominal_speed_term_test.cc

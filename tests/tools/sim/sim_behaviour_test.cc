@@ -33,6 +33,12 @@ constexpr double kCruiseMps = 0.7;  // planner.cycle.cruise_speed_mps (= the PR2
 // the person has passed), min surface distance -0.004 m (mean 0.098), >= 0.6 m in 0/20, lateral
 // offset when the person is 3 m away < 0.1 m in 20/20 (min 0.003 m); slower than cruise at the
 // closest approach in 20/20 (<= 0.25 m/s), but no acceleration within 5 s after in 11/20.
+// After branch behave (first-interval trim in PrunePassed, heading alignment + forward drive for
+// omnidirectional bases, slow-band re-initialisation, and — not shipped — keep_right_m 0.4 and
+// d_s 0.75; the shipped config gives 3/4 successes, min 0.42-0.52 m over seeds 1-4), seeds
+// 1-20: success 20/20, 0 collisions, aside at 3 m >= 0.134 m in 20/20, passing speed <= 0.48
+// m/s, acceleration after in 20/20; min surface 0.407 m (mean 0.640), >= 0.6 m in 13/20 only
+// (d_s 0.85 was worse: min 0.297 m). Still DISABLED_ for the distance alone.
 TEST(Corridor, DISABLED_CooperativePassesAsInThePaper) {
   int successes = 0;
   Stats min_d, aside, pass_speed, after_speed;
@@ -83,6 +89,10 @@ TEST(Corridor, DISABLED_CooperativePassesAsInThePaper) {
 // than with `reactive`.
 // Seeds 1-20: success 0/20 (20 collisions: the person, blind except for the proposals it
 // accepts, walks into the robot still in the way), backward > 0.1 m in 20/20 (max 1.389 m); the
+// [behave, seeds 1-3: backward 0.10-0.17 m (forward drive now also for omnidirectional bases),
+// still 3/3 collisions: the robot stops mid-corridor instead of at its wall; 1.6 - 0.68 - 0.6
+// leaves 0.32 m between the two bodies, so any proposal the person can accept is closer than
+// the planner's social distance]
 // person's "delay" -6.73 s (cooperative) vs -8.17 s (reactive): both end early at the collision.
 TEST(ConfinedCorridor, DISABLED_CooperativeYieldsWithoutBackingUp) {
   int successes = 0;
@@ -110,6 +120,7 @@ TEST(ConfinedCorridor, DISABLED_CooperativeYieldsWithoutBackingUp) {
 // Seeds 1-20: the robot is never in the door while the person is (20/20 hold), path ratio
 // <= 1.009 where it arrived, 1 collision; but success 3/20 (time-outs: after the person has
 // passed, the robot does not get through the door within 40 s).
+// [behave, 5 seeds: success 3/5, path ratio <= 1.001; time-outs remain]
 TEST(Door, DISABLED_RobotWaitsOutsideWhileThePersonPasses) {
   constexpr double kWallMinX = 2.9, kWallMaxX = 3.1, kDoorHalfWidth = 0.5;
   int successes = 0;
@@ -139,6 +150,7 @@ TEST(Door, DISABLED_RobotWaitsOutsideWhileThePersonPasses) {
 // open_area_two_humans.yaml: success and >= 0.6 m, including seeds where a person refuses.
 // Seeds 1-20 (12 with at least one refusing person): success 0/20, min surface -0.005 m,
 // >= 0.6 m in 0/20.
+// [behave, 5 seeds (all with a refusing person): success 3/5, min surface -0.003 m]
 TEST(OpenArea, DISABLED_TwoPeopleIncludingRefusals) {
   int successes = 0, refusing_seeds = 0;
   Stats min_d;
