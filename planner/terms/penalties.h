@@ -10,6 +10,8 @@
 //                               d_o + eps - d                 if d < 0,  else 0.
 // Each writes d value / d x into *derivative (never null). The derivative at a hinge's kink is
 // taken from the zero side; such points are measure-zero in the optimisation.
+//   smoothstep(x)             = 3 x^2 - 2 x^3 on [0, 1], 0 below, 1 above: a C1 fade-in (zero
+//                               slope at both ends), for terms that must switch on continuously.
 #pragma once
 
 namespace coopnav::planner {
@@ -66,6 +68,19 @@ inline double PenaltyObstacle(double d, double min_distance, double epsilon, dou
   const double denom = shape_s * d + 1.0;
   *derivative = -(1.0 + shape_s * bound) / (denom * denom);
   return (bound - d) / denom;
+}
+
+inline double Smoothstep(double x, double* derivative) {
+  if (!(x > 0.0)) {
+    *derivative = 0.0;
+    return 0.0;
+  }
+  if (x >= 1.0) {
+    *derivative = 0.0;
+    return 1.0;
+  }
+  *derivative = 6.0 * x * (1.0 - x);
+  return x * x * (3.0 - 2.0 * x);
 }
 
 }  // namespace coopnav::planner
