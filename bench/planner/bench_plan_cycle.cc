@@ -203,19 +203,44 @@ struct FixedProblem {
   Problem problem;
 };
 
-void BM_PlanSolve(benchmark::State& state) {
-  FixedProblem fp(static_cast<int>(state.range(0)));
+SolverOptions FixedSolveOptions() {
   SolverOptions options = PlannerOptions{}.cycle.solver;
   options.max_iterations = kIterations;
   options.gradient_tolerance = 0.0;
   options.step_tolerance = 0.0;
   options.relative_cost_tolerance = 0.0;
+  return options;
+}
+
+void PlanSolve(benchmark::State& state, FixedProblem& fp, const SolverOptions& options);
+
+void BM_PlanSolve(benchmark::State& state) {
+  FixedProblem fp(static_cast<int>(state.range(0)));
+  SolverOptions options = FixedSolveOptions();
   // Second argument: -log10 of the initial damping factor tau (4 = the solver's default).
   options.initial_damping_factor = std::pow(10.0, -static_cast<double>(state.range(1)));
   // Third argument: 0 identity damping (mu0 = tau max diag H), 1 Marquardt's diag(H), 2 hybrid.
   options.damping = static_cast<DampingType>(state.range(2));
   // Optional fourth argument: the linear solver (LinearSolverType), default Eigen LDLT.
   if (state.range(3) >= 0) options.linear_solver = static_cast<LinearSolverType>(state.range(3));
+  PlanSolve(state, fp, options);
+}
+
+// BM_PlanSolveOrdering/h/o/s: BM_PlanSolve/h/4/0 with the variable ordering o
+// (VariableOrdering: 1 time-major, 2 block AMD, 3 METIS, 4 CHOLMOD nested dissection, 5 CAMD
+// with the intervals last) and the linear solver s (LinearSolverType).
+void BM_PlanSolveOrdering(benchmark::State& state) {
+  FixedProblem fp(static_cast<int>(state.range(0)));
+  SolverOptions options = FixedSolveOptions();
+  options.ordering = static_cast<VariableOrdering>(state.range(1));
+  options.linear_solver = static_cast<LinearSolverType>(state.range(2));
+  PlanSolve(state, fp, options);
+}
+BENCHMARK(BM_PlanSolveOrdering)
+    ->ArgsProduct({{8, 16, 32}, {1, 2, 3, 4, 5}, {0, 2}})
+    ->Unit(benchmark::kMillisecond);
+
+void PlanSolve(benchmark::State& state, FixedProblem& fp, const SolverOptions& options) {
   LevenbergMarquardt lm(options);
   SolverSummary summary;
   double linear = 0.0;

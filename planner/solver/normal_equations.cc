@@ -1,6 +1,8 @@
 #include "planner/solver/normal_equations.h"
 
 #include <amd.h>
+#include <camd.h>
+#include <cholmod.h>
 
 #include <algorithm>
 #include <cassert>
@@ -17,6 +19,12 @@ const char* ToString(VariableOrdering ordering) {
       return "time_major";
     case VariableOrdering::kAmd:
       return "amd";
+    case VariableOrdering::kMetis:
+      return "metis";
+    case VariableOrdering::kNestedDissection:
+      return "nested_dissection";
+    case VariableOrdering::kAmdIntervalsLast:
+      return "amd_intervals_last";
   }
   return "unknown";
 }
@@ -43,11 +51,12 @@ std::vector<int> SortedFreeBlocks(const Problem& problem, bool time_major) {
   return free_blocks;
 }
 
-// Approximate minimum degree ordering of the block graph. Returns the blocks in elimination
-// order; falls back to the input order if AMD fails (it only fails on invalid input or when
-// out of memory, both of which would be bugs here).
-std::vector<int> AmdOrder(const Problem& problem, const std::vector<int>& blocks,
-                          const std::vector<int>& position_of_block) {
+// A fill-reducing ordering of the block graph (AMD, CAMD, METIS or CHOLMOD's nested
+// dissection). Returns the blocks in elimination order; falls back to the input order if the
+// ordering fails (it only fails on invalid input or when out of memory, both bugs here).
+std::vector<int> BlockGraphOrder(const Problem& problem, const std::vector<int>& blocks,
+                                 const std::vector<int>& position_of_block,
+                                 VariableOrdering ordering) {
   const int nb = static_cast<int>(blocks.size());
   std::vector<std::vector<int>> adjacency(nb);
   for (Problem::TermId t = 0; t < problem.num_terms(); ++t) {
@@ -72,9 +81,50 @@ std::vector<int> AmdOrder(const Problem& problem, const std::vector<int>& blocks
     ap[p + 1] = static_cast<int>(ai.size());
   }
   std::vector<int> perm(nb);
-  if (ai.empty()) ai.push_back(0);  // amd_order wants a valid pointer
-  const int status = amd_order(nb, ap.data(), ai.data(), perm.data(), nullptr, nullptr);
-  if (status != AMD_OK && status != AMD_OK_BUT_JUMBLED) return blocks;
+  if (ai.empty()) ai.push_back(0);  // the orderings want a valid pointer
+  bool ok = false;
+  if (ordering == VariableOrdering::kAmd) {
+    const int status = amd_order(nb, ap.data(), ai.data(), perm.data(), nullptr, nullptr);
+    ok = status == AMD_OK || status == AMD_OK_BUT_JUMBLED;
+  } else if (ordering == VariableOrdering::kAmdIntervalsLast) {
+    std::vector<int> constraint(nb, 0);
+    for (int p = 0; p < nb; ++p) {
+      if (problem.block(blocks[p]).size == kTimeBlockSize) constraint[p] = 1;
+    }
+    const int status =
+        camd_order(nb, ap.data(), ai.data(), perm.data(), nullptr, nullptr, constraint.data());
+    ok = status == CAMD_OK || status == CAMD_OK_BUT_JUMBLED;
+  } else if (nb > 0) {
+    // Both triangles are given; with stype = 1 CHOLMOD reads the upper one as the symmetric
+    // graph (METIS wants the graph, not A A^T).
+    cholmod_common common;
+    cholmod_start(&common);
+    common.print = 0;
+    common.error_handler = nullptr;
+    cholmod_sparse a{};
+    a.nrow = static_cast<size_t>(nb);
+    a.ncol = static_cast<size_t>(nb);
+    a.nzmax = static_cast<size_t>(ap[nb]);
+    a.p = ap.data();
+    a.i = ai.data();
+    a.stype = 1;
+    a.itype = CHOLMOD_INT;
+    a.xtype = CHOLMOD_PATTERN;
+    a.dtype = CHOLMOD_DOUBLE;
+    a.sorted = 1;
+    a.packed = 1;
+    if (ordering == VariableOrdering::kMetis) {
+      ok = cholmod_metis(&a, nullptr, 0, 1, perm.data(), &common) != 0;
+    } else {
+      std::vector<int> cparent(nb);
+      std::vector<int> cmember(nb);
+      ok = cholmod_nested_dissection(&a, nullptr, 0, perm.data(), cparent.data(),
+                                     cmember.data(), &common) >= 0;
+    }
+    ok = ok && common.status == CHOLMOD_OK;
+    cholmod_finish(&common);
+  }
+  if (!ok) return blocks;
   std::vector<int> ordered(nb);
   for (int k = 0; k < nb; ++k) ordered[k] = blocks[perm[k]];
   return ordered;
@@ -87,8 +137,8 @@ void NormalEquations::Build(const Problem& problem, VariableOrdering ordering) {
   std::vector<int> order = SortedFreeBlocks(problem, ordering == VariableOrdering::kTimeMajor);
   std::vector<int> position(num_blocks, -1);
   for (size_t p = 0; p < order.size(); ++p) position[order[p]] = static_cast<int>(p);
-  if (ordering == VariableOrdering::kAmd) {
-    order = AmdOrder(problem, order, position);
+  if (ordering != VariableOrdering::kAgentMajor && ordering != VariableOrdering::kTimeMajor) {
+    order = BlockGraphOrder(problem, order, position, ordering);
     for (size_t p = 0; p < order.size(); ++p) position[order[p]] = static_cast<int>(p);
   }
   const int nfree = static_cast<int>(order.size());

@@ -219,7 +219,10 @@ INSTANTIATE_TEST_SUITE_P(
                                          LinearSolverType::kCholmodSimplicial,
                                          LinearSolverType::kCholmodSupernodal),
                        ::testing::Values(VariableOrdering::kAgentMajor,
-                                         VariableOrdering::kTimeMajor, VariableOrdering::kAmd)));
+                                         VariableOrdering::kTimeMajor, VariableOrdering::kAmd,
+                                         VariableOrdering::kMetis,
+                                         VariableOrdering::kNestedDissection,
+                                         VariableOrdering::kAmdIntervalsLast)));
 
 TEST(LevenbergMarquardtTest, CholmodOwnAmdAgreesWithEigen) {
   LinearProblem lp_eigen = MakeLinearProblem(7, 40, 90);
