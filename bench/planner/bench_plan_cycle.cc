@@ -237,7 +237,7 @@ void BM_PlanSolveOrdering(benchmark::State& state) {
   PlanSolve(state, fp, options);
 }
 BENCHMARK(BM_PlanSolveOrdering)
-    ->ArgsProduct({{8, 16, 32}, {1, 2, 3, 4, 5}, {0, 2}})
+    ->ArgsProduct({{2, 8, 16, 32}, {1, 2, 3, 4, 5}, {0, 2, 3}})
     ->Unit(benchmark::kMillisecond);
 
 void PlanSolve(benchmark::State& state, FixedProblem& fp, const SolverOptions& options) {

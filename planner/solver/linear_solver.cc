@@ -7,6 +7,7 @@
 #include <Eigen/SparseCore>
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace coopnav::planner {
 
@@ -18,6 +19,8 @@ const char* ToString(LinearSolverType type) {
       return "cholmod_simplicial";
     case LinearSolverType::kCholmodSupernodal:
       return "cholmod_supernodal";
+    case LinearSolverType::kEnvelopeLdlt:
+      return "envelope_ldlt";
   }
   return "unknown";
 }
@@ -213,6 +216,97 @@ class CholmodSolver final : public LinearSolver {
   int n_ = 0;
 };
 
+// Sum of a[k] * b[k]: four accumulators, so the additions do not wait on each other (the
+// compiler may not reorder floating-point sums itself).
+double Dot(const double* a, const double* b, int len) {
+  double s0 = 0.0;
+  double s1 = 0.0;
+  double s2 = 0.0;
+  double s3 = 0.0;
+  int k = 0;
+  for (; k + 4 <= len; k += 4) {
+    s0 += a[k] * b[k];
+    s1 += a[k + 1] * b[k + 1];
+    s2 += a[k + 2] * b[k + 2];
+    s3 += a[k + 3] * b[k + 3];
+  }
+  for (; k < len; ++k) s0 += a[k] * b[k];
+  return (s0 + s1) + (s2 + s3);
+}
+
+// LDL^T with row i of L stored densely from its first structural non-zero first(i) (the
+// smallest row index in column i of the upper triangle) to i - 1: the envelope, which contains
+// all fill. Row i: y_j = A_ij - sum_k y_k L_jk for j = first(i) .. i - 1 (y_j = L_ij D_j), then
+// L_ij = y_j / D_j and D_i = A_ii - sum_j y_j L_ij. Every sum runs over contiguous memory.
+class EnvelopeLdltSolver final : public LinearSolver {
+ public:
+  bool Analyze(const SymmetricPattern& pattern) override {
+    n_ = pattern.n;
+    col_ptr_ = pattern.col_ptr;
+    row_idx_ = pattern.row_idx;
+    first_.assign(static_cast<size_t>(n_), 0);
+    row_start_.assign(static_cast<size_t>(n_) + 1, 0);
+    for (int i = 0; i < n_; ++i) {
+      // Rows ascend within a column and the diagonal is last: the first entry is the smallest.
+      first_[i] = pattern.row_idx[pattern.col_ptr[i]];
+      row_start_[i + 1] = row_start_[i] + (i - first_[i]);
+    }
+    envelope_.assign(static_cast<size_t>(row_start_[n_]), 0.0);
+    pivots_.assign(static_cast<size_t>(n_), 0.0);
+    return true;
+  }
+
+  bool Factorize(const double* values, double shift) override {
+    for (int i = 0; i < n_; ++i) {
+      const int fi = first_[i];
+      double* y = envelope_.data() + row_start_[i];
+      std::fill(y, y + (i - fi), 0.0);
+      const int diagonal = col_ptr_[i + 1] - 1;
+      for (int k = col_ptr_[i]; k < diagonal; ++k) y[row_idx_[k] - fi] = values[k];
+      for (int j = fi; j < i; ++j) {
+        const int k0 = std::max(fi, first_[j]);
+        const double* lj = envelope_.data() + row_start_[j];
+        y[j - fi] -= Dot(y + (k0 - fi), lj + (k0 - first_[j]), j - k0);
+      }
+      double d = values[diagonal] + shift;
+      for (int j = fi; j < i; ++j) {
+        const double l = y[j - fi] / pivots_[j];
+        d -= l * y[j - fi];
+        y[j - fi] = l;
+      }
+      if (!(d > 0.0) || !std::isfinite(d)) return false;
+      pivots_[i] = d;
+    }
+    return true;
+  }
+
+  bool Solve(const double* rhs, double* x) override {
+    for (int i = 0; i < n_; ++i) {  // L z = b
+      const int fi = first_[i];
+      x[i] = rhs[i] - Dot(envelope_.data() + row_start_[i], x + fi, i - fi);
+    }
+    for (int i = 0; i < n_; ++i) x[i] /= pivots_[i];  // D w = z
+    for (int i = n_ - 1; i >= 0; --i) {                // L^T x = w
+      const int fi = first_[i];
+      const double* li = envelope_.data() + row_start_[i];
+      const double xi = x[i];
+      for (int k = 0; k < i - fi; ++k) x[fi + k] -= li[k] * xi;
+    }
+    return AllFinite(x, n_);
+  }
+
+  double factor_nonzeros() const override { return static_cast<double>(row_start_[n_] + n_); }
+
+ private:
+  int n_ = 0;
+  const int* col_ptr_ = nullptr;
+  const int* row_idx_ = nullptr;
+  std::vector<int> first_;
+  std::vector<int> row_start_;
+  std::vector<double> envelope_;
+  std::vector<double> pivots_;
+};
+
 }  // namespace
 
 std::unique_ptr<LinearSolver> MakeLinearSolver(LinearSolverType type, bool use_cholmod_amd) {
@@ -223,6 +317,8 @@ std::unique_ptr<LinearSolver> MakeLinearSolver(LinearSolverType type, bool use_c
       return std::make_unique<CholmodSolver>(false, use_cholmod_amd);
     case LinearSolverType::kCholmodSupernodal:
       return std::make_unique<CholmodSolver>(true, use_cholmod_amd);
+    case LinearSolverType::kEnvelopeLdlt:
+      return std::make_unique<EnvelopeLdltSolver>();
   }
   return nullptr;
 }

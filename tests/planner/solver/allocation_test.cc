@@ -98,7 +98,8 @@ TEST_P(AllocationTest, SteadyStateSolveDoesNotAllocate) {
 // therefore not eligible as the real-time default (docs/planner_solver.md).
 INSTANTIATE_TEST_SUITE_P(RealTimeSolvers, AllocationTest,
                          ::testing::Values(LinearSolverType::kEigenSimplicialLdlt,
-                                           LinearSolverType::kCholmodSimplicial));
+                                           LinearSolverType::kCholmodSimplicial,
+                                           LinearSolverType::kEnvelopeLdlt));
 
 TEST(SupernodalAllocationTest, AllocatesEveryIterationAsDocumented) {
   BandLike band;
