@@ -293,8 +293,8 @@ planner:
       step_tolerance: 1.0e-9            # stop on |h| relative to |x| [0, 1]
       relative_cost_tolerance: 1.0e-9   # stop on the relative cost reduction [0, 1]
       initial_damping_factor: 1.0e-4    # tau in mu0 = tau max diag(H) [1e-12, 1e6]
-      linear_solver: eigen_simplicial_ldlt  # | cholmod_simplicial | cholmod_supernodal
-      ordering: amd                     # amd | time_major | agent_major
+      linear_solver: envelope_ldlt      # | eigen_simplicial_ldlt | cholmod_simplicial | cholmod_supernodal
+      ordering: time_major              # | amd | agent_major | metis | nested_dissection | amd_intervals_last
       structure_cache_size: 4           # structures (pattern + symbolic factor) kept [1, 16]
 
   # The optimiser's cost terms (planner/terms, docs/planner_terms.md). Every term has `enabled`

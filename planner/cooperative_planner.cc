@@ -38,10 +38,15 @@ SolverOptions ReadSolverOptions(OptionsReader& r) {
   o.linear_solver = r.GetEnum<LinearSolverType>(
       "linear_solver", {{"eigen_simplicial_ldlt", LinearSolverType::kEigenSimplicialLdlt},
                         {"cholmod_simplicial", LinearSolverType::kCholmodSimplicial},
-                        {"cholmod_supernodal", LinearSolverType::kCholmodSupernodal}});
-  o.ordering = r.GetEnum<VariableOrdering>("ordering", {{"amd", VariableOrdering::kAmd},
-                                                        {"time_major", VariableOrdering::kTimeMajor},
-                                                        {"agent_major", VariableOrdering::kAgentMajor}});
+                        {"cholmod_supernodal", LinearSolverType::kCholmodSupernodal},
+                        {"envelope_ldlt", LinearSolverType::kEnvelopeLdlt}});
+  o.ordering = r.GetEnum<VariableOrdering>(
+      "ordering", {{"amd", VariableOrdering::kAmd},
+                   {"time_major", VariableOrdering::kTimeMajor},
+                   {"agent_major", VariableOrdering::kAgentMajor},
+                   {"metis", VariableOrdering::kMetis},
+                   {"nested_dissection", VariableOrdering::kNestedDissection},
+                   {"amd_intervals_last", VariableOrdering::kAmdIntervalsLast}});
   o.structure_cache_size = static_cast<int>(r.GetInt("structure_cache_size", 1, 16));
   return o;
 }

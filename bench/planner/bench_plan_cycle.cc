@@ -90,6 +90,19 @@ BENCHMARK(BM_PlanCycleVariant)
     ->ArgsProduct({{2, 4, 8, 16}, {0, 1, 2}, {0, 1}})
     ->Unit(benchmark::kMillisecond);
 
+// BM_PlanCycleSolver/h/s/o: BM_PlanCycle with linear solver s (LinearSolverType) and variable
+// ordering o (VariableOrdering).
+void BM_PlanCycleSolver(benchmark::State& state) {
+  PlannerOptions options = BenchOptions(static_cast<int>(state.range(0)));
+  options.cycle.solver.linear_solver = static_cast<LinearSolverType>(state.range(1));
+  options.cycle.solver.ordering = static_cast<VariableOrdering>(state.range(2));
+  PlanCycle(state, options);
+}
+BENCHMARK(BM_PlanCycleSolver)
+    ->ArgsProduct({{2, 8, 16}, {0}, {2}})
+    ->ArgsProduct({{2, 8, 16}, {3}, {1}})
+    ->Unit(benchmark::kMillisecond);
+
 // BM_PlanCycleShape/h/o: BM_PlanCycle with o outer x (20 / o) inner iterations (o = 1: one
 // solve of the first structure, no resizing): where the outer loop's cost comes from.
 void BM_PlanCycleShape(benchmark::State& state) {

@@ -85,9 +85,11 @@ struct SolverOptions {
   // current H, which already falls as collisions resolve) and it changed the confined-corridor
   // behaviour (a backward creep; docs/planner_solver.md).
   bool keep_damping = false;
-  LinearSolverType linear_solver = LinearSolverType::kEigenSimplicialLdlt;
-  // Defaults chosen by measurement (docs/planner_solver.md): Eigen LDLT on the block-AMD order.
-  VariableOrdering ordering = VariableOrdering::kAmd;
+  // Defaults chosen by measurement on the planning problem (docs/planner_solver.md, round 3):
+  // our envelope LDL^T on the time-major order, x1.4-1.6 faster than Eigen's simplicial LDL^T
+  // on block AMD (its best order) from 8 humans up, and allocation free.
+  LinearSolverType linear_solver = LinearSolverType::kEnvelopeLdlt;
+  VariableOrdering ordering = VariableOrdering::kTimeMajor;
   // Off only for the benchmark: redo the symbolic analysis before every factorisation.
   bool reuse_symbolic_factorisation = true;
   bool use_cholmod_amd = false;  // see MakeLinearSolver
