@@ -286,7 +286,7 @@ class EnvelopeLdltSolver final : public LinearSolver {
       x[i] = rhs[i] - Dot(envelope_.data() + row_start_[i], x + fi, i - fi);
     }
     for (int i = 0; i < n_; ++i) x[i] /= pivots_[i];  // D w = z
-    for (int i = n_ - 1; i >= 0; --i) {                // L^T x = w
+    for (int i = n_ - 1; i >= 0; --i) {               // L^T x = w
       const int fi = first_[i];
       const double* li = envelope_.data() + row_start_[i];
       const double xi = x[i];

@@ -118,8 +118,8 @@ std::vector<int> BlockGraphOrder(const Problem& problem, const std::vector<int>&
     } else {
       std::vector<int> cparent(nb);
       std::vector<int> cmember(nb);
-      ok = cholmod_nested_dissection(&a, nullptr, 0, perm.data(), cparent.data(),
-                                     cmember.data(), &common) >= 0;
+      ok = cholmod_nested_dissection(&a, nullptr, 0, perm.data(), cparent.data(), cmember.data(),
+                                     &common) >= 0;
     }
     ok = ok && common.status == CHOLMOD_OK;
     cholmod_finish(&common);

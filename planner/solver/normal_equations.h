@@ -21,10 +21,10 @@ enum class VariableOrdering : uint8_t {
   kTimeMajor = 1,   // all agents' poses at t0, then at t1, ... (interleaved)
   kAmd = 2,         // approximate minimum degree on the block graph (SuiteSparse AMD)
   // Measured alternatives (docs/planner_solver.md), all on the block graph:
-  kMetis = 3,              // METIS_NodeND nested dissection (through cholmod_metis)
-  kNestedDissection = 4,   // CHOLMOD's NESDIS: METIS bisectors, then constrained CCOLAMD
-  kAmdIntervalsLast = 5,   // CAMD with the time blocks constrained last (a Schur complement
-                           // on the shared intervals, the variables that couple every band)
+  kMetis = 3,             // METIS_NodeND nested dissection (through cholmod_metis)
+  kNestedDissection = 4,  // CHOLMOD's NESDIS: METIS bisectors, then constrained CCOLAMD
+  kAmdIntervalsLast = 5,  // CAMD with the time blocks constrained last (a Schur complement
+                          // on the shared intervals, the variables that couple every band)
 };
 const char* ToString(VariableOrdering ordering);
 

@@ -81,9 +81,8 @@ bool TtcTerm::Evaluate(const double* const* parameters, double* residuals,
     }
     const double blend = depth_gate + (1.0 - depth_gate) * approach;
     residuals[0] = full * blend;
-    const Vec2 d_c = blend * d_full_d_c +
-                     full * ((1.0 - approach) * d_depth_gate_d_c +
-                             (1.0 - depth_gate) * d_approach_d_c);
+    const Vec2 d_c = blend * d_full_d_c + full * ((1.0 - approach) * d_depth_gate_d_c +
+                                                  (1.0 - depth_gate) * d_approach_d_c);
     const Vec2 d_v = (full * (1.0 - depth_gate)) * d_approach_d_v;
     WritePairMotionRow(m, d_c, d_v, -1.0 * d_v, jacobians, 0);
     return true;

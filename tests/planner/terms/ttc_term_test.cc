@@ -102,8 +102,7 @@ TEST(TtcTerm, OverlapFadesInFromTheOutsideValue) {
   // Head-on: h = 0.36 / 0.4096 > graze band, A = 1, the full overlap cost.
   EXPECT_NEAR(Residual(t, PairBlocks(0, 0, 1, 0, 0.6, 0, 0, 0)), p, 1e-12);
   // Head-on but creeping at 0.05 m/s: W = smoothstep(0.5) = 0.5.
-  EXPECT_NEAR(Residual(t, PairBlocks(0, 0, 0.05, 0, 0.6, 0, 0, 0)), p * (s + (1 - s) * 0.5),
-              1e-12);
+  EXPECT_NEAR(Residual(t, PairBlocks(0, 0, 0.05, 0, 0.6, 0, 0, 0)), p * (s + (1 - s) * 0.5), 1e-12);
   // Oblique at 1 m/s with h = cos^2 * 0.36 / 0.4096 = 0.05: G = smoothstep(0.5) = 0.5.
   const double cos_a = std::sqrt(0.05 * 0.4096 / 0.36);
   const double sin_a = std::sqrt(1.0 - cos_a * cos_a);
@@ -196,9 +195,9 @@ TEST(TtcTerm, JacobianBoundedNearContactAndStandstill) {
     for (double gap : {-0.05, -1e-3, -1e-6, 1e-6, 1e-3, 0.01, 0.05}) {
       for (int k = 0; k < 72; ++k) {
         const double a = 2.0 * kPi * (k + 0.5) / 72.0;
-        worst = std::max(worst, MaxJacobianEntry(t, PairBlocks(0, 0, speed * std::cos(a),
-                                                               speed * std::sin(a), kR + gap, 0,
-                                                               0, 0)));
+        worst = std::max(
+            worst, MaxJacobianEntry(t, PairBlocks(0, 0, speed * std::cos(a), speed * std::sin(a),
+                                                  kR + gap, 0, 0, 0)));
       }
     }
     return worst;
