@@ -217,9 +217,13 @@ INSTANTIATE_TEST_SUITE_P(
     AllSolversAndOrderings, LinearSolversAgreeTest,
     ::testing::Combine(::testing::Values(LinearSolverType::kEigenSimplicialLdlt,
                                          LinearSolverType::kCholmodSimplicial,
-                                         LinearSolverType::kCholmodSupernodal),
+                                         LinearSolverType::kCholmodSupernodal,
+                                         LinearSolverType::kEnvelopeLdlt),
                        ::testing::Values(VariableOrdering::kAgentMajor,
-                                         VariableOrdering::kTimeMajor, VariableOrdering::kAmd)));
+                                         VariableOrdering::kTimeMajor, VariableOrdering::kAmd,
+                                         VariableOrdering::kMetis,
+                                         VariableOrdering::kNestedDissection,
+                                         VariableOrdering::kAmdIntervalsLast)));
 
 TEST(LevenbergMarquardtTest, CholmodOwnAmdAgreesWithEigen) {
   LinearProblem lp_eigen = MakeLinearProblem(7, 40, 90);
