@@ -16,3 +16,11 @@ set_tests_properties(packaging_package_test PROPERTIES TIMEOUT 120 LABELS "packa
   ENVIRONMENT "COOPNAV_TEST_DOMAIN_ID=${_coopnav_package_domain}"
   # cpack writes _CPack_Packages/ in the build tree: never two at once.
   RESOURCE_LOCK coopnav_cpack)
+
+# A real install: debootstrap a Debian 12 root, `apt-get install ./coopnav_*.deb` in it, check
+# the user, the disabled service and `coopnavd --check-config` there (docs/deployment.md).
+# Root and network only (77 = skipped otherwise); several minutes, so `make test-long` only.
+add_test(NAME packaging_chroot_install_test
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/chroot_install_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+set_tests_properties(packaging_chroot_install_test PROPERTIES TIMEOUT 1800 LABELS "package;long"
+  SKIP_RETURN_CODE 77 RESOURCE_LOCK coopnav_cpack)
