@@ -138,8 +138,9 @@ if ! in_root env DEBIAN_FRONTEND=noninteractive apt-get install -y -q -o Acquire
   exit 1
 fi
 cp -u "$root/var/cache/apt/archives/"*.deb "$cache/apt/" 2>/dev/null || true
-newly=$(sed -n 's/^\([0-9]*\) newly installed.*/\1/p' "$tmp/apt-install.log")
-step "installed coopnav and ${newly:-?} packages in all"
+# apt's summary line: "0 upgraded, 97 newly installed, 0 to remove and 0 not upgraded."
+newly=$(sed -n 's/.* \([0-9]*\) newly installed.*/\1/p' "$tmp/apt-install.log")
+step "installed ${newly:-?} packages (coopnav and its dependencies)"
 status=$(in_root dpkg-query -W -f='${Status} ${Version}' coopnav 2>&1) || true
 [[ "$status" == "install ok installed $(dpkg-deb -f "$deb" Version)" ]] ||
   fail "dpkg says of coopnav: '$status'"
