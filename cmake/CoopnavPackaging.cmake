@@ -4,7 +4,7 @@
 #   /usr/bin/coopnavd, /usr/bin/coopnav
 #   /etc/coopnav/{coopnavd.yaml,robots/*.yaml,dds/*.xml}   conffiles (dpkg keeps local edits)
 #   /lib/systemd/system/coopnavd.service                   installed, never enabled by the package
-#   /usr/share/doc/coopnav/{README.md,*.md,copyright}
+#   /usr/share/doc/coopnav/{README.md,*.md,copyright,img/**/*.png}
 #
 # The configuration's relative paths (dds.profiles_file, robot.profiles_dir) resolve against
 # the directory of coopnavd.yaml, so the shipped file works unchanged from /etc/coopnav.
@@ -40,6 +40,15 @@ file(GLOB _coopnav_docs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/docs/*.md ${PROJ
 install(FILES ${PROJECT_SOURCE_DIR}/README.md ${_coopnav_docs}
               ${PROJECT_SOURCE_DIR}/packaging/copyright
         DESTINATION share/doc/coopnav COMPONENT coopnav)
+# Pictures the documents link by relative path (docs/img/tuning/*.png from tuning.md) keep
+# that path, so the installed documents show them too.
+if(EXISTS ${PROJECT_SOURCE_DIR}/docs/img)
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/img DESTINATION share/doc/coopnav COMPONENT coopnav
+          FILE_PERMISSIONS OWNER_READ OWNER_WRITE GROUP_READ WORLD_READ
+          DIRECTORY_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE
+                                WORLD_READ WORLD_EXECUTE
+          FILES_MATCHING PATTERN "*.png" PATTERN "*.svg")
+endif()
 
 # ---------------------------------------------------------------------------------- CPack DEB
 # dpkg treats every file listed in DEBIAN/conffiles as a configuration file: local edits survive

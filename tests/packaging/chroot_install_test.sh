@@ -214,6 +214,11 @@ else
 fi
 # Documentation and conffiles where deployment.md says.
 [[ -f "$root/usr/share/doc/coopnav/deployment.md" ]] || fail "/usr/share/doc/coopnav/deployment.md missing"
+if [[ -d "$src/docs/img" ]]; then
+  while read -r f; do
+    [[ -f "$root/usr/share/doc/coopnav/${f#"$src"/docs/}" ]] || fail "/usr/share/doc/coopnav/${f#"$src"/docs/} missing"
+  done < <(find "$src/docs/img" -type f -name '*.png')
+fi
 conffiles=$(in_root dpkg-query -W -f='${Conffiles}' coopnav | awk 'NF {print $1}' | sort)
 expected=$(cd "$src/config" && find . -type f \( -name '*.yaml' -o -name '*.xml' \) | sed 's#^\./#/etc/coopnav/#' | sort)
 [[ "$conffiles" == "$expected" ]] || fail "dpkg's conffiles differ from config/: $conffiles"

@@ -82,6 +82,12 @@ has '-rw-r--r--' /usr/share/doc/coopnav/deployment.md
 for f in "$src"/docs/*.md "$src"/docs/*.svg "$src"/docs/*.png; do
   [[ -e "$f" ]] && has '-rw-r--r--' "/usr/share/doc/coopnav/$(basename "$f")"
 done
+# ... and the pictures under docs/img/, at the same relative path (tuning.md links them so).
+if [[ -d "$src/docs/img" ]]; then
+  while read -r f; do
+    has '-rw-r--r--' "/usr/share/doc/coopnav/${f#"$src"/docs/}"
+  done < <(find "$src/docs/img" -type f \( -name '*.png' -o -name '*.svg' \))
+fi
 # Only the layout above: no /usr/local, no headers, static libraries, tests or benchmarks.
 if stray=$(awk '{print $2}' "$tmp/contents" | grep -Ev '^/(usr/bin|usr/share/doc/coopnav|etc/coopnav|lib/systemd/system)(/|$)' |
            grep -Ev '^/(usr|usr/share|usr/share/doc|etc|lib|lib/systemd)/?$'); then
