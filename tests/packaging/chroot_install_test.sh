@@ -28,14 +28,21 @@ fi
 for tool in debootstrap cpack chroot mount umount; do
   command -v "$tool" >/dev/null || { echo "FAIL: $tool not found (scripts/install-deps installs it)" >&2; exit 1; }
 done
-# The mirror must answer over HTTP (bash's /dev/tcp: no curl or wget on a minimal machine).
+# The mirror must serve bookworm's Release file (bash's /dev/tcp: no curl or wget
+# on a minimal machine; a TCP connect alone is not enough behind a proxy that answers for
+# every address).
 host_port=${mirror#*://}
+mirror_path=/${host_port#*/}
+[[ "$host_port" == */* ]] || mirror_path=
 host_port=${host_port%%/*}
 host=${host_port%%:*}
 port=80
 [[ "$host_port" == *:* ]] && port=${host_port##*:}
-if ! timeout 10 bash -c "exec 3<>/dev/tcp/$host/$port" 2>/dev/null; then
-  echo "SKIP: $mirror is not reachable (no network?)"
+status=$(timeout 10 bash -c 'exec 3<>"/dev/tcp/$1/$2" &&
+  printf "HEAD %s/dists/bookworm/Release HTTP/1.1\r\nHost: %s\r\nConnection: close\r\n\r\n" "$3" "$1" >&3 &&
+  head -n 1 <&3' _ "$host" "$port" "${mirror_path%/}" 2>/dev/null | tr -d '\r') || true
+if ! [[ "$status" =~ ^HTTP/[0-9.]+\ (200|30[1278]) ]]; then
+  echo "SKIP: $mirror does not serve dists/bookworm/Release (no network?): '${status:-no answer}'"
   exit 77
 fi
 
@@ -90,7 +97,7 @@ cpack -G DEB --config "$build/CPackConfig.cmake" -B "$tmp/out" >"$tmp/cpack.log"
 debs=("$tmp"/out/coopnav_*.deb)
 [[ -f "${debs[0]}" && ${#debs[@]} == 1 ]] || { ls -R "$tmp/out" >&2; echo "FAIL: no single .deb" >&2; exit 1; }
 deb=${debs[0]}
-step "built $(basename "$deb"); Depends: $(dpkg-deb -f "$deb" Depends)"
+step "built $(basename "$deb") ($(du -k "$deb" | cut -f1) KiB, $(dpkg-deb -f "$deb" Installed-Size) KiB installed); Depends: $(dpkg-deb -f "$deb" Depends)"
 
 # ------------------------------------------------------------------ a fresh Debian 12
 step "debootstrap --variant=minbase bookworm (cache: $cache/debootstrap)"
@@ -108,6 +115,8 @@ deb $mirror bookworm-updates main
 deb $security_mirror bookworm-security main
 EOF
 cp /etc/resolv.conf "$root/etc/resolv.conf"
+# debootstrap leaves its debs in the root's apt cache; they are in $cache/debootstrap already.
+rm -f "$root/var/cache/apt/archives/"*.deb
 # As on a real machine the package is installed into: proc, sys, dev and devpts.
 mount -t proc proc "$root/proc"
 mount -t sysfs sysfs "$root/sys"
