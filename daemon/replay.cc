@@ -101,17 +101,8 @@ class OutputFile {
 }  // namespace
 
 global::GlobalPlannerOptions DeterministicOptions(global::GlobalPlannerOptions o) {
-  auto& p = o.planner;
-  if (p.random_seed == 0) p.random_seed = 1;
-  // PRM*'s solve() checks for solutions on a second thread, so what it returns depends on
-  // thread timing; informed RRT* searches on the calling thread only.
-  if (p.planner == global::PlannerType::kPrmStar) p.planner = global::PlannerType::kInformedRrtStar;
-  if (p.max_evaluations == 0) p.max_evaluations = 40000;
-  // The work budget decides; the time budgets are only a backstop on a very slow machine.
-  p.time_budget_s = std::max(p.time_budget_s, 30.0);
-  p.simplify_time_s = std::max(p.simplify_time_s, 5.0);
-  p.warmup_time_s = 0.0;
-  return o;
+  if (o.planner.max_evaluations == 0) o.planner.max_evaluations = 40000;
+  return global::Deterministic(o);
 }
 
 bool RunReplay(const NavigatorOptions& options_in, const ReplayOptions& replay,

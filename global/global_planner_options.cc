@@ -1,5 +1,7 @@
 #include "global/global_planner_options.h"
 
+#include <algorithm>
+#include <cassert>
 #include <numbers>
 
 namespace coopnav::global {
@@ -61,6 +63,20 @@ GlobalPlannerOptions ReadGlobalPlannerOptions(OptionsReader& reader) {
     p.min_replan_interval_s = r.GetDouble("min_replan_interval_s", 0.0, 3600.0);
     p.failure_retry_period_s = r.GetDouble("failure_retry_period_s", 0.0, 3600.0);
   }
+  return o;
+}
+
+GlobalPlannerOptions Deterministic(GlobalPlannerOptions o) {
+  auto& p = o.planner;
+  if (p.random_seed == 0) p.random_seed = 1;
+  // PRM*'s solve() checks for solutions on a second thread, so what it returns depends on
+  // thread timing; informed RRT* searches on the calling thread only.
+  if (p.planner == PlannerType::kPrmStar) p.planner = PlannerType::kInformedRrtStar;
+  assert(p.max_evaluations > 0 && "a deterministic plan needs a work budget");
+  // The work budget decides; the time budgets are only a backstop on a very slow machine.
+  p.time_budget_s = std::max(p.time_budget_s, 30.0);
+  p.simplify_time_s = std::max(p.simplify_time_s, 5.0);
+  p.warmup_time_s = 0.0;
   return o;
 }
 

@@ -21,4 +21,9 @@ struct GlobalPlannerOptions {
 // later root.Finish()). Every key is required and range checked; errors name the key.
 GlobalPlannerOptions ReadGlobalPlannerOptions(OptionsReader& reader);
 
+// The same plan for the same inputs (replay, lockstep simulation): a seed, a single-threaded
+// planner instead of PRM*, the work budget (max_evaluations, which must be set) deciding and
+// the wall-clock budgets only a backstop.
+GlobalPlannerOptions Deterministic(GlobalPlannerOptions o);
+
 }  // namespace coopnav::global

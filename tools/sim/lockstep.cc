@@ -75,13 +75,13 @@ bool LoadNavigatorOptions(const std::string& config_path, const std::string& rob
     o.perception.prediction.mode = perception::PredictionMode::kConstantVelocity;
   }
   if (lockstep) {
+    // The replay's deterministic global planner (a single-threaded planner, a seed, a work
+    // budget; wall-clock budgets only as a backstop): with PRM*'s second thread and the
+    // simplifier's wall-clock limit two runs of one seed differed (corridor seed 1: 9.54 vs
+    // 9.00 m of robot path).
     auto& p = o.global_planner.planner;
-    if (p.random_seed == 0) p.random_seed = 1;
-    if (p.max_evaluations == 0) {
-      p.max_evaluations = kLockstepGlobalEvaluations;
-      p.time_budget_s = std::max(p.time_budget_s, 10.0);  // only a backstop now
-    }
-    p.warmup_time_s = 0.0;
+    if (p.max_evaluations == 0) p.max_evaluations = kLockstepGlobalEvaluations;
+    o.global_planner = global::Deterministic(o.global_planner);
   }
   *options = o;
   return true;
