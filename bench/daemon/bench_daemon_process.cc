@@ -124,7 +124,12 @@ void BM_DaemonProcess(benchmark::State& state) {
   transport::Reader<PlannerStatusMsg> status_r(*participant, "rt/coopnav/status", ro);
   map_w.Write(HallMap());
 
-  std::vector<std::string> args = {std::string(COOPNAV_BIN_DIR) + "/coopnavd", "--config", config,
+  // COOPNAV_BENCH_COOPNAVD=PATH runs another build of coopnavd (before/after comparisons in
+  // one run on the same loaded machine).
+  const char* binary = std::getenv("COOPNAV_BENCH_COOPNAVD");
+  std::vector<std::string> args = {binary != nullptr ? std::string(binary)
+                                                     : std::string(COOPNAV_BIN_DIR) + "/coopnavd",
+                                   "--config", config,
                                    "--domain", std::to_string(kDomain)};
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
@@ -251,7 +256,7 @@ void BM_DaemonProcess(benchmark::State& state) {
   state.counters["rss_mb"] = rss;
   state.counters["hwm_mb"] = hwm;
 }
-BENCHMARK(BM_DaemonProcess)->Arg(8)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DaemonProcess)->Arg(0)->Arg(2)->Arg(8)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace coopnav
