@@ -30,6 +30,7 @@
 #include "daemon/runtime_parameters.h"
 #include "daemon/signals.h"
 #include "daemon/systemd_notify.h"
+#include "daemon/working_sleeper.h"
 #include "global/ompl_log.h"
 #include "transport/participant.h"
 #include "transport/typed.h"
@@ -39,6 +40,9 @@ namespace {
 
 constexpr int kExitConfig = 2;
 constexpr int kExitDds = 3;
+// How often the waiting loop looks for new inputs: scans and tracks come at 10-40 Hz, so a
+// few milliseconds keep the map current for the snapshot without busy-waiting.
+constexpr Duration kInputPollPeriod = Duration::FromMilliseconds(5);
 
 void SetUpRealtime(const LoopOptions& loop) {
   if (loop.cpu_affinity >= 0) {
@@ -138,11 +142,21 @@ void RunLoop(const NavigatorOptions& options, Endpoints& io, Navigator& nav, con
              std::atomic<bool>& stop) {
   SetUpRealtime(options.daemon.loop);
   SteadyClock steady;
-  RealSleeper sleeper;
-  FixedRateLoop loop(&steady, &sleeper, Duration::FromSeconds(1.0 / options.daemon.loop.rate_hz));
+  RealSleeper real_sleeper;
   uint64_t odom_seen = 0, map_seen = 0;
   transport::Received<OdometryMsg> odom;
   transport::Received<OccupancyGridMsg> map;
+  // Perception work (scan insertion into the OctoMap, track filtering) is done as the inputs
+  // arrive, while the loop waits for its next tick and right after each cycle's publication,
+  // so that it is not between a cycle's input snapshot and its command. Odometry first: a scan
+  // is placed with the pose at its stamp.
+  auto feed_perception = [&] {
+    if (io.odom.latest().CopyIfNewer(&odom_seen, &odom)) nav.OnOdometry(odom.msg, odom.arrival);
+    while (auto s = io.scan.queue().TryPop()) nav.OnScan(s->msg, s->arrival);
+    while (auto t = io.tracks.queue().TryPop()) nav.OnTrackedHumans(t->msg, t->arrival);
+  };
+  WorkingSleeper sleeper(&steady, &real_sleeper, kInputPollPeriod, feed_perception);
+  FixedRateLoop loop(&steady, &sleeper, Duration::FromSeconds(1.0 / options.daemon.loop.rate_hz));
   uint64_t runtime_seen = 0;
   RuntimeParameters params;
   Time last_watchdog;  // steady clock: a system clock jump must not starve the watchdog
@@ -156,17 +170,20 @@ void RunLoop(const NavigatorOptions& options, Endpoints& io, Navigator& nav, con
     const Time now = stamps.Now();
     // Run-time parameters change only here, between two cycles.
     if (runtime.CopyIfNewer(&runtime_seen, &params)) nav.ApplyRuntime(params);
-    // One consistent snapshot of the inputs; no lock is held while planning.
+    // One consistent snapshot of the inputs; no lock is held while planning. Scans are left
+    // to feed_perception after the publication: one that arrived since the last poll (at most
+    // kInputPollPeriod ago) is used from the next cycle on. Tracks are cheap to filter and
+    // drained here, so the cycle knows every person heard of.
     if (io.map.latest().CopyIfNewer(&map_seen, &map)) nav.OnMap(map.msg);
     if (io.odom.latest().CopyIfNewer(&odom_seen, &odom)) nav.OnOdometry(odom.msg, odom.arrival);
-    while (auto s = io.scan.queue().TryPop()) nav.OnScan(s->msg, s->arrival);
     while (auto t = io.tracks.queue().TryPop()) nav.OnTrackedHumans(t->msg, t->arrival);
     while (auto h = io.human_paths.queue().TryPop()) nav.OnHumanPaths(h->msg, h->arrival);
     while (io.cancel.queue().TryPop()) nav.OnCancel();
     while (auto g = io.goal.queue().TryPop()) nav.OnGoal(g->msg);
 
-    const TickOutput& out = nav.Tick(now);
-    io.PublishCommand(out.command, now);
+    const TickOutput& out = nav.TickCommand(now);
+    io.PublishCommand(out.command, now);  // first: the robot waits for nothing else
+    nav.CompleteTick();
     if (out.publish_local_plan) io.local_plan.Write(out.local_plan);
     if (out.publish_global_plan) io.global_plan.Write(out.global_plan);
     if (out.publish_status) {
@@ -186,6 +203,8 @@ void RunLoop(const NavigatorOptions& options, Endpoints& io, Navigator& nav, con
       reported_overruns = loop.overruns();
       last_overrun_log = now;
     }
+    // What arrived during the cycle; also when it overran and the loop does not sleep.
+    feed_perception();
     const Duration ping = notifier.watchdog_ping_interval();
     // Pinged from the first cycle whose start is at least `ping` after the last ping: the
     // interval is the ping interval rounded up to a whole number of loop periods.

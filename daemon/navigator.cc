@@ -1,6 +1,7 @@
 #include "daemon/navigator.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <cstdio>
 
@@ -133,6 +134,20 @@ void Navigator::FillStatus(Time now, const std::string& reason) {
 }
 
 const TickOutput& Navigator::Tick(Time now) {
+  TickCommand(now);
+  return CompleteTick();
+}
+
+const TickOutput& Navigator::CompleteTick() {
+  if (plan_message_due_) {
+    plan_message_due_ = false;
+    planner_->FillPlanMessage(Header{plan_stamp_, "map"}, &out_.local_plan);
+  }
+  return out_;
+}
+
+const TickOutput& Navigator::TickCommand(Time now) {
+  assert(!plan_message_due_ && "CompleteTick() was not called after the previous TickCommand()");
   ++cycles_;
   out_.publish_local_plan = false;
   out_.publish_global_plan = false;
@@ -231,7 +246,8 @@ const TickOutput& Navigator::Tick(Time now) {
     usable = IsUsable(out_.cycle_status);
     if (usable) desired = result.command_in_base;
     if (!usable) reason = std::string("planner: ") + std::string(ToString(out_.cycle_status));
-    planner_->FillPlanMessage(Header{now, "map"}, &out_.local_plan);
+    plan_stamp_ = now;
+    plan_message_due_ = true;  // filled by CompleteTick, after the command is out
     out_.publish_local_plan = true;
   }
 

@@ -57,8 +57,14 @@ class Navigator {
   void OnCancel();
 
   // One planning cycle at `now` (the stamp clock). The returned reference is valid until the
-  // next call.
+  // next call. Tick(now) is TickCommand(now) followed by CompleteTick().
   const TickOutput& Tick(Time now);
+  // The same cycle in two halves, for a caller that publishes the command the moment it exists
+  // (coopnavd): TickCommand computes the command and the status and leaves `local_plan` unfilled
+  // (`publish_local_plan` says one is due); CompleteTick fills it. Copying every band into the
+  // message is work the robot need not wait for.
+  const TickOutput& TickCommand(Time now);
+  const TickOutput& CompleteTick();
 
   NavState state() const { return state_.state(); }
   const std::string& reason() const { return state_.reason(); }
@@ -105,6 +111,8 @@ class Navigator {
   bool inject_failure_ = false;
   RuntimeParameters runtime_;
   bool runtime_applied_ = false;  // a reload happened since the last status
+  Time plan_stamp_;               // the cycle whose plan message CompleteTick still owes
+  bool plan_message_due_ = false;
 
   // Buffers reused every cycle.
   std::vector<perception::HumanPrediction> predictions_;
