@@ -25,10 +25,7 @@ OccupancyGridMsg Room() {
   return m;
 }
 
-// Runs `cycles` lockstep cycles with the robot at the origin and person 5 standing at (3, 1),
-// the external path for person 5 sent every cycle; returns the last predictions.
-std::vector<perception::HumanPrediction> RunWithExternalPaths(perception::PredictionMode mode,
-                                                              int cycles) {
+NavigatorOptions Options() {
   global::InstallOmplLogToSpdlog();
   NavigatorOptions o =
       LoadConfig(std::string(COOPNAV_SOURCE_DIR) + "/config/coopnavd.yaml").options;
@@ -37,16 +34,13 @@ std::vector<perception::HumanPrediction> RunWithExternalPaths(perception::Predic
   o.global_planner.planner.time_budget_s = 5.0;
   o.global_planner.planner.warmup_time_s = 0.0;
   o.global_planner.planner.random_seed = 3;
-  ManualClock clock(Time::FromSeconds(500.0));
-  Navigator nav(o, &clock, /*worker_threaded=*/false);
-  RuntimeParameters p = RuntimeParametersOf(o);
-  p.prediction_mode = mode;  // run-time switchable
-  nav.ApplyRuntime(p);
-  nav.OnMap(Room());
-  nav.OnGoal(PoseStampedMsg{{clock.Now(), "map"}, {5.0, 0.0, 0.0}});
-  for (int k = 0; k < cycles; ++k) {
-    clock.Advance(Duration::FromSeconds(0.1));
-    const Time now = clock.Now();
+  return o;
+}
+
+// One cycle's inputs: the robot at the origin, person 5 standing at (3, 1) and an external path
+// for person 5 (walking to (3, -3)).
+void FeedInputs(Navigator& nav, Time now) {
+  {
     OdometryMsg odom;
     odom.header = {now, "map"};
     nav.OnOdometry(odom, now);
@@ -78,7 +72,24 @@ std::vector<perception::HumanPrediction> RunWithExternalPaths(perception::Predic
     }
     paths.humans.push_back(t);
     nav.OnHumanPaths(paths, now);
-    nav.Tick(now);
+  }
+}
+
+// Runs `cycles` lockstep cycles of FeedInputs; returns the last predictions.
+std::vector<perception::HumanPrediction> RunWithExternalPaths(perception::PredictionMode mode,
+                                                              int cycles) {
+  const NavigatorOptions o = Options();
+  ManualClock clock(Time::FromSeconds(500.0));
+  Navigator nav(o, &clock, /*worker_threaded=*/false);
+  RuntimeParameters p = RuntimeParametersOf(o);
+  p.prediction_mode = mode;  // run-time switchable
+  nav.ApplyRuntime(p);
+  nav.OnMap(Room());
+  nav.OnGoal(PoseStampedMsg{{clock.Now(), "map"}, {5.0, 0.0, 0.0}});
+  for (int k = 0; k < cycles; ++k) {
+    clock.Advance(Duration::FromSeconds(0.1));
+    FeedInputs(nav, clock.Now());
+    nav.Tick(clock.Now());
   }
   return nav.predictions();
 }
@@ -100,6 +111,44 @@ TEST(Navigator, ConstantVelocityModeIgnoresExternalPaths) {
   EXPECT_EQ(predictions[0].used, perception::PredictionMode::kConstantVelocity);
   // Standing still: the prediction stays where the person is.
   EXPECT_NEAR(predictions[0].trajectory.points.back().pose.y, 1.0, 0.2);
+}
+
+// coopnavd publishes the command between the two halves of a cycle: the command is final after
+// TickCommand, and CompleteTick fills exactly the plan message Tick would have.
+TEST(Navigator, TickCommandThenCompleteTickIsTick) {
+  const NavigatorOptions o = Options();
+  ManualClock clock(Time::FromSeconds(500.0));
+  Navigator nav(o, &clock, /*worker_threaded=*/false);
+  nav.OnMap(Room());
+  nav.OnGoal(PoseStampedMsg{{clock.Now(), "map"}, {5.0, 0.0, 0.0}});
+  int planned = 0;
+  for (int k = 0; k < 30; ++k) {
+    clock.Advance(Duration::FromSeconds(0.1));
+    const Time now = clock.Now();
+    FeedInputs(nav, now);
+    if (k % 2 == 0) {
+      nav.Tick(now);
+      continue;
+    }
+    const Time previous_plan_stamp = nav.CompleteTick().local_plan.header.stamp;
+    const TickOutput& out = nav.TickCommand(now);
+    const Twist2D command = out.command;
+    if (!out.publish_local_plan) continue;
+    ++planned;
+    // The plan message is still the previous cycle's until CompleteTick.
+    EXPECT_EQ(out.local_plan.header.stamp, previous_plan_stamp);
+    CooperativePlanMsg expected;
+    nav.planner().FillPlanMessage(Header{now, "map"}, &expected);
+    const TickOutput& done = nav.CompleteTick();
+    EXPECT_EQ(done.local_plan, expected);
+    EXPECT_EQ(done.local_plan.header.stamp, now);
+    EXPECT_FALSE(done.local_plan.robot.empty());
+    EXPECT_EQ(done.command.vx, command.vx);
+    EXPECT_EQ(done.command.omega, command.omega);
+    nav.CompleteTick();  // idempotent: nothing is owed any more
+    EXPECT_EQ(nav.CompleteTick().local_plan, expected);
+  }
+  EXPECT_GT(planned, 0);
 }
 
 }  // namespace
