@@ -249,9 +249,35 @@ std::string GlobalPlanner::SetMap(const OccupancyGridMsg& map) {
   return {};
 }
 
+namespace {
+
+// What PaintStaticHumans paints: the static people with a finite pose, by pose and radius.
+bool SamePaintedHumans(std::span<const PlanningHuman> a, std::span<const PlanningHuman> b) {
+  auto painted = [](const PlanningHuman& h) { return h.is_static && IsFinite(h.track.pose); };
+  auto ia = a.begin();
+  auto ib = b.begin();
+  while (true) {
+    while (ia != a.end() && !painted(*ia)) ++ia;
+    while (ib != b.end() && !painted(*ib)) ++ib;
+    if (ia == a.end() || ib == b.end()) return ia == a.end() && ib == b.end();
+    if (!(ia->track.pose == ib->track.pose) || ia->track.radius_m != ib->track.radius_m) {
+      return false;
+    }
+    ++ia;
+    ++ib;
+  }
+}
+
+}  // namespace
+
 void GlobalPlanner::SetHumans(std::span<const PlanningHuman> humans) {
+  // Repainting bumps the costmap version, which discards the kept PRM* roadmap. The daemon
+  // hands its people over every 0.2 s; moving people paint nothing, so without this check every
+  // hand-over threw the roadmap away and the next plan rebuilt it from scratch (tens of MB of
+  // graph allocated and freed every plan, and no roadmap reuse at all).
+  const bool repaint = !SamePaintedHumans(humans_, humans);
   humans_.assign(humans.begin(), humans.end());
-  if (has_map_) PaintStaticHumans(humans_, human_options_, costmap_);
+  if (has_map_ && repaint) PaintStaticHumans(humans_, human_options_, costmap_);
 }
 
 void GlobalPlanner::UpdateComponents() {

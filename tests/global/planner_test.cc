@@ -223,6 +223,50 @@ TEST(GlobalPlannerTest, PrmRoadmapKeptOnUnchangedMapAndDroppedWhenHumansChange) 
   EXPECT_LT(planner.roadmap_vertices() - full, (grown - first) / 3);
 }
 
+// The daemon hands its people over every 0.2 s. Moving people and an unchanged set of standing
+// people paint nothing new: the costmap keeps its version and the roadmap is kept.
+TEST(GlobalPlannerTest, HandOversThatPaintNothingNewKeepTheRoadmap) {
+  OmplPlannerOptions o = TestPlannerOptions(PlannerType::kPrmStar);
+  o.roadmap_max_vertices = 1000000;
+  GlobalPlanner planner(CostmapOptions{}, HumanCostOptions{}, o);
+  ASSERT_EQ(planner.SetMap(testing::Hallway(4.0)), "");
+  ASSERT_TRUE(planner.Plan({1.0, 2.2, 0.0}, {15.0, 2.2, 0.0}).ok());
+  const size_t first = planner.roadmap_vertices();
+  const uint64_t version = planner.costmap().version();
+  PlanningHuman walker;
+  walker.is_static = false;
+  PlanningHuman stander;
+  stander.track.pose = {12.0, 3.5, 0.0};
+  for (int k = 0; k < 5; ++k) {
+    walker.track.pose = {3.0 + k, 2.0, 0.0};  // moving: left to the local planner
+    walker.track.id = static_cast<uint64_t>(k);
+    const std::vector<PlanningHuman> only_walker{walker};
+    planner.SetHumans(only_walker);
+  }
+  EXPECT_EQ(planner.costmap().version(), version);
+  ASSERT_TRUE(planner.Plan({15.0, 1.0, 0.0}, {1.0, 3.0, 0.0}).ok());
+  const size_t grown = planner.roadmap_vertices();
+  EXPECT_GT(grown, first + first / 2);  // grown, not rebuilt
+  // A standing person is painted once; the same person handed over again paints nothing.
+  const std::vector<PlanningHuman> both{walker, stander};
+  planner.SetHumans(both);
+  const uint64_t painted = planner.costmap().version();
+  EXPECT_GT(painted, version);
+  EXPECT_GE(planner.costmap().CostAt({12.0, 3.5}), kInscribedCost);
+  walker.track.pose = {9.0, 1.0, 0.0};
+  const std::vector<PlanningHuman> both_later{stander, walker};
+  planner.SetHumans(both_later);
+  EXPECT_EQ(planner.costmap().version(), painted);
+  // The standing person moved 10 cm: repainted.
+  stander.track.pose.x += 0.1;
+  const std::vector<PlanningHuman> moved{stander};
+  planner.SetHumans(moved);
+  EXPECT_GT(planner.costmap().version(), painted);
+  // Nobody standing any more: the overlay is cleared.
+  planner.SetHumans({});
+  EXPECT_LT(planner.costmap().CostAt({12.0, 3.5}), kInscribedCost);
+}
+
 TEST(GlobalPlannerTest, WarmUpGrowsTheRoadmapUsedByTheFirstQuery) {
   OmplPlannerOptions o = TestPlannerOptions(PlannerType::kPrmStar);
   o.stop_at_first_solution = true;  // the query itself adds (almost) nothing
