@@ -64,6 +64,8 @@ void GlobalPlanWorker::Step() {
     publish = true;
   }
   if (publish) paths_out_.Put(snapshot_);
+  // After the result is out: a rebuild takes up to the warm-up time, which no one waits for.
+  planner_.BoundRoadmap();
 }
 
 void GlobalPlanWorker::Start(Duration period) {

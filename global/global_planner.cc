@@ -198,6 +198,15 @@ size_t GlobalPlanner::roadmap_vertices() const {
   return ompl_->kept_planner->as<og::PRM>()->milestoneCount();
 }
 
+bool GlobalPlanner::BoundRoadmap() {
+  const size_t cap = planner_options_.roadmap_max_vertices;
+  if (roadmap_vertices() <= cap + cap / 4) return false;
+  ompl_->kept_planner.reset();
+  ompl_->kept_objective.reset();
+  WarmUp(planner_options_.warmup_time_s);
+  return true;
+}
+
 void GlobalPlanner::set_planner_options(const OmplPlannerOptions& options) {
   planner_options_ = options;
   if (ompl_) {

@@ -69,7 +69,9 @@ struct OmplPlannerOptions {
   // multi-query planner). Any costmap change discards it (edge validity and costs would be stale).
   bool reuse_roadmap = true;
   // Once a kept roadmap has this many vertices it stops growing: queries then stop at the first
-  // (shortest-in-roadmap) solution, which bounds memory and query time on a long-running robot.
+  // (shortest-in-roadmap) solution, which bounds query time; BoundRoadmap() rebuilds a roadmap
+  // that queries grew past 1.25 x this, which bounds memory (about 3-4 kB per vertex: PRM*
+  // connects each to ~4 ln(n) neighbours) on a long-running robot.
   uint32_t roadmap_max_vertices = 10000;
   // SetMap() grows a kept PRM* roadmap for this long (WarmUp), s; 0 = the first query is cold.
   double warmup_time_s = 1.0;
@@ -140,6 +142,12 @@ class GlobalPlanner {
   const OmplPlannerOptions& options() const { return planner_options_; }
   // Vertices of the kept PRM* roadmap (0 when none is kept).
   size_t roadmap_vertices() const;
+  // Keeps the roadmap's memory bounded on a long-running robot: queries on a full roadmap still
+  // add their start, goal and the samples up to their first solution, so a kept roadmap past
+  // 1.25 x roadmap_max_vertices is dropped and regrown to the cap (WarmUp(warmup_time_s); cold
+  // when that is 0). Returns whether it rebuilt. Not cheap (up to warmup_time_s): call it after
+  // a plan's result is out (GlobalPlanWorker does).
+  bool BoundRoadmap();
   void set_planner_options(const OmplPlannerOptions& options);
 
  private:

@@ -267,6 +267,44 @@ TEST(GlobalPlannerTest, HandOversThatPaintNothingNewKeepTheRoadmap) {
   EXPECT_LT(planner.costmap().CostAt({12.0, 3.5}), kInscribedCost);
 }
 
+// Queries on a full roadmap still add vertices; BoundRoadmap keeps what stays in memory
+// between plans at <= 1.25 x the cap, however many queries a robot makes.
+TEST(GlobalPlannerTest, BoundRoadmapKeepsAFullRoadmapNearItsCap) {
+  OmplPlannerOptions o = TestPlannerOptions(PlannerType::kPrmStar);
+  o.roadmap_max_vertices = 200;
+  o.warmup_time_s = 5.0;  // regrows to the cap (the vertex count ends the warm-up)
+  GlobalPlanner planner(CostmapOptions{}, HumanCostOptions{}, o);
+  ASSERT_EQ(planner.SetMap(testing::Hallway(4.0)), "");
+  planner.WarmUp(o.warmup_time_s);
+  EXPECT_EQ(planner.roadmap_vertices(), 200u);
+  int rebuilds = 0;
+  size_t most = 0;
+  for (int k = 0; k < 40; ++k) {
+    const double y = 1.0 + 0.05 * (k % 20);
+    const GlobalPlanResult r =
+        k % 2 == 0 ? planner.Plan({1.0, y, 0.0}, {15.0, 4.0 - y, 0.0})
+                   : planner.Plan({15.0, y, 0.0}, {1.0, 4.0 - y, 0.0});
+    ASSERT_TRUE(r.ok()) << k << ": " << r.message;
+    EXPECT_LT(r.length_m, 1.2 * 14.0 + 1.0) << k;  // a straight hallway: no detour
+    most = std::max(most, planner.roadmap_vertices());
+    if (planner.BoundRoadmap()) {
+      ++rebuilds;
+      EXPECT_EQ(planner.roadmap_vertices(), 200u);
+    }
+    EXPECT_LE(planner.roadmap_vertices(), 250u) << k;
+  }
+  EXPECT_GT(most, 250u);  // without the bound the roadmap would have kept growing
+  EXPECT_GE(rebuilds, 1);
+  // No warm-up time: the roadmap is only dropped, the next query starts cold.
+  o.warmup_time_s = 0.0;
+  planner.set_planner_options(o);
+  ASSERT_TRUE(planner.Plan({1.0, 2.0, 0.0}, {15.0, 2.0, 0.0}).ok());
+  if (planner.roadmap_vertices() > 250u) {
+    EXPECT_TRUE(planner.BoundRoadmap());
+    EXPECT_EQ(planner.roadmap_vertices(), 0u);
+  }
+}
+
 TEST(GlobalPlannerTest, WarmUpGrowsTheRoadmapUsedByTheFirstQuery) {
   OmplPlannerOptions o = TestPlannerOptions(PlannerType::kPrmStar);
   o.stop_at_first_solution = true;  // the query itself adds (almost) nothing
