@@ -200,9 +200,14 @@ global_planner:
     # PRM* only: keep the roadmap between plans while the costmap (map + humans) is unchanged.
     reuse_roadmap: true
     # A kept roadmap (and the warm-up) stops growing at this many vertices (queries then stop at
-    # the first, shortest-in-roadmap, solution): bounds memory and query time on a long-running
-    # robot. 10000 covers a 50 x 50 m office densely enough for paths within 10 % of optimal.
+    # the first, shortest-in-roadmap, solution); one that queries grew past 1.25 x the cap is
+    # rebuilt after a plan. Bounds memory (3-4 kB per vertex) and query time on a long-running
+    # robot. The absolute ceiling; roadmap_vertices_per_m2 sets the cap on most maps.
     roadmap_max_vertices: 10000
+    # The cap is also at most this many vertices per m² of traversable area (at least 200);
+    # 0 = roadmap_max_vertices only. 2.0: a 50 x 50 m office gets ~3200 vertices, every
+    # bench_global path within 10 % of grid A* (median 1.4 % above); a 20 x 10 m hall ~340.
+    roadmap_vertices_per_m2: 2.0
     # When a map is set, grow the PRM* roadmap for this long (s) so the first query is not cold;
     # 0 disables. Start-up time, before the service reports ready.
     warmup_time_s: 1.0

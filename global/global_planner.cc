@@ -1,5 +1,6 @@
 #include "global/global_planner.h"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -198,8 +199,19 @@ size_t GlobalPlanner::roadmap_vertices() const {
   return ompl_->kept_planner->as<og::PRM>()->milestoneCount();
 }
 
+size_t GlobalPlanner::roadmap_cap() const {
+  const OmplPlannerOptions& o = planner_options_;
+  size_t cap = o.roadmap_max_vertices;
+  if (o.roadmap_vertices_per_m2 > 0.0) {
+    constexpr size_t kMinVertices = 200;  // below that even an empty room's roadmap is sparse
+    const auto by_area = static_cast<size_t>(std::ceil(o.roadmap_vertices_per_m2 * traversable_area_m2_));
+    cap = std::min(cap, std::max(kMinVertices, by_area));
+  }
+  return cap;
+}
+
 bool GlobalPlanner::BoundRoadmap() {
-  const size_t cap = planner_options_.roadmap_max_vertices;
+  const size_t cap = roadmap_cap();
   if (roadmap_vertices() <= cap + cap / 4) return false;
   ompl_->kept_planner.reset();
   ompl_->kept_objective.reset();
@@ -235,6 +247,12 @@ std::string GlobalPlanner::SetMap(const OccupancyGridMsg& map) {
   if (!error.empty()) return error;
   costmap_ = Costmap(map, costmap_options_);
   has_map_ = true;
+  size_t traversable = 0;
+  for (int y = 0; y < costmap_.height(); ++y) {
+    for (int x = 0; x < costmap_.width(); ++x) traversable += costmap_.static_cost(x, y) < kInscribedCost;
+  }
+  traversable_area_m2_ =
+      static_cast<double>(traversable) * costmap_.resolution_m() * costmap_.resolution_m();
   PaintStaticHumans(humans_, human_options_, costmap_);
 
   ompl_ = std::make_unique<Ompl>();
@@ -338,7 +356,7 @@ void GlobalPlanner::WarmUp(double seconds) {
   }
   // Up to the vertex cap: a full roadmap stops growing (see roadmap_max_vertices).
   const og::PRM* prm = ompl_->kept_planner->as<og::PRM>();
-  const unsigned long cap = o.roadmap_max_vertices;
+  const unsigned long cap = roadmap_cap();
   ompl_->kept_planner->as<og::PRM>()->growRoadmap(ob::plannerOrTerminationCondition(
       ob::timedPlannerTerminationCondition(seconds),
       ob::PlannerTerminationCondition([prm, cap] { return prm->milestoneCount() >= cap; })));
@@ -393,7 +411,7 @@ GlobalPlanResult GlobalPlanner::Plan(const Pose2D& start, const Pose2D& goal) {
   // Optimising planners ignore an exact-solution termination condition: an infinite cost
   // threshold makes the first solution "good enough". (0, the default, is never reached.)
   const bool roadmap_full =
-      have_kept && ompl_->kept_planner->as<og::PRM>()->milestoneCount() >= o.roadmap_max_vertices;
+      have_kept && ompl_->kept_planner->as<og::PRM>()->milestoneCount() >= roadmap_cap();
   objective->setCostThreshold(ob::Cost(o.stop_at_first_solution || roadmap_full
                                            ? std::numeric_limits<double>::infinity()
                                            : 0.0));

@@ -73,6 +73,10 @@ struct OmplPlannerOptions {
   // that queries grew past 1.25 x this, which bounds memory (about 3-4 kB per vertex: PRM*
   // connects each to ~4 ln(n) neighbours) on a long-running robot.
   uint32_t roadmap_max_vertices = 10000;
+  // A roadmap's quality depends on its density, its memory on its size: with a non-zero value the
+  // cap is also at most this many vertices per m² of the map's traversable area (at least 200),
+  // so a small map keeps a small roadmap of the same density. 0 = roadmap_max_vertices only.
+  double roadmap_vertices_per_m2 = 0.0;
   // SetMap() grows a kept PRM* roadmap for this long (WarmUp), s; 0 = the first query is cold.
   double warmup_time_s = 1.0;
   // Shortcut / reduce vertices (OMPL PathSimplifier, objective-aware) for up to simplify_time_s.
@@ -142,9 +146,12 @@ class GlobalPlanner {
   const OmplPlannerOptions& options() const { return planner_options_; }
   // Vertices of the kept PRM* roadmap (0 when none is kept).
   size_t roadmap_vertices() const;
+  // The vertex cap in force for this map: roadmap_max_vertices, lowered by
+  // roadmap_vertices_per_m2 times the traversable area.
+  size_t roadmap_cap() const;
   // Keeps the roadmap's memory bounded on a long-running robot: queries on a full roadmap still
   // add their start, goal and the samples up to their first solution, so a kept roadmap past
-  // 1.25 x roadmap_max_vertices is dropped and regrown to the cap (WarmUp(warmup_time_s); cold
+  // 1.25 x roadmap_cap() is dropped and regrown to the cap (WarmUp(warmup_time_s); cold
   // when that is 0). Returns whether it rebuilt. Not cheap (up to warmup_time_s): call it after
   // a plan's result is out (GlobalPlanWorker does).
   bool BoundRoadmap();
@@ -160,6 +167,7 @@ class GlobalPlanner {
   OmplPlannerOptions planner_options_;
   Costmap costmap_;
   bool has_map_ = false;
+  double traversable_area_m2_ = 0.0;  // static layer, at SetMap
   std::vector<PlanningHuman> humans_;
   std::vector<int32_t> component_;
   uint64_t component_version_ = ~0ull;

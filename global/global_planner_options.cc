@@ -43,6 +43,7 @@ GlobalPlannerOptions ReadGlobalPlannerOptions(OptionsReader& reader) {
     p.stop_at_first_solution = r.GetBool("stop_at_first_solution");
     p.reuse_roadmap = r.GetBool("reuse_roadmap");
     p.roadmap_max_vertices = static_cast<uint32_t>(r.GetInt("roadmap_max_vertices", 1, 10000000));
+    p.roadmap_vertices_per_m2 = r.GetDouble("roadmap_vertices_per_m2", 0.0, 10000.0);
     p.warmup_time_s = r.GetDouble("warmup_time_s", 0.0, 600.0);
     p.range_m = r.GetDouble("range_m", 0.0, 1000.0);
     p.cost_weight = r.GetDouble("cost_weight", 0.0, 1000.0);

@@ -305,6 +305,36 @@ TEST(GlobalPlannerTest, BoundRoadmapKeepsAFullRoadmapNearItsCap) {
   }
 }
 
+// The cap follows the traversable area: the same density on a small map is a small roadmap,
+// and the query on it is still close to grid-optimal.
+TEST(GlobalPlannerTest, RoadmapCapScalesWithTheTraversableArea) {
+  OmplPlannerOptions o = TestPlannerOptions(PlannerType::kPrmStar);
+  o.roadmap_max_vertices = 10000;
+  o.roadmap_vertices_per_m2 = 20.0;
+  GlobalPlanner planner(CostmapOptions{}, HumanCostOptions{}, o);
+  ASSERT_EQ(planner.SetMap(testing::Hallway(4.0)), "");
+  // 16 x 4.4 m with 0.2 m walls; the inscribed radius (0.34 m) keeps the centre ~0.54 m from
+  // each: about 14.9 x 3.3 m = 50 m² traversable, so ~1000 vertices.
+  EXPECT_NEAR(static_cast<double>(planner.roadmap_cap()), 1000.0, 60.0);
+  planner.WarmUp(5.0);
+  EXPECT_EQ(planner.roadmap_vertices(), planner.roadmap_cap());
+  const GlobalPlanResult r = planner.Plan({1.0, 1.0, 0.0}, {15.0, 3.0, 0.0});
+  ASSERT_TRUE(r.ok()) << r.message;
+  const auto oracle = GridAStar(planner.costmap(), {1.0, 1.0}, {15.0, 3.0}, o.cost_weight);
+  ASSERT_TRUE(oracle.found);
+  EXPECT_LE(r.objective, 1.10 * PathObjective(planner.costmap(), oracle.path, o.cost_weight));
+  // The absolute cap still applies, and a tiny area keeps at least 200 vertices.
+  o.roadmap_max_vertices = 500;
+  planner.set_planner_options(o);
+  EXPECT_EQ(planner.roadmap_cap(), 500u);
+  o.roadmap_vertices_per_m2 = 0.01;
+  planner.set_planner_options(o);
+  EXPECT_EQ(planner.roadmap_cap(), 200u);
+  o.roadmap_vertices_per_m2 = 0.0;  // off: roadmap_max_vertices alone
+  planner.set_planner_options(o);
+  EXPECT_EQ(planner.roadmap_cap(), 500u);
+}
+
 TEST(GlobalPlannerTest, WarmUpGrowsTheRoadmapUsedByTheFirstQuery) {
   OmplPlannerOptions o = TestPlannerOptions(PlannerType::kPrmStar);
   o.stop_at_first_solution = true;  // the query itself adds (almost) nothing
