@@ -160,9 +160,10 @@ const TickOutput& Navigator::TickCommand(Time now) {
 
   // The newest global path; a definitive failure for the current goal fails navigation.
   if (worker_.paths().CopyIfNewer(&path_seen_, &path_) && path_.goal_sequence == goal_sequence_) {
-    // A goal off the map or in collision fails even though the worker still carries the
-    // previous goal's path (ReplanPolicy keeps it after a failed plan): else the robot would
-    // follow that path towards the bad goal (tests/daemon/bad_input_test.cc).
+    // A goal off the map or in collision fails even when a path is still carried: ReplanPolicy
+    // drops another goal's path after a failed plan, but keeps this goal's own unblocked path
+    // after a failed replan, e.g. when a new map puts the goal off it or into a wall; the robot
+    // must not follow that path towards the bad goal (tests/daemon/bad_input_test.cc).
     const bool goal_itself_bad = path_.status == global::GlobalPlanStatus::kGoalOffMap ||
                                  path_.status == global::GlobalPlanStatus::kGoalInCollision;
     if (path_.has_result && IsDefinitiveFailure(path_.status, static_people_handed_over_) &&

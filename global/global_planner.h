@@ -76,7 +76,7 @@ struct OmplPlannerOptions {
   // A roadmap's quality depends on its density, its memory on its size: with a non-zero value the
   // cap is also at most this many vertices per m² of the map's traversable area (at least 200),
   // so a small map keeps a small roadmap of the same density. 0 = roadmap_max_vertices only.
-  double roadmap_vertices_per_m2 = 0.0;
+  double roadmap_vertices_per_m2 = 2.0;
   // SetMap() grows a kept PRM* roadmap for this long (WarmUp), s; 0 = the first query is cold.
   double warmup_time_s = 1.0;
   // Shortcut / reduce vertices (OMPL PathSimplifier, objective-aware) for up to simplify_time_s.

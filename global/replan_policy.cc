@@ -76,12 +76,13 @@ void ReplanPolicy::FinishPlan(GlobalPlanStatus status, std::vector<Pose2D> path)
   last_status_ = status;
   if (status == GlobalPlanStatus::kOk && !path.empty()) {
     path_ = std::move(path);
+    path_goal_sequence_ = goal_sequence_;
     last_failed_ = false;
     last_blocked_ = false;
     return;
   }
   last_failed_ = true;
-  if (last_blocked_) path_.clear();
+  if (last_blocked_ || path_goal_sequence_ != goal_sequence_) path_.clear();
 }
 
 }  // namespace coopnav::global

@@ -15,7 +15,8 @@
 // not replan every cycle. A plan finished for an older goal is discarded.
 //
 // On a failed plan the old path is kept unless it is blocked (following a blocked path is never
-// useful); the status is kept for the daemon to report.
+// useful) or it was planned for another goal (it leads somewhere the robot was told not to go
+// any more); the status is kept for the daemon to report.
 #pragma once
 
 #include <cstdint>
@@ -81,6 +82,7 @@ class ReplanPolicy {
   Time last_plan_finish_;
   GlobalPlanStatus last_status_ = GlobalPlanStatus::kOk;
   std::vector<Pose2D> path_;
+  uint64_t path_goal_sequence_ = 0;      // goal path_ was planned for
 };
 
 }  // namespace coopnav::global

@@ -37,6 +37,7 @@ TEST(GlobalPlannerOptionsTest, ShippedConfigEqualsStructDefaults) {
   EXPECT_EQ(o.planner.stop_at_first_solution, d.planner.stop_at_first_solution);
   EXPECT_EQ(o.planner.reuse_roadmap, d.planner.reuse_roadmap);
   EXPECT_EQ(o.planner.roadmap_max_vertices, d.planner.roadmap_max_vertices);
+  EXPECT_DOUBLE_EQ(o.planner.roadmap_vertices_per_m2, d.planner.roadmap_vertices_per_m2);
   EXPECT_DOUBLE_EQ(o.planner.warmup_time_s, d.planner.warmup_time_s);
   EXPECT_DOUBLE_EQ(o.planner.range_m, d.planner.range_m);
   EXPECT_DOUBLE_EQ(o.planner.cost_weight, d.planner.cost_weight);

@@ -194,6 +194,7 @@ TEST(GlobalPlannerTest, StopAtFirstSolutionDoesNotUseTheWholeBudget) {
 TEST(GlobalPlannerTest, PrmRoadmapKeptOnUnchangedMapAndDroppedWhenHumansChange) {
   OmplPlannerOptions o = TestPlannerOptions(PlannerType::kPrmStar);
   o.roadmap_max_vertices = 1000000;
+  o.roadmap_vertices_per_m2 = 0.0;  // no area cap either
   GlobalPlanner planner(CostmapOptions{}, HumanCostOptions{}, o);
   ASSERT_EQ(planner.SetMap(testing::Hallway(4.0)), "");
   ASSERT_TRUE(planner.Plan({1.0, 2.2, 0.0}, {15.0, 2.2, 0.0}).ok());
@@ -228,6 +229,7 @@ TEST(GlobalPlannerTest, PrmRoadmapKeptOnUnchangedMapAndDroppedWhenHumansChange) 
 TEST(GlobalPlannerTest, HandOversThatPaintNothingNewKeepTheRoadmap) {
   OmplPlannerOptions o = TestPlannerOptions(PlannerType::kPrmStar);
   o.roadmap_max_vertices = 1000000;
+  o.roadmap_vertices_per_m2 = 0.0;  // no area cap either
   GlobalPlanner planner(CostmapOptions{}, HumanCostOptions{}, o);
   ASSERT_EQ(planner.SetMap(testing::Hallway(4.0)), "");
   ASSERT_TRUE(planner.Plan({1.0, 2.2, 0.0}, {15.0, 2.2, 0.0}).ok());

@@ -115,6 +115,31 @@ TEST_F(ReplanPolicyTest, FailedReplanOfBlockedPathDropsIt) {
   EXPECT_EQ(policy_.last_status(), GlobalPlanStatus::kUnreachable);
 }
 
+// The previous goal's path leads somewhere the robot no longer should go: a failed first plan
+// for a new goal drops it (a failed replan for the same goal keeps its unblocked path, above).
+TEST_F(ReplanPolicyTest, FailedPlanForANewGoalDropsThePreviousGoalsPath) {
+  policy_.SetGoal({10, 0, 0});
+  PlanOk();
+  ASSERT_EQ(policy_.current_path(), StraightPath());
+  policy_.SetGoal({0, 10, 0});
+  ASSERT_EQ(policy_.Check(on_path_, false), ReplanReason::kNewGoal);
+  policy_.BeginPlan();
+  EXPECT_EQ(policy_.current_path(), StraightPath());  // unchanged while computing
+  policy_.FinishPlan(GlobalPlanStatus::kGoalInCollision, {});
+  EXPECT_TRUE(policy_.current_path().empty());
+  EXPECT_EQ(policy_.last_status(), GlobalPlanStatus::kGoalInCollision);
+  // Once the new goal has its own path, a failed replan keeps that one.
+  clock_.Advance(Duration::FromSeconds(2));
+  ASSERT_EQ(policy_.Check(on_path_, false), ReplanReason::kRetryAfterFailure);
+  const std::vector<Pose2D> north{{0, 0, 0}, {0, 5, 0}, {0, 10, 0}};
+  PlanOk(north);
+  clock_.Advance(Duration::FromSeconds(5));
+  ASSERT_EQ(policy_.Check({0.1, 2.0, 0.0}, false), ReplanReason::kPeriodic);
+  policy_.BeginPlan();
+  policy_.FinishPlan(GlobalPlanStatus::kNoSolutionInTime, {});
+  EXPECT_EQ(policy_.current_path(), north);
+}
+
 TEST_F(ReplanPolicyTest, ResultForAnOutdatedGoalIsDiscarded) {
   policy_.SetGoal({10, 0, 0});
   policy_.BeginPlan();
