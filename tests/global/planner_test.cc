@@ -340,6 +340,7 @@ TEST(GlobalPlannerTest, RoadmapCapScalesWithTheTraversableArea) {
 TEST(GlobalPlannerTest, WarmUpGrowsTheRoadmapUsedByTheFirstQuery) {
   OmplPlannerOptions o = TestPlannerOptions(PlannerType::kPrmStar);
   o.stop_at_first_solution = true;  // the query itself adds (almost) nothing
+  o.roadmap_vertices_per_m2 = 0.0;  // the warm-up's time, not the area cap, ends it
   GlobalPlanner planner(CostmapOptions{}, HumanCostOptions{}, o);
   ASSERT_EQ(planner.SetMap(testing::CorridorWithDoors()), "");
   planner.WarmUp(0.3);
