@@ -14,6 +14,8 @@
 //   odom_to_cmd_p50_ms / _p99_ms  odometry write here -> the first command computed from it
 //        arrives here: adds the wait for the next 10 Hz cycle (0..100 ms by design);
 //   rss_mb, hwm_mb                coopnavd's VmRSS at the end and VmHWM (peak), from /proc.
+// COOPNAV_BENCH_COOPNAVD=PATH runs another coopnavd build; COOPNAV_BENCH_EDIT edits the
+// configuration (docs/daemon.md, "Benchmarks").
 #include <benchmark/benchmark.h>
 #include <fcntl.h>
 #include <signal.h>
