@@ -82,7 +82,7 @@ perception:
     min_samples_for_velocity: 3   # fewer samples in the window: velocity 0
     min_velocity_span_s: 0.25     # window history shorter than this: velocity 0 (noise); <= window_s
     lost_timeout_s: 1.0           # no sample for this long: the person is lost (id reuse = new person)
-    max_humans: 32                # more in one message: the farthest from the robot are dropped
+    max_humans: 32                # live tracks at most (over all messages): the farthest are dropped
     max_human_speed_mps: 3.0      # faster apparent motion between two samples is a tracker jump
     jump_tolerance_m: 0.15        # slack added to the jump test
     jumps_before_reset: 5         # this many jumps in a row: the id now belongs to someone else

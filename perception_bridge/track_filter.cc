@@ -25,6 +25,52 @@ TrackFilter::TrackFilter(const TrackFilterOptions& options)
   dist2_.reserve(4 * options_.max_humans);
   seen_ids_.reserve(4 * options_.max_humans);
   perm_.reserve(4 * options_.max_humans);
+  cap_.reserve(slots_.size() + 4 * options_.max_humans);
+}
+
+void TrackFilter::CapLiveTracks(const TrackedHumansMsg& msg, std::optional<Pose2D> robot) {
+  auto in_message = [&](uint64_t id) {
+    for (size_t i : order_) {
+      if (msg.humans[i].id == id) return true;
+    }
+    return false;
+  };
+  size_t live_elsewhere = 0;
+  for (const Slot& s : slots_) live_elsewhere += s.live && !in_message(s.id);
+  if (live_elsewhere + order_.size() <= options_.max_humans) return;
+  // Everyone who would be live after this message. Without a robot pose, the people already
+  // tracked come first (key -1), then newcomers in message order: no one is displaced blindly.
+  cap_.clear();
+  for (size_t k = 0; k < slots_.size(); ++k) {
+    const Slot& s = slots_[k];
+    if (!s.live || in_message(s.id)) continue;
+    const double d2 = robot ? (s.last_raw.Position() - robot->Position()).SquaredNorm() : -1.0;
+    cap_.push_back({d2, /*slot=*/true, k});
+  }
+  for (size_t k = 0; k < order_.size(); ++k) {
+    const HumanTrack& h = msg.humans[order_[k]];
+    double d2 = 0.0;
+    if (robot) {
+      d2 = (h.pose.Position() - robot->Position()).SquaredNorm();
+    } else if (FindLive(h.id) != nullptr) {
+      d2 = -1.0;
+    }
+    cap_.push_back({d2, /*slot=*/false, k});
+  }
+  std::stable_sort(cap_.begin(), cap_.end(),
+                   [](const CapEntry& a, const CapEntry& b) { return a.d2 < b.d2; });
+  // The farthest beyond the cap: tracked ones are lost (reported once), newcomers not admitted.
+  for (size_t k = options_.max_humans; k < cap_.size(); ++k) {
+    ++counters_.over_capacity;
+    const CapEntry& e = cap_[k];
+    if (e.slot) {
+      MarkLost(slots_[e.index]);
+      continue;
+    }
+    if (Slot* live = FindLive(msg.humans[order_[e.index]].id)) MarkLost(*live);
+    order_[e.index] = kDropped;
+  }
+  order_.erase(std::remove(order_.begin(), order_.end(), kDropped), order_.end());
 }
 
 TrackFilter::Slot* TrackFilter::FindLive(uint64_t id) {
@@ -249,6 +295,8 @@ CycleStatus TrackFilter::Update(const TrackedHumansMsg& msg,
     }
     order_.resize(options_.max_humans);
   }
+
+  CapLiveTracks(msg, robot_pose_in_map);
 
   for (size_t i : order_) {
     const HumanTrack& h = msg.humans[i];

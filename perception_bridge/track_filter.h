@@ -34,7 +34,7 @@ struct TrackFilterOptions {
   size_t min_samples_for_velocity = 3;  // fewer: velocity reported as zero
   double min_velocity_span_s = 0.25;    // shorter history: velocity zero (noise would dominate)
   double lost_timeout_s = 1.0;          // no sample for this long: the track is lost
-  size_t max_humans = 32;               // more in one message: the farthest from the robot dropped
+  size_t max_humans = 32;               // live tracks at most: beyond, the farthest from the robot dropped
   double max_human_speed_mps = 3.0;     // faster apparent motion between samples is a jump
   double jump_tolerance_m = 0.15;       // slack on the jump test (tracker noise, stamp jitter)
   size_t jumps_before_reset = 5;        // consecutive jumps: the tracker re-assigned the id
@@ -134,6 +134,17 @@ class TrackFilter {
   void ComputeOutput(Slot& s);
   void MarkLost(Slot& s);
   void EmitOutput();
+  // Keeps at most max_humans live tracks across messages (several trackers, or one cycling
+  // through subsets, can each stay under the cap and together exceed it): of the tracks live
+  // elsewhere and this message's candidates (order_), the nearest to the robot are kept; the
+  // others are lost (tracked) or not admitted (new), and removed from order_.
+  void CapLiveTracks(const TrackedHumansMsg& msg, std::optional<Pose2D> robot);
+  struct CapEntry {
+    double d2;     // squared distance to the robot (-1: already tracked, when no robot pose)
+    bool slot;     // true: slots_[index] (live, not in this message); false: order_[index]
+    size_t index;
+  };
+  static constexpr size_t kDropped = static_cast<size_t>(-1);
 
   TrackFilterOptions options_;
   Duration output_period_;
@@ -143,6 +154,7 @@ class TrackFilter {
   std::vector<double> dist2_;       // scratch: their squared distances to the robot
   std::vector<uint64_t> seen_ids_;  // scratch: ids seen in one message
   std::vector<size_t> perm_;        // scratch: nearest-first permutation
+  std::vector<CapEntry> cap_;       // scratch: CapLiveTracks
   TrackFilterCounters counters_;
   bool have_stamp_ = false;
   Time last_msg_stamp_;

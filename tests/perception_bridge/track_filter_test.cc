@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 #include <limits>
 #include <random>
@@ -236,6 +238,69 @@ TEST(TrackFilter, MoreThanMaxHumansKeepsNearestToRobot) {
   EXPECT_EQ(f.counters().over_capacity, 3u);
   ASSERT_EQ(f.tracks().size(), 3u);
   for (const auto& t : f.tracks()) EXPECT_GE(t.id, 3u);
+}
+
+// Two trackers (or one cycling through subsets) can each stay under the cap and together exceed
+// it: the cap is on live tracks, and the nearest to the robot are the ones kept.
+TEST(TrackFilter, CapAppliesToLiveTracksAcrossMessagesNearestKept) {
+  TrackFilterOptions o;
+  o.max_humans = 3;
+  TrackFilter f(o);
+  const Pose2D robot{0.0, 0.0, 0.0};
+  // Tracker A: ids 1..3 at 6, 5, 4 m; tracker B: ids 11..13 at 3, 2, 1 m.
+  auto a = [](double t) {
+    return Msg(t, {Human(1, 6.0, 0.0), Human(2, 5.0, 0.0), Human(3, 4.0, 0.0)});
+  };
+  auto b = [](double t) {
+    return Msg(t, {Human(11, 3.0, 0.0), Human(12, 2.0, 0.0), Human(13, 1.0, 0.0)});
+  };
+  for (int k = 0; k < 10; ++k) {
+    const double t = 1.0 + 0.1 * k;
+    ASSERT_EQ(f.Update(a(t), robot), CycleStatus::kOk);
+    ASSERT_EQ(f.Update(b(t + 0.05), robot), CycleStatus::kOk);
+  }
+  size_t live = 0;
+  for (const auto& t : f.tracks()) {
+    if (t.state == TrackState::kLost) continue;
+    ++live;
+    EXPECT_GE(t.id, 11u) << "a farther person kept over a nearer one";
+  }
+  EXPECT_EQ(live, 3u);
+  // The far ones were tracked once, then displaced: 3 lost, and not re-admitted every message
+  // (each later message of tracker A is over the cap by 3).
+  EXPECT_EQ(f.counters().tracks_created, 6u);
+  EXPECT_EQ(f.counters().tracks_lost, 3u);
+  EXPECT_EQ(f.counters().over_capacity, 3u * 10u);
+  // A nearer newcomer displaces the farthest live track.
+  f.Update(Msg(2.0, {Human(11, 3.0, 0.0), Human(12, 2.0, 0.0), Human(13, 1.0, 0.0),
+                     Human(21, 0.5, 0.5)}),
+           robot);
+  f.Update(Msg(2.05, {Human(11, 3.0, 0.0), Human(12, 2.0, 0.0), Human(13, 1.0, 0.0),
+                     Human(21, 0.5, 0.5)}),
+           robot);
+  std::vector<uint64_t> ids;
+  for (const auto& t : f.tracks()) {
+    if (t.state != TrackState::kLost) ids.push_back(t.id);
+  }
+  std::sort(ids.begin(), ids.end());
+  EXPECT_EQ(ids, (std::vector<uint64_t>{12, 13, 21}));
+}
+
+// Without a robot pose there is no "nearest": the people already tracked are kept and
+// newcomers beyond the cap wait for a free place.
+TEST(TrackFilter, CapWithoutRobotPoseKeepsTheTrackedPeople) {
+  TrackFilterOptions o;
+  o.max_humans = 2;
+  TrackFilter f(o);
+  f.Update(Msg(1.0, {Human(1, 6.0, 0.0), Human(2, 5.0, 0.0)}), std::nullopt);
+  f.Update(Msg(1.05, {Human(3, 1.0, 0.0)}), std::nullopt);
+  f.Update(Msg(1.1, {Human(1, 6.0, 0.0), Human(2, 5.0, 0.0)}), std::nullopt);
+  std::vector<uint64_t> ids;
+  for (const auto& t : f.tracks()) ids.push_back(t.id);
+  std::sort(ids.begin(), ids.end());
+  EXPECT_EQ(ids, (std::vector<uint64_t>{1, 2}));
+  EXPECT_EQ(f.counters().over_capacity, 1u);
+  EXPECT_EQ(f.counters().tracks_created, 2u);
 }
 
 TEST(TrackFilter, RadiusOutOfRangeIsClamped) {
