@@ -30,6 +30,7 @@
 #include "daemon/runtime_parameters.h"
 #include "daemon/signals.h"
 #include "daemon/systemd_notify.h"
+#include "daemon/watchdog_schedule.h"
 #include "daemon/working_sleeper.h"
 #include "global/ompl_log.h"
 #include "transport/participant.h"
@@ -159,7 +160,7 @@ void RunLoop(const NavigatorOptions& options, Endpoints& io, Navigator& nav, con
   FixedRateLoop loop(&steady, &sleeper, Duration::FromSeconds(1.0 / options.daemon.loop.rate_hz));
   uint64_t runtime_seen = 0;
   RuntimeParameters params;
-  Time last_watchdog;  // steady clock: a system clock jump must not starve the watchdog
+  WatchdogSchedule watchdog(notifier.watchdog_ping_interval());  // on the steady clock
   uint64_t reported_overruns = 0;
   Time last_overrun_log;
   NavState last_state = NavState::kIdle;
@@ -205,13 +206,7 @@ void RunLoop(const NavigatorOptions& options, Endpoints& io, Navigator& nav, con
     }
     // What arrived during the cycle; also when it overran and the loop does not sleep.
     feed_perception();
-    const Duration ping = notifier.watchdog_ping_interval();
-    // Pinged from the first cycle whose start is at least `ping` after the last ping: the
-    // interval is the ping interval rounded up to a whole number of loop periods.
-    if (ping.ns > 0 && (last_watchdog.IsZero() || (tick.started - last_watchdog) >= ping)) {
-      notifier.Watchdog();
-      last_watchdog = tick.started;
-    }
+    if (watchdog.Due(tick.started)) notifier.Watchdog();
   }
   io.PublishCommand(CommandLimiter::Stop(), stamps.Now());
 }

@@ -8,8 +8,11 @@
 
 #include <cstdlib>
 #include <string>
+#include <vector>
 
+#include "daemon/fixed_rate_loop.h"
 #include "daemon/signals.h"
+#include "daemon/watchdog_schedule.h"
 
 namespace coopnav::daemon {
 namespace {
@@ -60,6 +63,49 @@ TEST(SystemdNotifier, SpeaksTheProtocol) {
   unsetenv("NOTIFY_SOCKET");
   unsetenv("WATCHDOG_USEC");
   unsetenv("WATCHDOG_PID");
+}
+
+// The planning loop's pings over 6 s of simulated 10 Hz cycles (ManualClock: no wall-clock
+// timing), through the real notifier to the test socket: WatchdogSec = 1.5 s asks for a ping
+// every 0.75 s, which at 10 Hz is every 8th cycle (0.8 s); a late cycle delays the next ping
+// and never causes two in a row.
+TEST(SystemdNotifier, LoopPingsTheWatchdogAtTheConfiguredInterval) {
+  NotifySocket sock;
+  setenv("NOTIFY_SOCKET", sock.path().c_str(), 1);
+  setenv("WATCHDOG_USEC", "1500000", 1);
+  setenv("WATCHDOG_PID", std::to_string(getpid()).c_str(), 1);
+  SystemdNotifier n;
+  ASSERT_EQ(n.watchdog_ping_interval(), Duration::FromSeconds(0.75));
+  ManualClock clock(Time::FromSeconds(1000.0));
+  ManualClockSleeper sleeper(&clock);
+  FixedRateLoop loop(&clock, &sleeper, Duration::FromMilliseconds(100));
+  WatchdogSchedule watchdog(n.watchdog_ping_interval());
+  std::vector<Time> pings;
+  for (int k = 0; k < 60; ++k) {
+    const FixedRateLoop::Tick tick = loop.WaitForNextTick();
+    if (watchdog.Due(tick.started)) {
+      n.Watchdog();
+      pings.push_back(tick.started);
+    }
+    // The cycle's work; cycle 30 overruns to 350 ms (the loop re-anchors).
+    clock.Advance(Duration::FromMilliseconds(k == 30 ? 350 : 40));
+  }
+  ASSERT_GE(pings.size(), 7u);
+  for (size_t i = 1; i < pings.size(); ++i) {
+    const double gap_s = (pings[i] - pings[i - 1]).Seconds();
+    EXPECT_GE(gap_s, 0.75 - 1e-9) << "ping " << i;
+    // At most one period late, plus the overrun's 250 ms where it happened.
+    EXPECT_LE(gap_s, 0.85 + 0.25 + 1e-9) << "ping " << i;
+  }
+  EXPECT_NEAR((pings[1] - pings[0]).Seconds(), 0.8, 1e-9);
+  for (size_t i = 0; i < pings.size(); ++i) EXPECT_EQ(sock.Receive(), "WATCHDOG=1") << i;
+  unsetenv("NOTIFY_SOCKET");
+  unsetenv("WATCHDOG_USEC");
+  unsetenv("WATCHDOG_PID");
+  // Watchdog off: never due.
+  WatchdogSchedule off(Duration{});
+  EXPECT_FALSE(off.Due(Time::FromSeconds(1.0)));
+  EXPECT_FALSE(off.Due(Time::FromSeconds(100.0)));
 }
 
 TEST(SystemdNotifier, WithoutSystemdIsANoOp) {
