@@ -1,6 +1,7 @@
 #include "daemon/navigator.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <cstdio>
 
@@ -133,6 +134,20 @@ void Navigator::FillStatus(Time now, const std::string& reason) {
 }
 
 const TickOutput& Navigator::Tick(Time now) {
+  TickCommand(now);
+  return CompleteTick();
+}
+
+const TickOutput& Navigator::CompleteTick() {
+  if (plan_message_due_) {
+    plan_message_due_ = false;
+    planner_->FillPlanMessage(Header{plan_stamp_, "map"}, &out_.local_plan);
+  }
+  return out_;
+}
+
+const TickOutput& Navigator::TickCommand(Time now) {
+  assert(!plan_message_due_ && "CompleteTick() was not called after the previous TickCommand()");
   ++cycles_;
   out_.publish_local_plan = false;
   out_.publish_global_plan = false;
@@ -145,9 +160,10 @@ const TickOutput& Navigator::Tick(Time now) {
 
   // The newest global path; a definitive failure for the current goal fails navigation.
   if (worker_.paths().CopyIfNewer(&path_seen_, &path_) && path_.goal_sequence == goal_sequence_) {
-    // A goal off the map or in collision fails even though the worker still carries the
-    // previous goal's path (ReplanPolicy keeps it after a failed plan): else the robot would
-    // follow that path towards the bad goal (tests/daemon/bad_input_test.cc).
+    // A goal off the map or in collision fails even when a path is still carried: ReplanPolicy
+    // drops another goal's path after a failed plan, but keeps this goal's own unblocked path
+    // after a failed replan, e.g. when a new map puts the goal off it or into a wall; the robot
+    // must not follow that path towards the bad goal (tests/daemon/bad_input_test.cc).
     const bool goal_itself_bad = path_.status == global::GlobalPlanStatus::kGoalOffMap ||
                                  path_.status == global::GlobalPlanStatus::kGoalInCollision;
     if (path_.has_result && IsDefinitiveFailure(path_.status, static_people_handed_over_) &&
@@ -231,7 +247,8 @@ const TickOutput& Navigator::Tick(Time now) {
     usable = IsUsable(out_.cycle_status);
     if (usable) desired = result.command_in_base;
     if (!usable) reason = std::string("planner: ") + std::string(ToString(out_.cycle_status));
-    planner_->FillPlanMessage(Header{now, "map"}, &out_.local_plan);
+    plan_stamp_ = now;
+    plan_message_due_ = true;  // filled by CompleteTick, after the command is out
     out_.publish_local_plan = true;
   }
 

@@ -1,5 +1,6 @@
 #include "global/global_planner.h"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -198,6 +199,26 @@ size_t GlobalPlanner::roadmap_vertices() const {
   return ompl_->kept_planner->as<og::PRM>()->milestoneCount();
 }
 
+size_t GlobalPlanner::roadmap_cap() const {
+  const OmplPlannerOptions& o = planner_options_;
+  size_t cap = o.roadmap_max_vertices;
+  if (o.roadmap_vertices_per_m2 > 0.0) {
+    constexpr size_t kMinVertices = 200;  // below that even an empty room's roadmap is sparse
+    const auto by_area = static_cast<size_t>(std::ceil(o.roadmap_vertices_per_m2 * traversable_area_m2_));
+    cap = std::min(cap, std::max(kMinVertices, by_area));
+  }
+  return cap;
+}
+
+bool GlobalPlanner::BoundRoadmap() {
+  const size_t cap = roadmap_cap();
+  if (roadmap_vertices() <= cap + cap / 4) return false;
+  ompl_->kept_planner.reset();
+  ompl_->kept_objective.reset();
+  WarmUp(planner_options_.warmup_time_s);
+  return true;
+}
+
 void GlobalPlanner::set_planner_options(const OmplPlannerOptions& options) {
   planner_options_ = options;
   if (ompl_) {
@@ -226,6 +247,12 @@ std::string GlobalPlanner::SetMap(const OccupancyGridMsg& map) {
   if (!error.empty()) return error;
   costmap_ = Costmap(map, costmap_options_);
   has_map_ = true;
+  size_t traversable = 0;
+  for (int y = 0; y < costmap_.height(); ++y) {
+    for (int x = 0; x < costmap_.width(); ++x) traversable += costmap_.static_cost(x, y) < kInscribedCost;
+  }
+  traversable_area_m2_ =
+      static_cast<double>(traversable) * costmap_.resolution_m() * costmap_.resolution_m();
   PaintStaticHumans(humans_, human_options_, costmap_);
 
   ompl_ = std::make_unique<Ompl>();
@@ -249,9 +276,35 @@ std::string GlobalPlanner::SetMap(const OccupancyGridMsg& map) {
   return {};
 }
 
+namespace {
+
+// What PaintStaticHumans paints: the static people with a finite pose, by pose and radius.
+bool SamePaintedHumans(std::span<const PlanningHuman> a, std::span<const PlanningHuman> b) {
+  auto painted = [](const PlanningHuman& h) { return h.is_static && IsFinite(h.track.pose); };
+  auto ia = a.begin();
+  auto ib = b.begin();
+  while (true) {
+    while (ia != a.end() && !painted(*ia)) ++ia;
+    while (ib != b.end() && !painted(*ib)) ++ib;
+    if (ia == a.end() || ib == b.end()) return ia == a.end() && ib == b.end();
+    if (!(ia->track.pose == ib->track.pose) || ia->track.radius_m != ib->track.radius_m) {
+      return false;
+    }
+    ++ia;
+    ++ib;
+  }
+}
+
+}  // namespace
+
 void GlobalPlanner::SetHumans(std::span<const PlanningHuman> humans) {
+  // Repainting bumps the costmap version, which discards the kept PRM* roadmap. The daemon
+  // hands its people over every 0.2 s; moving people paint nothing, so without this check every
+  // hand-over threw the roadmap away and the next plan rebuilt it from scratch (tens of MB of
+  // graph allocated and freed every plan, and no roadmap reuse at all).
+  const bool repaint = !SamePaintedHumans(humans_, humans);
   humans_.assign(humans.begin(), humans.end());
-  if (has_map_) PaintStaticHumans(humans_, human_options_, costmap_);
+  if (has_map_ && repaint) PaintStaticHumans(humans_, human_options_, costmap_);
 }
 
 void GlobalPlanner::UpdateComponents() {
@@ -303,7 +356,7 @@ void GlobalPlanner::WarmUp(double seconds) {
   }
   // Up to the vertex cap: a full roadmap stops growing (see roadmap_max_vertices).
   const og::PRM* prm = ompl_->kept_planner->as<og::PRM>();
-  const unsigned long cap = o.roadmap_max_vertices;
+  const unsigned long cap = roadmap_cap();
   ompl_->kept_planner->as<og::PRM>()->growRoadmap(ob::plannerOrTerminationCondition(
       ob::timedPlannerTerminationCondition(seconds),
       ob::PlannerTerminationCondition([prm, cap] { return prm->milestoneCount() >= cap; })));
@@ -358,7 +411,7 @@ GlobalPlanResult GlobalPlanner::Plan(const Pose2D& start, const Pose2D& goal) {
   // Optimising planners ignore an exact-solution termination condition: an infinite cost
   // threshold makes the first solution "good enough". (0, the default, is never reached.)
   const bool roadmap_full =
-      have_kept && ompl_->kept_planner->as<og::PRM>()->milestoneCount() >= o.roadmap_max_vertices;
+      have_kept && ompl_->kept_planner->as<og::PRM>()->milestoneCount() >= roadmap_cap();
   objective->setCostThreshold(ob::Cost(o.stop_at_first_solution || roadmap_full
                                            ? std::numeric_limits<double>::infinity()
                                            : 0.0));

@@ -194,6 +194,7 @@ TEST(GlobalPlannerTest, StopAtFirstSolutionDoesNotUseTheWholeBudget) {
 TEST(GlobalPlannerTest, PrmRoadmapKeptOnUnchangedMapAndDroppedWhenHumansChange) {
   OmplPlannerOptions o = TestPlannerOptions(PlannerType::kPrmStar);
   o.roadmap_max_vertices = 1000000;
+  o.roadmap_vertices_per_m2 = 0.0;  // no area cap either
   GlobalPlanner planner(CostmapOptions{}, HumanCostOptions{}, o);
   ASSERT_EQ(planner.SetMap(testing::Hallway(4.0)), "");
   ASSERT_TRUE(planner.Plan({1.0, 2.2, 0.0}, {15.0, 2.2, 0.0}).ok());
@@ -223,9 +224,123 @@ TEST(GlobalPlannerTest, PrmRoadmapKeptOnUnchangedMapAndDroppedWhenHumansChange) 
   EXPECT_LT(planner.roadmap_vertices() - full, (grown - first) / 3);
 }
 
+// The daemon hands its people over every 0.2 s. Moving people and an unchanged set of standing
+// people paint nothing new: the costmap keeps its version and the roadmap is kept.
+TEST(GlobalPlannerTest, HandOversThatPaintNothingNewKeepTheRoadmap) {
+  OmplPlannerOptions o = TestPlannerOptions(PlannerType::kPrmStar);
+  o.roadmap_max_vertices = 1000000;
+  o.roadmap_vertices_per_m2 = 0.0;  // no area cap either
+  GlobalPlanner planner(CostmapOptions{}, HumanCostOptions{}, o);
+  ASSERT_EQ(planner.SetMap(testing::Hallway(4.0)), "");
+  ASSERT_TRUE(planner.Plan({1.0, 2.2, 0.0}, {15.0, 2.2, 0.0}).ok());
+  const size_t first = planner.roadmap_vertices();
+  const uint64_t version = planner.costmap().version();
+  PlanningHuman walker;
+  walker.is_static = false;
+  PlanningHuman stander;
+  stander.track.pose = {12.0, 3.5, 0.0};
+  for (int k = 0; k < 5; ++k) {
+    walker.track.pose = {3.0 + k, 2.0, 0.0};  // moving: left to the local planner
+    walker.track.id = static_cast<uint64_t>(k);
+    const std::vector<PlanningHuman> only_walker{walker};
+    planner.SetHumans(only_walker);
+  }
+  EXPECT_EQ(planner.costmap().version(), version);
+  ASSERT_TRUE(planner.Plan({15.0, 1.0, 0.0}, {1.0, 3.0, 0.0}).ok());
+  const size_t grown = planner.roadmap_vertices();
+  EXPECT_GT(grown, first + first / 2);  // grown, not rebuilt
+  // A standing person is painted once; the same person handed over again paints nothing.
+  const std::vector<PlanningHuman> both{walker, stander};
+  planner.SetHumans(both);
+  const uint64_t painted = planner.costmap().version();
+  EXPECT_GT(painted, version);
+  EXPECT_GE(planner.costmap().CostAt({12.0, 3.5}), kInscribedCost);
+  walker.track.pose = {9.0, 1.0, 0.0};
+  const std::vector<PlanningHuman> both_later{stander, walker};
+  planner.SetHumans(both_later);
+  EXPECT_EQ(planner.costmap().version(), painted);
+  // The standing person moved 10 cm: repainted.
+  stander.track.pose.x += 0.1;
+  const std::vector<PlanningHuman> moved{stander};
+  planner.SetHumans(moved);
+  EXPECT_GT(planner.costmap().version(), painted);
+  // Nobody standing any more: the overlay is cleared.
+  planner.SetHumans({});
+  EXPECT_LT(planner.costmap().CostAt({12.0, 3.5}), kInscribedCost);
+}
+
+// Queries on a full roadmap still add vertices; BoundRoadmap keeps what stays in memory
+// between plans at <= 1.25 x the cap, however many queries a robot makes.
+TEST(GlobalPlannerTest, BoundRoadmapKeepsAFullRoadmapNearItsCap) {
+  OmplPlannerOptions o = TestPlannerOptions(PlannerType::kPrmStar);
+  o.roadmap_max_vertices = 200;
+  o.warmup_time_s = 5.0;  // regrows to the cap (the vertex count ends the warm-up)
+  GlobalPlanner planner(CostmapOptions{}, HumanCostOptions{}, o);
+  ASSERT_EQ(planner.SetMap(testing::Hallway(4.0)), "");
+  planner.WarmUp(o.warmup_time_s);
+  EXPECT_EQ(planner.roadmap_vertices(), 200u);
+  int rebuilds = 0;
+  size_t most = 0;
+  for (int k = 0; k < 40; ++k) {
+    const double y = 1.0 + 0.05 * (k % 20);
+    const GlobalPlanResult r =
+        k % 2 == 0 ? planner.Plan({1.0, y, 0.0}, {15.0, 4.0 - y, 0.0})
+                   : planner.Plan({15.0, y, 0.0}, {1.0, 4.0 - y, 0.0});
+    ASSERT_TRUE(r.ok()) << k << ": " << r.message;
+    EXPECT_LT(r.length_m, 1.2 * 14.0 + 1.0) << k;  // a straight hallway: no detour
+    most = std::max(most, planner.roadmap_vertices());
+    if (planner.BoundRoadmap()) {
+      ++rebuilds;
+      EXPECT_EQ(planner.roadmap_vertices(), 200u);
+    }
+    EXPECT_LE(planner.roadmap_vertices(), 250u) << k;
+  }
+  EXPECT_GT(most, 250u);  // without the bound the roadmap would have kept growing
+  EXPECT_GE(rebuilds, 1);
+  // No warm-up time: the roadmap is only dropped, the next query starts cold.
+  o.warmup_time_s = 0.0;
+  planner.set_planner_options(o);
+  ASSERT_TRUE(planner.Plan({1.0, 2.0, 0.0}, {15.0, 2.0, 0.0}).ok());
+  if (planner.roadmap_vertices() > 250u) {
+    EXPECT_TRUE(planner.BoundRoadmap());
+    EXPECT_EQ(planner.roadmap_vertices(), 0u);
+  }
+}
+
+// The cap follows the traversable area: the same density on a small map is a small roadmap,
+// and the query on it is still close to grid-optimal.
+TEST(GlobalPlannerTest, RoadmapCapScalesWithTheTraversableArea) {
+  OmplPlannerOptions o = TestPlannerOptions(PlannerType::kPrmStar);
+  o.roadmap_max_vertices = 10000;
+  o.roadmap_vertices_per_m2 = 20.0;
+  GlobalPlanner planner(CostmapOptions{}, HumanCostOptions{}, o);
+  ASSERT_EQ(planner.SetMap(testing::Hallway(4.0)), "");
+  // 16 x 4.4 m with 0.2 m walls; the inscribed radius (0.34 m) keeps the centre ~0.54 m from
+  // each: about 14.9 x 3.3 m = 50 m² traversable, so ~1000 vertices.
+  EXPECT_NEAR(static_cast<double>(planner.roadmap_cap()), 1000.0, 60.0);
+  planner.WarmUp(5.0);
+  EXPECT_EQ(planner.roadmap_vertices(), planner.roadmap_cap());
+  const GlobalPlanResult r = planner.Plan({1.0, 1.0, 0.0}, {15.0, 3.0, 0.0});
+  ASSERT_TRUE(r.ok()) << r.message;
+  const auto oracle = GridAStar(planner.costmap(), {1.0, 1.0}, {15.0, 3.0}, o.cost_weight);
+  ASSERT_TRUE(oracle.found);
+  EXPECT_LE(r.objective, 1.10 * PathObjective(planner.costmap(), oracle.path, o.cost_weight));
+  // The absolute cap still applies, and a tiny area keeps at least 200 vertices.
+  o.roadmap_max_vertices = 500;
+  planner.set_planner_options(o);
+  EXPECT_EQ(planner.roadmap_cap(), 500u);
+  o.roadmap_vertices_per_m2 = 0.01;
+  planner.set_planner_options(o);
+  EXPECT_EQ(planner.roadmap_cap(), 200u);
+  o.roadmap_vertices_per_m2 = 0.0;  // off: roadmap_max_vertices alone
+  planner.set_planner_options(o);
+  EXPECT_EQ(planner.roadmap_cap(), 500u);
+}
+
 TEST(GlobalPlannerTest, WarmUpGrowsTheRoadmapUsedByTheFirstQuery) {
   OmplPlannerOptions o = TestPlannerOptions(PlannerType::kPrmStar);
   o.stop_at_first_solution = true;  // the query itself adds (almost) nothing
+  o.roadmap_vertices_per_m2 = 0.0;  // the warm-up's time, not the area cap, ends it
   GlobalPlanner planner(CostmapOptions{}, HumanCostOptions{}, o);
   ASSERT_EQ(planner.SetMap(testing::CorridorWithDoors()), "");
   planner.WarmUp(0.3);
