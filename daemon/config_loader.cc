@@ -24,6 +24,9 @@ LoadedConfig LoadConfig(const std::string& path) {
   c.options.daemon = ReadDaemonOptions(root, dir);
   OptionsReader perception = root.Child("perception");
   c.options.perception = perception::ReadPerceptionOptions(perception);
+  // A step back of the odometry stamps beyond the odometry timeout restarts the history
+  // (perception_bridge/odometry_history.h): one number, so the two cannot disagree.
+  c.options.perception.odometry.reset_if_older_by_s = c.options.daemon.freshness.odom_timeout_s;
   OptionsReader global = root.Child("global_planner");
   c.options.global_planner = global::ReadGlobalPlannerOptions(global);
   OptionsReader planner_section = root.Child("planner");

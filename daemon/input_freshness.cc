@@ -5,37 +5,75 @@
 namespace coopnav::daemon {
 namespace {
 
-bool Stale(Time last, Time now, double timeout_s) {
-  return last.IsZero() || (now - last).Seconds() > timeout_s || (now - last).ns < -1'000'000'000;
+// An arrival this far ahead of the loop clock means the clock stepped back by more than any
+// delay between reading the loop's time and draining its inputs: stale at once, whatever the
+// monotone age says (a large step is no moment to keep driving on old data).
+constexpr Duration kMaxArrivalLead = Duration::FromSeconds(1.0);
+
+}  // namespace
+
+Time InputFreshness::Monotone(Time t) {
+  Time m = t + offset_;
+  if (!last_check_.IsZero() && m < last_check_) {
+    const Time bridged = last_check_ + last_period_;
+    offset_ = offset_ + (bridged - m);
+    m = bridged;
+  }
+  return m;
 }
 
-std::string Describe(const char* what, Time last, Time now, double timeout_s) {
+void InputFreshness::Record(Time t, Arrival* a) {
+  if (t.IsZero()) {
+    *a = Arrival{};
+    return;
+  }
+  *a = Arrival{t, Monotone(t), true};
+}
+
+Time InputFreshness::Check(Time now) {
+  const Time m = Monotone(now);
+  if (!last_check_.IsZero() && m > last_check_) last_period_ = m - last_check_;
+  if (last_check_.IsZero() || m > last_check_) last_check_ = m;
+  return m;
+}
+
+bool InputFreshness::Stale(const Arrival& a, Time now, Time now_monotone, double timeout_s) const {
+  return !a.received || (now_monotone - a.monotone).Seconds() > timeout_s ||
+         a.raw - now > kMaxArrivalLead;
+}
+
+std::string InputFreshness::Describe(const char* what, const Arrival& a, Time now,
+                                     Time now_monotone, double timeout_s) const {
   char buf[128];
-  if (last.IsZero()) {
+  if (!a.received) {
     std::snprintf(buf, sizeof(buf), "%s never received", what);
+  } else if (a.raw - now > kMaxArrivalLead) {
+    std::snprintf(buf, sizeof(buf), "%s stale (arrived %.2f s ahead of the loop clock)", what,
+                  (a.raw - now).Seconds());
   } else {
     std::snprintf(buf, sizeof(buf), "%s stale (%.2f s old, timeout %.2f s)", what,
-                  (now - last).Seconds(), timeout_s);
+                  (now_monotone - a.monotone).Seconds(), timeout_s);
   }
   return buf;
 }
 
-}  // namespace
-
-bool InputFreshness::AllFresh(Time now) const {
-  return !Stale(odom_, now, options_.odom_timeout_s) && !Stale(scan_, now, options_.scan_timeout_s) &&
-         (!options_.tracks_required || !Stale(tracks_, now, options_.tracks_timeout_s));
+bool InputFreshness::AllFresh(Time now) {
+  const Time m = Check(now);
+  return !Stale(odom_, now, m, options_.odom_timeout_s) &&
+         !Stale(scan_, now, m, options_.scan_timeout_s) &&
+         (!options_.tracks_required || !Stale(tracks_, now, m, options_.tracks_timeout_s));
 }
 
-std::string InputFreshness::StaleReason(Time now) const {
-  if (Stale(odom_, now, options_.odom_timeout_s)) {
-    return Describe("odometry", odom_, now, options_.odom_timeout_s);
+std::string InputFreshness::StaleReason(Time now) {
+  const Time m = Check(now);
+  if (Stale(odom_, now, m, options_.odom_timeout_s)) {
+    return Describe("odometry", odom_, now, m, options_.odom_timeout_s);
   }
-  if (Stale(scan_, now, options_.scan_timeout_s)) {
-    return Describe("laser scan", scan_, now, options_.scan_timeout_s);
+  if (Stale(scan_, now, m, options_.scan_timeout_s)) {
+    return Describe("laser scan", scan_, now, m, options_.scan_timeout_s);
   }
-  if (options_.tracks_required && Stale(tracks_, now, options_.tracks_timeout_s)) {
-    return Describe("human tracks", tracks_, now, options_.tracks_timeout_s);
+  if (options_.tracks_required && Stale(tracks_, now, m, options_.tracks_timeout_s)) {
+    return Describe("human tracks", tracks_, now, m, options_.tracks_timeout_s);
   }
   return "";
 }

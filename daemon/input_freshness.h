@@ -19,6 +19,13 @@ struct FreshnessOptions {
   double max_stamp_lead_s = 0.5;
 };
 
+// Arrival times and checks are on the loop's clock, which may step (NTP, a replay's clock).
+// Ages are measured on a monotone version of it: a backward step, seen as an arrival or a check
+// earlier than the previous check (nothing on an unstepped loop clock is: arrivals are taken
+// after the previous check's time was read), is bridged by assuming one more period of the
+// last length has passed. Without that, arrivals from before a step back of d would count as
+// fresh for d + timeout after they arrived (a robot driving on for 1.15 s without odometry).
+// Counting a bridged period too many errs towards an early stop, never a late one.
 class InputFreshness {
  public:
   explicit InputFreshness(const FreshnessOptions& options) : options_(options) {}
@@ -28,25 +35,42 @@ class InputFreshness {
   const FreshnessOptions& options() const { return options_; }
 
   // Arrival times on the loop's clock; a zero Time means "never received".
-  void OdomArrived(Time t) { odom_ = t; }
-  void ScanArrived(Time t) { scan_ = t; }
-  void TracksArrived(Time t) { tracks_ = t; }
+  void OdomArrived(Time t) { Record(t, &odom_); }
+  void ScanArrived(Time t) { Record(t, &scan_); }
+  void TracksArrived(Time t) { Record(t, &tracks_); }
 
   // Empty when everything required is fresh, otherwise which input is stale ("odometry stale
   // (0.40 s old, timeout 0.25 s)"). Not for the steady-state cycle's hot path when fresh: it
-  // only builds a string when something is wrong.
-  std::string StaleReason(Time now) const;
+  // only builds a string when something is wrong. Both observe the loop clock (a step back is
+  // noticed here too), so they are not const; calling both with the same `now` is consistent.
+  std::string StaleReason(Time now);
   // Whether a sample stamped `stamp` arriving at `arrival` may be used at all (see
   // max_stamp_lead_s); `timeout_s` is its input's timeout.
   bool StampUsable(Time stamp, Time arrival, double timeout_s) const {
     const double age_s = (arrival - stamp).Seconds();
     return age_s <= timeout_s && age_s >= -options_.max_stamp_lead_s;
   }
-  bool AllFresh(Time now) const;
+  bool AllFresh(Time now);
 
  private:
+  struct Arrival {
+    Time raw;        // as given, on the loop clock
+    Time monotone;   // on the monotone loop time (see the class comment)
+    bool received = false;
+  };
+  // `t` on the monotone loop time; notices a backward step.
+  Time Monotone(Time t);
+  void Record(Time t, Arrival* a);
+  Time Check(Time now);  // Monotone(now), and remembers it as the last check
+  bool Stale(const Arrival& a, Time now, Time now_monotone, double timeout_s) const;
+  std::string Describe(const char* what, const Arrival& a, Time now, Time now_monotone,
+                       double timeout_s) const;
+
   FreshnessOptions options_;
-  Time odom_, scan_, tracks_;
+  Arrival odom_, scan_, tracks_;
+  Duration offset_;      // monotone = raw + offset_
+  Time last_check_;      // monotone; zero before the first check
+  Duration last_period_; // between the last two checks that moved forward
 };
 
 }  // namespace coopnav::daemon

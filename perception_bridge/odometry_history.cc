@@ -23,6 +23,11 @@ CycleStatus OdometryHistory::Add(Time stamp, const Pose2D& pose_in_map) {
     ++counters_.non_finite;
     return CycleStatus::kInvalidInput;
   }
+  if (size_ > 0 && (At(size_ - 1).stamp - stamp).Seconds() > options_.reset_if_older_by_s) {
+    ++counters_.resets;
+    start_ = 0;
+    size_ = 0;
+  }
   if (size_ > 0 && stamp <= At(size_ - 1).stamp) {
     ++counters_.out_of_order;
     return CycleStatus::kInvalidInput;

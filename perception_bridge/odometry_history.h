@@ -23,12 +23,19 @@ struct OdometryHistoryOptions {
   size_t capacity = 512;              // samples kept (5 s at 100 Hz)
   double max_extrapolation_s = 0.05;  // newer queries than the newest sample by more: no pose
   double max_gap_s = 0.5;             // interpolation across a larger gap: no pose
+  // A sample older than the newest by more than this means the stamp clock stepped back (NTP,
+  // a driver restart), not a late sample: the history restarts from it, else every sample
+  // would be rejected until the clock caught up (the robot stopped for as long as the step).
+  // Not a YAML key: the daemon sets it to its odometry timeout (daemon/config_loader.cc), so a
+  // step shorter than that costs no stop and a longer one a stop of about the timeout.
+  double reset_if_older_by_s = 0.25;
 };
 
 struct OdometryHistoryCounters {
   uint64_t accepted = 0;
   uint64_t non_finite = 0;
   uint64_t out_of_order = 0;  // older than or equal to the newest sample
+  uint64_t resets = 0;        // older than the newest by more than reset_if_older_by_s
   uint64_t lookups_failed = 0;
 };
 
@@ -36,7 +43,8 @@ class OdometryHistory {
  public:
   explicit OdometryHistory(const OdometryHistoryOptions& options);
 
-  // kOk, or kInvalidInput for non-finite or non-increasing stamps (dropped, counted).
+  // kOk, or kInvalidInput for non-finite or non-increasing stamps (dropped, counted). A stamp
+  // older than the newest by more than reset_if_older_by_s clears the history and is kept.
   CycleStatus Add(const OdometryMsg& odom);
   CycleStatus Add(Time stamp, const Pose2D& pose_in_map);
 

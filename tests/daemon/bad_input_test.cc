@@ -396,38 +396,41 @@ TEST_F(BadInput, ClockJumpForwardStopsThenRecovers) {
 }
 
 // The stamp clock jumps 10 s backwards and the inputs stop: every arrival is now 10 s "in the
-// future", which InputFreshness treats as stale (more than 1 s ahead): zero at once.
+// future", which InputFreshness treats as stale (more than 1 s ahead): zero at once, and zero
+// as long as nothing arrives on the new time base.
 TEST_F(BadInput, ClockJumpFarBackwardsStops) {
   StartMoving();
   clock_.Set(clock_.Now() - Duration::FromSeconds(10.0));
   send_odom_ = send_scan_ = send_tracks_ = false;
-  const TickOutput& out = CycleAt(clock_.Now());
-  EXPECT_EQ(out.cycle_status, CycleStatus::kStaleInput);
-  EXPECT_TRUE(IsZero(out.command));
-  // Inputs on the new time base: still zero (safe) while the odometry history rejects them.
-  send_odom_ = send_scan_ = send_tracks_ = true;
-  for (int k = 0; k < 20; ++k) EXPECT_TRUE(IsZero(Cycle().command)) << "cycle " << k;
+  for (int k = 0; k < 20; ++k) {
+    const TickOutput& out = Cycle();
+    EXPECT_EQ(out.cycle_status, CycleStatus::kStaleInput) << "cycle " << k;
+    EXPECT_TRUE(IsZero(out.command)) << "cycle " << k;
+  }
+  EXPECT_EQ(nav_.reason().rfind("odometry stale (arrived", 0), 0u) << nav_.reason();
 }
 
-// BUG (reproducer, not fixed: perception_bridge/odometry_history.cc only accepts increasing
-// stamps and has no reset): after the stamp clock steps 10 s back (NTP, a driver restart),
-// fresh odometry on the new time base is rejected as out of order until the clock has caught
-// up with the newest old stamp, so the robot stands still for as long as the jump (10 s here;
-// a day for a day). Safe (zero command), but the robot is unavailable.
-TEST_F(BadInput, DISABLED_ClockJumpFarBackwardsRecoversWithinASecond) {
+// The stamp clock steps 10 s back (NTP, a driver restart) while the inputs go on: the first
+// cycle is zero (the old arrivals are 10 s ahead: stale), then the odometry history restarts
+// from the first sample on the new time base (perception_bridge/odometry_history.cc) instead
+// of rejecting every sample until the clock has caught up (it stood still for the whole 10 s).
+TEST_F(BadInput, ClockJumpFarBackwardsRecoversWithinASecond) {
   StartMoving();
   clock_.Set(clock_.Now() - Duration::FromSeconds(10.0));
   EXPECT_TRUE(IsZero(Cycle().command));  // the old arrivals are 10 s ahead: stale
-  for (int k = 0; k < 10 && !Moving(); ++k) Cycle();
+  int k = 0;
+  for (; k < 10 && !Moving(); ++k) Cycle();
   EXPECT_TRUE(Moving()) << "odometry rejected as out of order: "
                         << nav_.perception().counters().odometry.out_of_order;
+  EXPECT_EQ(nav_.perception().counters().odometry.resets, 1u);
+  std::printf("10 s step back: moving again %d cycles after the first\n", k + 1);
 }
 
-// BUG (reproducer, not fixed: the rule is in daemon/input_freshness.cc): after a backwards
-// jump of less than 1 s (an NTP step), arrivals stamped before the jump look up to 1 s in the
-// future and count as fresh until the clock catches up, so the robot keeps moving for up to
-// jump + timeout after its inputs stopped (here 0.9 + 0.25 s instead of 0.25 s).
-TEST_F(BadInput, DISABLED_ClockJumpSlightlyBackwardsThenInputsStopStopsWithinTimeout) {
+// After a backwards jump of less than 1 s (an NTP step), arrivals stamped before the jump look
+// up to 1 s in the future; they used to count as fresh until the clock had caught up, so the
+// robot kept moving for up to jump + timeout after its inputs stopped (0.9 + 0.25 s instead of
+// 0.25 s). InputFreshness now bridges the step (daemon/input_freshness.h).
+TEST_F(BadInput, ClockJumpSlightlyBackwardsThenInputsStopStopsWithinTimeout) {
   StartMoving();
   clock_.Set(clock_.Now() - Duration::FromSeconds(0.9));
   send_odom_ = send_scan_ = send_tracks_ = false;
@@ -437,8 +440,23 @@ TEST_F(BadInput, DISABLED_ClockJumpSlightlyBackwardsThenInputsStopStopsWithinTim
     if (k >= 3) {
       EXPECT_TRUE(IsZero(out.command))
           << "cycle " << k << " after the jump: " << ToString(out.cycle_status);
+      EXPECT_EQ(out.cycle_status, CycleStatus::kStaleInput);
     }
   }
+}
+
+// The same step back with the inputs going on: the robot never stops. The arrivals on the new
+// time base are fresh at once; the first odometry sample, 0.8 s older than the newest (more
+// than the 0.25 s reset age), restarts the odometry history once.
+TEST_F(BadInput, ClockJumpSlightlyBackwardsWithInputsKeepsMoving) {
+  StartMoving();
+  clock_.Set(clock_.Now() - Duration::FromSeconds(0.9));
+  for (int k = 1; k <= 10; ++k) {
+    const TickOutput& out = Cycle();
+    EXPECT_EQ(out.cycle_status, CycleStatus::kOk) << "cycle " << k << ": " << nav_.reason();
+  }
+  EXPECT_TRUE(Moving());
+  EXPECT_EQ(nav_.perception().counters().odometry.resets, 1u);
 }
 
 // A goal inside the pillar and a goal off the map: FAILED (the global planner proves it), a

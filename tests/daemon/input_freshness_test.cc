@@ -35,5 +35,82 @@ TEST(InputFreshness, OptionalTracksDoNotStopTheRobot) {
   EXPECT_EQ(f.StaleReason(t0), "");
 }
 
+// The loop clock steps back 0.9 s right after the last arrival (period 0.1 s) and nothing
+// arrives any more: the odometry must go stale 0.25 s after it arrived in loop time, not
+// 0.9 + 0.25 s later when the clock has caught up.
+TEST(InputFreshness, StepBackDoesNotExtendFreshness) {
+  InputFreshness f(FreshnessOptions{});  // odometry 0.25 s
+  const Time t0 = Time::FromSeconds(100);
+  const Duration period = Duration::FromSeconds(0.1);
+  for (int k = 0; k < 5; ++k) {
+    const Time now = t0 + period * k;
+    f.OdomArrived(now);
+    f.ScanArrived(now);
+    f.TracksArrived(now);
+    ASSERT_TRUE(f.AllFresh(now));
+  }
+  const Time last = t0 + period * 4;
+  const Time stepped = last - Duration::FromSeconds(0.9);
+  // Checks 0.1, 0.2, 0.3 s after the last arrival (in loop time) on the stepped clock.
+  EXPECT_TRUE(f.AllFresh(stepped + period));
+  EXPECT_TRUE(f.AllFresh(stepped + period * 2));
+  EXPECT_FALSE(f.AllFresh(stepped + period * 3));
+  EXPECT_EQ(f.StaleReason(stepped + period * 3), "odometry stale (0.30 s old, timeout 0.25 s)");
+  EXPECT_FALSE(f.AllFresh(stepped + period * 8));  // and stays stale when the clock catches up
+  EXPECT_FALSE(f.AllFresh(last + Duration::FromSeconds(0.1)));
+}
+
+// After a step back, inputs on the new time base are fresh again at once, and age normally.
+TEST(InputFreshness, InputsAfterAStepBackAreFreshAndAgeNormally) {
+  InputFreshness f(FreshnessOptions{});
+  const Time t0 = Time::FromSeconds(100);
+  const Duration period = Duration::FromSeconds(0.1);
+  f.OdomArrived(t0);
+  f.ScanArrived(t0);
+  f.TracksArrived(t0);
+  ASSERT_TRUE(f.AllFresh(t0));
+  ASSERT_TRUE(f.AllFresh(t0 + period));
+  const Time stepped = t0 - Duration::FromSeconds(0.5);
+  // The arrivals are what notices the step here (they come before the cycle's check).
+  f.OdomArrived(stepped);
+  f.ScanArrived(stepped);
+  f.TracksArrived(stepped);
+  EXPECT_TRUE(f.AllFresh(stepped));
+  EXPECT_TRUE(f.AllFresh(stepped + Duration::FromSeconds(0.2)));
+  EXPECT_EQ(f.StaleReason(stepped + Duration::FromSeconds(0.3)),
+            "odometry stale (0.30 s old, timeout 0.25 s)");
+}
+
+// A step back of more than 1 s: every arrival from before it is stale at once.
+TEST(InputFreshness, FarStepBackIsStaleAtOnce) {
+  InputFreshness f(FreshnessOptions{});
+  const Time t0 = Time::FromSeconds(100);
+  f.OdomArrived(t0);
+  f.ScanArrived(t0);
+  f.TracksArrived(t0);
+  ASSERT_TRUE(f.AllFresh(t0));
+  const Time stepped = t0 - Duration::FromSeconds(10.0);
+  EXPECT_FALSE(f.AllFresh(stepped));
+  EXPECT_EQ(f.StaleReason(stepped), "odometry stale (arrived 10.00 s ahead of the loop clock)");
+  f.OdomArrived(stepped + Duration::FromSeconds(0.05));
+  EXPECT_EQ(f.StaleReason(stepped + Duration::FromSeconds(0.1)),
+            "laser scan stale (arrived 9.90 s ahead of the loop clock)");
+}
+
+// The daemon reads the cycle's time before it drains the inputs, so an arrival slightly ahead
+// of `now` without any clock step is normal: fresh, and its age counts from its arrival.
+TEST(InputFreshness, ArrivalJustAfterTheCyclesTimeIsFresh) {
+  InputFreshness f(FreshnessOptions{});
+  const Time t0 = Time::FromSeconds(100);
+  ASSERT_FALSE(f.AllFresh(t0));
+  const Time arrival = t0 + Duration::FromSeconds(0.03);
+  f.OdomArrived(arrival);
+  f.ScanArrived(arrival);
+  f.TracksArrived(arrival);
+  EXPECT_TRUE(f.AllFresh(t0));
+  EXPECT_TRUE(f.AllFresh(t0 + Duration::FromSeconds(0.27)));  // 0.24 s after it arrived
+  EXPECT_FALSE(f.AllFresh(t0 + Duration::FromSeconds(0.29)));
+}
+
 }  // namespace
 }  // namespace coopnav::daemon
