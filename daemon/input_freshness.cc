@@ -8,7 +8,7 @@ namespace {
 // An arrival this far ahead of the loop clock means the clock stepped back by more than any
 // delay between reading the loop's time and draining its inputs: stale at once, whatever the
 // monotone age says (a large step is no moment to keep driving on old data).
-constexpr Duration kMaxArrivalLead = Duration::FromSeconds(1.0);
+constexpr Duration kMaxArrivalLead{1'000'000'000};  // 1 s
 
 }  // namespace
 

@@ -192,6 +192,16 @@ CycleStatus TrackFilter::Update(const TrackedHumansMsg& msg,
   ++counters_.messages;
   output_updated_ = false;
   const Time stamp = msg.header.stamp;
+  if (have_stamp_ && (last_msg_stamp_ - stamp).Seconds() > options_.lost_timeout_s) {
+    // The stamp clock stepped back (NTP, a tracker restart) by more than a track lives without
+    // news: every track would be lost by then anyway. Restart on the new time base instead of
+    // dropping every message until the clock has caught up (the robot stood still that long).
+    for (Slot& s : slots_) {
+      if (s.live) MarkLost(s);
+    }
+    have_stamp_ = false;
+    ++counters_.stamp_resets;
+  }
   if (have_stamp_ && stamp < last_msg_stamp_) {
     ++counters_.out_of_order;
     return CycleStatus::kInvalidInput;

@@ -67,6 +67,7 @@ struct TrackFilterCounters {
   uint64_t non_finite = 0;       // NaN/Inf in a human's pose, velocity or radius
   uint64_t out_of_order = 0;     // message stamp older than the previous one (message dropped)
   uint64_t duplicate_stamp = 0;  // message stamp equal to the previous one (message dropped)
+  uint64_t stamp_resets = 0;     // stamp older than the previous by > lost_timeout_s: restarted
   uint64_t duplicate_id = 0;     // the same id twice in one message (second dropped)
   uint64_t inside_robot = 0;     // human centre inside the robot footprint
   uint64_t impossible_jump = 0;  // displacement faster than max_human_speed_mps

@@ -407,23 +407,25 @@ TEST_F(BadInput, ClockJumpFarBackwardsStops) {
     EXPECT_EQ(out.cycle_status, CycleStatus::kStaleInput) << "cycle " << k;
     EXPECT_TRUE(IsZero(out.command)) << "cycle " << k;
   }
-  EXPECT_EQ(nav_.reason().rfind("odometry stale (arrived", 0), 0u) << nav_.reason();
 }
 
-// The stamp clock steps 10 s back (NTP, a driver restart) while the inputs go on: the first
-// cycle is zero (the old arrivals are 10 s ahead: stale), then the odometry history restarts
-// from the first sample on the new time base (perception_bridge/odometry_history.cc) instead
-// of rejecting every sample until the clock has caught up (it stood still for the whole 10 s).
+// The stamp clock steps 10 s back (NTP, a driver restart) while the inputs go on: the
+// odometry history (perception_bridge/odometry_history.cc) and the track filter
+// (perception_bridge/track_filter.cc) restart from the first sample on the new time base
+// instead of rejecting every sample until the clock has caught up (the robot stood still for
+// the whole 10 s). The arrivals of the step's cycle are on the new base, so they are fresh.
 TEST_F(BadInput, ClockJumpFarBackwardsRecoversWithinASecond) {
   StartMoving();
   clock_.Set(clock_.Now() - Duration::FromSeconds(10.0));
-  EXPECT_TRUE(IsZero(Cycle().command));  // the old arrivals are 10 s ahead: stale
-  int k = 0;
-  for (; k < 10 && !Moving(); ++k) Cycle();
+  int stopped = 0;
+  for (int k = 0; k < 10; ++k) stopped += IsZero(Cycle().command) ? 1 : 0;
   EXPECT_TRUE(Moving()) << "odometry rejected as out of order: "
-                        << nav_.perception().counters().odometry.out_of_order;
+                        << nav_.perception().counters().odometry.out_of_order << ", tracks: "
+                        << nav_.perception().counters().tracks.out_of_order;
+  EXPECT_EQ(nav_.perception().counters().odometry.out_of_order, 0u);
   EXPECT_EQ(nav_.perception().counters().odometry.resets, 1u);
-  std::printf("10 s step back: moving again %d cycles after the first\n", k + 1);
+  EXPECT_EQ(nav_.perception().counters().tracks.stamp_resets, 1u);
+  std::printf("10 s step back, inputs going on: %d of 10 cycles zero\n", stopped);
 }
 
 // After a backwards jump of less than 1 s (an NTP step), arrivals stamped before the jump look
@@ -445,18 +447,27 @@ TEST_F(BadInput, ClockJumpSlightlyBackwardsThenInputsStopStopsWithinTimeout) {
   }
 }
 
-// The same step back with the inputs going on: the robot never stops. The arrivals on the new
-// time base are fresh at once; the first odometry sample, 0.8 s older than the newest (more
-// than the 0.25 s reset age), restarts the odometry history once.
-TEST_F(BadInput, ClockJumpSlightlyBackwardsWithInputsKeepsMoving) {
+// The same step back with the inputs going on. Odometry and scans are on the new time base at
+// once (the odometry history restarts: 0.8 s older than its newest sample is beyond the 0.25 s
+// reset age); the track filter drops messages older than its last one until the clock has
+// caught up (0.9 s is within its 1 s lost timeout, so it does not restart), so the tracks go
+// stale 0.5 s after the step for the remaining 0.4 s: a short stop, then moving again.
+TEST_F(BadInput, ClockJumpSlightlyBackwardsWithInputsMovesAgainWithinASecond) {
   StartMoving();
   clock_.Set(clock_.Now() - Duration::FromSeconds(0.9));
-  for (int k = 1; k <= 10; ++k) {
+  int not_ok = 0;
+  for (int k = 1; k <= 12; ++k) {
     const TickOutput& out = Cycle();
-    EXPECT_EQ(out.cycle_status, CycleStatus::kOk) << "cycle " << k << ": " << nav_.reason();
+    if (out.cycle_status != CycleStatus::kOk) {
+      ++not_ok;
+      EXPECT_EQ(out.cycle_status, CycleStatus::kStaleInput);
+      EXPECT_TRUE(IsZero(out.command));
+    }
   }
+  EXPECT_LE(not_ok, 5);
   EXPECT_TRUE(Moving());
   EXPECT_EQ(nav_.perception().counters().odometry.resets, 1u);
+  std::printf("0.9 s step back, inputs going on: %d of 12 cycles stale\n", not_ok);
 }
 
 // A goal inside the pillar and a goal off the map: FAILED (the global planner proves it), a

@@ -184,6 +184,34 @@ TEST(TrackFilter, OutOfOrderAndDuplicateStampsAreRejected) {
   EXPECT_EQ(f.counters().samples_accepted, 2u);
 }
 
+// A message older than the previous one by more than lost_timeout_s (1 s) means the stamp
+// clock stepped back: the old tracks are reported lost and the filter restarts from it,
+// rather than dropping every message until the clock has caught up.
+TEST(TrackFilter, StampStepBackBeyondTheLostTimeoutRestarts) {
+  TrackFilter f(TrackFilterOptions{});
+  for (int k = 0; k < 5; ++k) f.Update(Msg(100.0 + 0.1 * k, {Human(1, 0.1 * k, 0)}), std::nullopt);
+  ASSERT_EQ(f.tracks().size(), 1u);
+  const uint64_t old_uid = f.tracks()[0].uid;
+  // 0.9 s back: within the lost timeout, only out of order.
+  EXPECT_EQ(f.Update(Msg(99.5, {Human(1, 5, 5)}), std::nullopt), CycleStatus::kInvalidInput);
+  EXPECT_EQ(f.counters().stamp_resets, 0u);
+  // 10 s back: a restart; the person is a new track (new uid) at the new position.
+  EXPECT_EQ(f.Update(Msg(90.4, {Human(1, 3, 0)}), std::nullopt), CycleStatus::kOk);
+  EXPECT_EQ(f.counters().stamp_resets, 1u);
+  EXPECT_EQ(f.counters().tracks_lost, 1u);
+  EXPECT_EQ(f.Update(Msg(90.5, {Human(1, 3.1, 0)}), std::nullopt), CycleStatus::kOk);
+  bool found_new = false;
+  for (const auto& t : f.tracks()) {
+    if (t.state != TrackState::kLost) {
+      EXPECT_NE(t.uid, old_uid);
+      EXPECT_NEAR(t.pose.x, 3.1, 0.15);
+      found_new = true;
+    }
+  }
+  EXPECT_TRUE(found_new);
+  EXPECT_EQ(f.counters().out_of_order, 1u);
+}
+
 TEST(TrackFilter, DuplicateIdInOneMessageKeepsFirst) {
   TrackFilter f(TrackFilterOptions{});
   f.Update(Msg(1.0, {Human(1, 0, 0), Human(1, 5, 5)}), std::nullopt);
