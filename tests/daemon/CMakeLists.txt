@@ -27,6 +27,8 @@ add_dependencies(daemon_multi_robot_test coopnavd)
 set_tests_properties(daemon_multi_robot_test PROPERTIES RUN_SERIAL TRUE)
 # Reliability (docs/reliability.md): bad input in lockstep, publisher faults over DDS.
 coopnav_add_test(NAME daemon_bad_input_test SOURCES bad_input_test.cc LIBS coopnav_navigator)
+coopnav_add_test(NAME daemon_navigator_failure_test SOURCES navigator_failure_test.cc
+                 LIBS coopnav_navigator)
 coopnav_add_test(NAME daemon_publisher_faults_test DDS TIMEOUT 240
                  SOURCES publisher_faults_test.cc LIBS coopnav_transport)
 add_dependencies(daemon_publisher_faults_test coopnavd)

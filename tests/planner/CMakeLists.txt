@@ -7,3 +7,5 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/core_tests.cmake)
   include(${CMAKE_CURRENT_SOURCE_DIR}/core_tests.cmake)
 endif()
+# The optimiser's failure paths (docs/reliability.md).
+coopnav_add_test(NAME planner_solver_failure_test SOURCES solver_failure_test.cc LIBS coopnav_planner)
