@@ -54,8 +54,8 @@ class InputFreshness {
 
  private:
   struct Arrival {
-    Time raw;        // as given, on the loop clock
-    Time monotone;   // on the monotone loop time (see the class comment)
+    Time raw;       // as given, on the loop clock
+    Time monotone;  // on the monotone loop time (see the class comment)
     bool received = false;
   };
   // `t` on the monotone loop time; notices a backward step.
@@ -68,9 +68,9 @@ class InputFreshness {
 
   FreshnessOptions options_;
   Arrival odom_, scan_, tracks_;
-  Duration offset_;      // monotone = raw + offset_
-  Time last_check_;      // monotone; zero before the first check
-  Duration last_period_; // between the last two checks that moved forward
+  Duration offset_;       // monotone = raw + offset_
+  Time last_check_;       // monotone; zero before the first check
+  Duration last_period_;  // between the last two checks that moved forward
 };
 
 }  // namespace coopnav::daemon

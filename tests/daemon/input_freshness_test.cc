@@ -19,9 +19,11 @@ TEST(InputFreshness, EachInputTimesOutOnItsOwn) {
   f.ScanArrived(t0);
   f.TracksArrived(t0);
   EXPECT_TRUE(f.AllFresh(t0 + Duration::FromSeconds(0.2)));
-  EXPECT_EQ(f.StaleReason(t0 + Duration::FromSeconds(0.3)), "odometry stale (0.30 s old, timeout 0.25 s)");
+  EXPECT_EQ(f.StaleReason(t0 + Duration::FromSeconds(0.3)),
+            "odometry stale (0.30 s old, timeout 0.25 s)");
   f.OdomArrived(t0 + Duration::FromSeconds(0.5));
-  EXPECT_EQ(f.StaleReason(t0 + Duration::FromSeconds(0.6)), "laser scan stale (0.60 s old, timeout 0.50 s)");
+  EXPECT_EQ(f.StaleReason(t0 + Duration::FromSeconds(0.6)),
+            "laser scan stale (0.60 s old, timeout 0.50 s)");
 }
 
 TEST(InputFreshness, OptionalTracksDoNotStopTheRobot) {

@@ -134,8 +134,8 @@ TEST(SolverFailure, TimeoutOnAWarmStartKeepsThePreviousBand) {
   EXPECT_NEAR(timeout.command_in_base.vx, first.command_in_base.vx, 0.15);
   EXPECT_NEAR(timeout.command_in_base.omega, first.command_in_base.omega, 0.3);
   std::printf("warm timeout: vx %.3f omega %.3f (previous cycle %.3f %.3f)\n",
-              timeout.command_in_base.vx, timeout.command_in_base.omega,
-              first.command_in_base.vx, first.command_in_base.omega);
+              timeout.command_in_base.vx, timeout.command_in_base.omega, first.command_in_base.vx,
+              first.command_in_base.omega);
   clock.set_step(Duration::FromMilliseconds(0.001));
   ExpectRecovers(planner);
 }
