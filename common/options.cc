@@ -97,6 +97,7 @@ void OptionsReader::Skip(const std::string& key) { consumed_->insert(key); }
 void OptionsReader::SkipAllExcept(const std::string& key) {
   if (!node_.IsMap()) return;
   for (const auto& kv : node_) {
+    if (!kv.first.IsScalar()) continue;  // not a name: Finish() reports it
     const std::string k = kv.first.as<std::string>();
     if (k != key) consumed_->insert(k);
   }
@@ -291,6 +292,13 @@ std::vector<OptionsReader> OptionsReader::ChildList(const std::string& key) {
 void OptionsReader::Finish() {
   for (const auto& v : shared_->visited) {
     for (const auto& kv : v.node) {
+      // YAML allows a list or a map as a key ("? [a, b]: 1"); as<std::string> would throw a
+      // yaml-cpp exception past every ConfigError handler (found by fuzz/config_fuzzer.cc).
+      if (!kv.first.IsScalar()) {
+        shared_->errors.push_back((v.path.empty() ? std::string("(top level)") : v.path) +
+                                  ": a key that is not a name (a list or a map used as a key)");
+        continue;
+      }
       const std::string key = kv.first.as<std::string>();
       if (!v.consumed->contains(key)) {
         shared_->errors.push_back((v.path.empty() ? key : v.path + "." + key) +

@@ -50,6 +50,19 @@ TEST(OptionsReader, UnknownAndMissingKeysAreAllReported) {
   EXPECT_NE(err.find("2 configuration error(s)"), std::string::npos) << err;
 }
 
+// A list or a map as a key (YAML's "? " explicit key) is a ConfigError naming where, never a
+// yaml-cpp exception (the config fuzzer's crash, fuzz/regressions/config/).
+TEST(OptionsReader, NonScalarKeyIsAConfigError) {
+  auto r = OptionsReader::FromString("loop:\n  rate_hz: 10\n  ? {horizon_s: 5.0}\n  : 1\n? [a, b]\n: 2\n");
+  r.SkipAllExcept("loop");
+  auto loop = r.Child("loop");
+  loop.GetInt("rate_hz", 1, 50);
+  const std::string err = ErrorOf([&] { r.Finish(); });
+  EXPECT_NE(err.find("loop: a key that is not a name"), std::string::npos) << err;
+  EXPECT_NE(err.find("(top level): a key that is not a name"), std::string::npos) << err;
+  EXPECT_NE(err.find("2 configuration error(s)"), std::string::npos) << err;
+}
+
 TEST(OptionsReader, WrongTypesAndBadEnumsAreErrors) {
   auto r = OptionsReader::FromString("a: fast\nb: maybe\nc: medium\nd: .nan\n");
   r.GetDouble("a", 0, 1);
