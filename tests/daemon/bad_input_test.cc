@@ -396,38 +396,43 @@ TEST_F(BadInput, ClockJumpForwardStopsThenRecovers) {
 }
 
 // The stamp clock jumps 10 s backwards and the inputs stop: every arrival is now 10 s "in the
-// future", which InputFreshness treats as stale (more than 1 s ahead): zero at once.
+// future", which InputFreshness treats as stale (more than 1 s ahead): zero at once, and zero
+// as long as nothing arrives on the new time base.
 TEST_F(BadInput, ClockJumpFarBackwardsStops) {
   StartMoving();
   clock_.Set(clock_.Now() - Duration::FromSeconds(10.0));
   send_odom_ = send_scan_ = send_tracks_ = false;
-  const TickOutput& out = CycleAt(clock_.Now());
-  EXPECT_EQ(out.cycle_status, CycleStatus::kStaleInput);
-  EXPECT_TRUE(IsZero(out.command));
-  // Inputs on the new time base: still zero (safe) while the odometry history rejects them.
-  send_odom_ = send_scan_ = send_tracks_ = true;
-  for (int k = 0; k < 20; ++k) EXPECT_TRUE(IsZero(Cycle().command)) << "cycle " << k;
+  for (int k = 0; k < 20; ++k) {
+    const TickOutput& out = Cycle();
+    EXPECT_EQ(out.cycle_status, CycleStatus::kStaleInput) << "cycle " << k;
+    EXPECT_TRUE(IsZero(out.command)) << "cycle " << k;
+  }
 }
 
-// BUG (reproducer, not fixed: perception_bridge/odometry_history.cc only accepts increasing
-// stamps and has no reset): after the stamp clock steps 10 s back (NTP, a driver restart),
-// fresh odometry on the new time base is rejected as out of order until the clock has caught
-// up with the newest old stamp, so the robot stands still for as long as the jump (10 s here;
-// a day for a day). Safe (zero command), but the robot is unavailable.
-TEST_F(BadInput, DISABLED_ClockJumpFarBackwardsRecoversWithinASecond) {
+// The stamp clock steps 10 s back (NTP, a driver restart) while the inputs go on: the
+// odometry history (perception_bridge/odometry_history.cc) and the track filter
+// (perception_bridge/track_filter.cc) restart from the first sample on the new time base
+// instead of rejecting every sample until the clock has caught up (the robot stood still for
+// the whole 10 s). The arrivals of the step's cycle are on the new base, so they are fresh.
+TEST_F(BadInput, ClockJumpFarBackwardsRecoversWithinASecond) {
   StartMoving();
   clock_.Set(clock_.Now() - Duration::FromSeconds(10.0));
-  EXPECT_TRUE(IsZero(Cycle().command));  // the old arrivals are 10 s ahead: stale
-  for (int k = 0; k < 10 && !Moving(); ++k) Cycle();
+  int stopped = 0;
+  for (int k = 0; k < 10; ++k) stopped += IsZero(Cycle().command) ? 1 : 0;
   EXPECT_TRUE(Moving()) << "odometry rejected as out of order: "
-                        << nav_.perception().counters().odometry.out_of_order;
+                        << nav_.perception().counters().odometry.out_of_order << ", tracks: "
+                        << nav_.perception().counters().tracks.out_of_order;
+  EXPECT_EQ(nav_.perception().counters().odometry.out_of_order, 0u);
+  EXPECT_EQ(nav_.perception().counters().odometry.resets, 1u);
+  EXPECT_EQ(nav_.perception().counters().tracks.stamp_resets, 1u);
+  std::printf("10 s step back, inputs going on: %d of 10 cycles zero\n", stopped);
 }
 
-// BUG (reproducer, not fixed: the rule is in daemon/input_freshness.cc): after a backwards
-// jump of less than 1 s (an NTP step), arrivals stamped before the jump look up to 1 s in the
-// future and count as fresh until the clock catches up, so the robot keeps moving for up to
-// jump + timeout after its inputs stopped (here 0.9 + 0.25 s instead of 0.25 s).
-TEST_F(BadInput, DISABLED_ClockJumpSlightlyBackwardsThenInputsStopStopsWithinTimeout) {
+// After a backwards jump of less than 1 s (an NTP step), arrivals stamped before the jump look
+// up to 1 s in the future; they used to count as fresh until the clock had caught up, so the
+// robot kept moving for up to jump + timeout after its inputs stopped (0.9 + 0.25 s instead of
+// 0.25 s). InputFreshness now bridges the step (daemon/input_freshness.h).
+TEST_F(BadInput, ClockJumpSlightlyBackwardsThenInputsStopStopsWithinTimeout) {
   StartMoving();
   clock_.Set(clock_.Now() - Duration::FromSeconds(0.9));
   send_odom_ = send_scan_ = send_tracks_ = false;
@@ -437,8 +442,32 @@ TEST_F(BadInput, DISABLED_ClockJumpSlightlyBackwardsThenInputsStopStopsWithinTim
     if (k >= 3) {
       EXPECT_TRUE(IsZero(out.command))
           << "cycle " << k << " after the jump: " << ToString(out.cycle_status);
+      EXPECT_EQ(out.cycle_status, CycleStatus::kStaleInput);
     }
   }
+}
+
+// The same step back with the inputs going on. Odometry and scans are on the new time base at
+// once (the odometry history restarts: 0.8 s older than its newest sample is beyond the 0.25 s
+// reset age); the track filter drops messages older than its last one until the clock has
+// caught up (0.9 s is within its 1 s lost timeout, so it does not restart), so the tracks go
+// stale 0.5 s after the step for the remaining 0.4 s: a short stop, then moving again.
+TEST_F(BadInput, ClockJumpSlightlyBackwardsWithInputsMovesAgainWithinASecond) {
+  StartMoving();
+  clock_.Set(clock_.Now() - Duration::FromSeconds(0.9));
+  int not_ok = 0;
+  for (int k = 1; k <= 12; ++k) {
+    const TickOutput& out = Cycle();
+    if (out.cycle_status != CycleStatus::kOk) {
+      ++not_ok;
+      EXPECT_EQ(out.cycle_status, CycleStatus::kStaleInput);
+      EXPECT_TRUE(IsZero(out.command));
+    }
+  }
+  EXPECT_LE(not_ok, 5);
+  EXPECT_TRUE(Moving());
+  EXPECT_EQ(nav_.perception().counters().odometry.resets, 1u);
+  std::printf("0.9 s step back, inputs going on: %d of 12 cycles stale\n", not_ok);
 }
 
 // A goal inside the pillar and a goal off the map: FAILED (the global planner proves it), a
