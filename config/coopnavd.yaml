@@ -279,9 +279,11 @@ planner:
     max_humans_in_band: 8       # the K nearest humans get bands [0, 32]
     # ... among those within this distance of the robot and not behind it walking away; the
     # others are moving obstacles. A band shares the robot's time intervals, so any person's
-    # band sets the robot's pace (one standing 11 m behind held the PR2 at 0.1-0.3 m/s in the
-    # corridor). 8 m was worse (corridor seeds 1-6: min distance 0.12 vs 0.39 m). [0.5, 1000] m
-    human_band_radius_m: 20.0
+    # band sets the robot's pace: one standing 11 m behind held the PR2 at 0.1-0.3 m/s in the
+    # corridor, one 14 m ahead stretched the first interval to 2 s at the start (the robot
+    # took 1.5 s to move off). Corridor seeds 1-8 in lockstep: 8 m, 12 m and 20 m all 8/8
+    # successes, min distance 0.28 / 0.22 / 0.27 m. [0.5, 1000] m
+    human_band_radius_m: 8.0
     max_poses: 100              # per band [3, 1000]
     min_poses: 3                # [2, 100]
     # Resizing splits the robot band only up to this many times the poses a straight drive to

@@ -206,7 +206,7 @@ bool BandSet::Resize(double dt_ref_s, double hysteresis_s, int min_poses, int ma
   return changed;
 }
 
-bool BandSet::PrunePassed(double elapsed_s, int min_poses) {
+bool BandSet::PrunePassed(double elapsed_s, int min_poses, Vec2 robot_position_in_map) {
   int k = 0;
   double t = 0.0;
   while (k + 1 < num_poses_ && num_poses_ - (k + 1) >= std::max(min_poses, 2) &&
@@ -215,12 +215,23 @@ bool BandSet::PrunePassed(double elapsed_s, int min_poses) {
     ++k;
   }
   // The robot is now part-way into interval k, and pose 0 is about to become its measured
-  // pose: shorten that interval by the time already spent in it. Without this the first
-  // interval kept its whole duration for a shorter distance, so the commanded velocity (taken
-  // from it) fell by the consumed fraction every cycle — the robot crawled at ~2/3 of its plan,
-  // and with no solver iterations left to repair it (a loaded machine) decayed to ~0.
+  // pose: that interval keeps its planned speed over the distance left from there. Keeping its
+  // whole duration for a shorter distance made the commanded velocity (taken from it) fall by
+  // the consumed fraction every cycle: the robot crawled below its plan and, with no solver
+  // iterations left to repair it (a loaded machine), decayed to a stall. Trimming by the time
+  // alone instead asked a robot that had not moved (waiting at a door) to catch up: 0.125 m/s
+  // towards an occupied door. A rotation in place, or a robot past the interval's end, falls
+  // back to the time left.
   const double into = elapsed_s - t;
-  if (into > 0.0 && k + 1 < num_poses_) dts_[k] = std::max(dts_[k] - into, 0.1 * dts_[k]);
+  if (into > 0.0 && k + 1 < num_poses_) {
+    const Vec2 from = pose2d(0, k).Position();
+    const Vec2 to = pose2d(0, k + 1).Position();
+    const double planned_m = (to - from).Norm();
+    const double left_m = (to - robot_position_in_map).Norm();
+    double left_s = dts_[k] - into;
+    if (planned_m > 1e-6 && left_m <= planned_m) left_s = dts_[k] * left_m / planned_m;
+    dts_[k] = std::clamp(left_s, 0.1 * dts_[k], dts_[k]);
+  }
   if (k == 0) return false;
   for (int a = 0; a < num_agents_; ++a) {
     const int m = num_poses(a);

@@ -91,8 +91,10 @@ class BandSet {
 
   // Warm start: drops the poses the robot has passed in elapsed_s (the grid times t_i <=
   // elapsed_s, keeping at least min_poses), in every band, so the next cycle starts where time
-  // is now. Returns true if poses were removed.
-  bool PrunePassed(double elapsed_s, int min_poses);
+  // is now, and shortens the interval the robot is part-way into to what is left of it at its
+  // planned speed from robot_position_in_map (where pose 0 is about to be set). Returns true if
+  // poses were removed.
+  bool PrunePassed(double elapsed_s, int min_poses, Vec2 robot_position_in_map);
 
   // Moves a human band's slot (used when the set of humans changes): agent `to` takes the poses
   // of agent `from`.

@@ -196,7 +196,8 @@ CycleResult CyclePlanner::Plan(const CycleInput& input) {
     solver_.ResetDamping();  // a new problem: the last cycle's damping says nothing about it
   } else {
     const double elapsed_s = (input.stamp - last_stamp_).Seconds();
-    if (elapsed_s > 0.0 && bands_.PrunePassed(elapsed_s, options_.min_poses)) {
+    if (elapsed_s > 0.0 && bands_.PrunePassed(elapsed_s, options_.min_poses,
+                                               input.robot_pose_in_map.Position())) {
       structure_dirty_ = true;
     }
     bands_.SetPose(0, 0, input.robot_pose_in_map);

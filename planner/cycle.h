@@ -77,9 +77,9 @@ struct CycleOptions {
   // ... among those within this distance of the robot and not behind it walking away
   // (IsBehindAndLeaving in cycle.cc). A band's intervals are the robot's (one shared time grid),
   // so any person's band pulls the robot's timing: one who had passed and stood 11 m behind held
-  // the PR2 at 0.1-0.3 m/s in the corridor. The others are moving obstacles on their predicted
-  // paths. (8 m was worse in closed loop: a person entering the band set late in a corridor.)
-  double human_band_radius_m = 20.0;
+  // the PR2 at 0.1-0.3 m/s in the corridor, one 14 m ahead delayed its start by 1.5 s. The
+  // others are moving obstacles on their predicted paths.
+  double human_band_radius_m = 8.0;
   int max_poses = 100;         // per band (capacity)
   // Resizing does not split the robot band beyond this many times the poses a straight drive
   // to the local goal at cruise speed needs (dt_ref apart). Without the cap the band grows to

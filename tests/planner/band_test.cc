@@ -104,7 +104,8 @@ TEST(BandSetTest, PruneDropsTheElapsedPosesFromEveryBand) {
   bands.InitializeRobot({0.0, 0.0, 0.0}, {3.0, 0.0, 0.0}, 0.5, 0.3, 3);  // 21 poses
   bands.SetNumHumans(1);
   for (int i = 0; i < bands.num_poses(); ++i) bands.SetPose(1, i, {10.0 - i, 0.0, 0.0});
-  ASSERT_TRUE(bands.PrunePassed(0.65, 3));  // t = 0.3 and 0.6 have passed
+  // t = 0.3 and 0.6 have passed; the robot followed the plan (0.5 m/s: at x = 0.325).
+  ASSERT_TRUE(bands.PrunePassed(0.65, 3, {0.325, 0.0}));
   EXPECT_EQ(bands.num_poses(), 19);
   EXPECT_NEAR(bands.pose(0, 0)[0], 0.3, 1e-12);
   EXPECT_EQ(bands.pose(1, 0)[0], 8.0);
@@ -113,10 +114,25 @@ TEST(BandSetTest, PruneDropsTheElapsedPosesFromEveryBand) {
   // command, would drop by the consumed fraction every cycle).
   EXPECT_NEAR(bands.dt_value(0), 0.25, 1e-12);
   EXPECT_NEAR(bands.dt_value(1), 0.3, 1e-12);
-  EXPECT_FALSE(bands.PrunePassed(0.2, 3));  // no pose passed, the first interval shrinks
+  bands.SetPose(0, 0, {0.325, 0.0, 0.0});
+  // No pose passed: the first interval shrinks to what is left at the planned speed.
+  EXPECT_FALSE(bands.PrunePassed(0.2, 3, {0.425, 0.0}));
   EXPECT_NEAR(bands.dt_value(0), 0.05, 1e-12);
-  EXPECT_TRUE(bands.PrunePassed(100.0, 3));  // never below min_poses
+  EXPECT_TRUE(bands.PrunePassed(100.0, 3, {3.0, 0.0}));  // never below min_poses
   EXPECT_EQ(bands.num_poses(), 3);
+}
+
+// A robot that did not move (it waited, or its base lagged) is not asked to catch up: the first
+// interval keeps the planned speed, i.e. its whole duration for the whole distance.
+TEST(BandSetTest, PruneKeepsThePlannedSpeedOfARobotThatDidNotMove) {
+  BandSet bands(1, 50);
+  bands.InitializeRobot({0.0, 0.0, 0.0}, {3.0, 0.0, 0.0}, 0.5, 0.3, 3);  // 0.15 m per 0.3 s
+  EXPECT_FALSE(bands.PrunePassed(0.1, 3, {0.0, 0.0}));
+  EXPECT_NEAR(bands.dt_value(0), 0.3, 1e-12);
+  // Half-way along the first interval after 0.1 s (ahead of the plan): 0.15 s left at 0.5 m/s.
+  bands.SetPose(0, 0, {0.0, 0.0, 0.0});
+  EXPECT_FALSE(bands.PrunePassed(0.1, 3, {0.075, 0.0}));
+  EXPECT_NEAR(bands.dt_value(0), 0.15, 1e-12);
 }
 
 TEST(BandSetTest, BulgeRightShiftsInteriorPosesToTheRightOfTheChord) {
@@ -148,7 +164,7 @@ TEST(BandSetTest, HumanBandCoversOnlyItsHorizonAndFollowsTheGridThroughResizes) 
   EXPECT_NEAR(bands.pose(1, 6)[0], -1.5, 1e-9);   // the old last pose, one index later
   // Pruning 0.75 s (= 0.3 + 0.45) drops two poses from both bands; extending to a 2 s horizon
   // re-grows the human band along the (new) prediction at the grid times.
-  ASSERT_TRUE(bands.PrunePassed(0.75, 3));
+  ASSERT_TRUE(bands.PrunePassed(0.75, 3, bands.pose2d(0, 2).Position()));
   EXPECT_EQ(bands.num_poses(), 21);
   EXPECT_EQ(bands.num_poses(1), 5);
   const std::vector<PredictedSample> standing = {{10.0, {-1.0, 0.5}}};

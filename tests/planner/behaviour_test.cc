@@ -25,6 +25,11 @@ constexpr int kSnapshotCycles = 4;
 PlannerOptions TestOptions() {
   PlannerOptions o;
   o.cycle.budget = Duration::Max();  // behaviour, not timing (timing is in bench_planner)
+  // These tests judge the optimiser's answer to one snapshot (repeated cycles are warm starts
+  // with no time passing). The slow-band re-initialisation is a closed-loop policy for a band
+  // left slow after the reason is gone; on a frozen snapshot it would restart the band every
+  // cycle. It is judged in closed loop (tests/tools/sim/sim_behaviour_test.cc).
+  o.cycle.reinit_slow_factor = 0.0;
   return o;
 }
 

@@ -125,8 +125,12 @@ TEST(SolverFailure, TimeoutOnAWarmStartKeepsThePreviousBand) {
   const PlannerOutput first = planner.Plan(s.Input(Time::FromSeconds(100.0)));
   ASSERT_EQ(first.status, CycleStatus::kOk) << ToString(first.status);
   ASSERT_GT(first.lm_iterations, 0);
-  // Every read of the clock now costs 2 s: the 1 s budget is over at the first check.
+  // Every read of the clock now costs 2 s: the 1 s budget is over at the first check. The robot
+  // has driven the first command for the 0.1 s (the pruned band's first interval is what is left
+  // of it, so a robot that did not move would be asked to catch up).
   clock.set_step(Duration::FromSeconds(2.0));
+  s.robot.x += 0.1 * first.command_in_base.vx;
+  s.robot_velocity.vx = first.command_in_base.vx;
   const PlannerOutput timeout = planner.Plan(s.Input(Time::FromSeconds(100.1)));
   EXPECT_EQ(timeout.status, CycleStatus::kTimeout);
   EXPECT_EQ(timeout.lm_iterations, 0);
@@ -200,7 +204,9 @@ TEST(SolverFailure, HugeFiniteVelocityGivesSolverFailureNotNaN) {
 }
 
 // Positions that are finite but so large that distances overflow (a human at 1e300 m, an
-// obstacle at -1e300 m): finite output, never NaN, and recovery.
+// obstacle at -1e300 m): finite output, never NaN, and recovery. The person is far beyond
+// cycle.human_band_radius_m, so gets no band: the cycle plans around the standard problem's
+// one person and the far one is at most a moving obstacle whose terms vanish.
 TEST(SolverFailure, HugeFinitePositionsStayFinite) {
   CooperativePlanner planner(scenarios::DiffDriveRobot(), Unbounded(), &kSteady);
   Scene s = scenarios::StandardProblem(1);
@@ -211,7 +217,7 @@ TEST(SolverFailure, HugeFinitePositionsStayFinite) {
   far.velocity = {1e300, 0.0};  // the prediction overflows to inf: caught by validation
   s.walkers.push_back(far);
   const PlannerOutput out = planner.Plan(s.Input());
-  EXPECT_FALSE(IsUsable(out.status)) << ToString(out.status);
+  EXPECT_EQ(out.humans_in_band, 1);
   ExpectSafe(out, planner, "positions 1e300");
   ExpectRecovers(planner);
 }

@@ -406,7 +406,9 @@ TEST(Replay, SimulatedDoorWaitsWhileThePersonIsInTheDoor) {
       // Not towards the door while the person is in it.
       const double towards_door =
           s.command.vx * std::cos(s.robot.theta) - s.command.vy * std::sin(s.robot.theta);
-      EXPECT_LE(towards_door, 0.1) << "at " << s.t_s << " s";
+      EXPECT_LE(towards_door, 0.1) << "at " << s.t_s << " s, robot at (" << s.robot.x << ", "
+                                   << s.robot.y << "), person at (" << s.person.x << ", "
+                                   << s.person.y << ")";
       max_towards = std::max(max_towards, towards_door);
       ++in_door;
     }
