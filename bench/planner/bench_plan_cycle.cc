@@ -38,6 +38,7 @@ constexpr int kIterations = 20;  // 4 outer x 5 inner
 PlannerOptions BenchOptions(int humans) {
   PlannerOptions o;
   o.cycle.max_humans_in_band = std::clamp(humans, 0, CycleOptions::kMaxHumansInBand);
+  o.cycle.human_band_radius_m = 1000.0;  // P(h): all h people (4-9 m away) in bands
   o.cycle.budget = Duration::Max();
   return o;
 }

@@ -229,7 +229,9 @@ TEST(CooperativePlanner, NonFiniteInputIsRejected) {
 
 TEST(CooperativePlanner, PlanMessageHasEveryBandWithTimesVelocitiesAndTermCosts) {
   Scene s = scenarios::StandardProblem(3);
-  CooperativePlanner planner(scenarios::DiffDriveRobot(), TestOptions(), &kClock);
+  PlannerOptions o = TestOptions();
+  o.cycle.human_band_radius_m = 20.0;  // all three people (4-9 m away) in bands
+  CooperativePlanner planner(scenarios::DiffDriveRobot(), o, &kClock);
   const PlannerOutput out = planner.Plan(s.Input());
   ASSERT_TRUE(IsUsable(out.status)) << ToString(out.status);
   CooperativePlanMsg msg;

@@ -120,6 +120,9 @@ TEST(SolverFailure, TimeoutOnAWarmStartKeepsThePreviousBand) {
   SteppingClock clock(Duration::FromMilliseconds(0.001));
   PlannerOptions o;
   o.cycle.budget = Duration::FromMilliseconds(1000.0);
+  // The warm path: with the slow-band rule the second cycle may start a fresh band instead
+  // (then the command is the fresh band's, see BudgetGoneBeforeTheFirstStep...).
+  o.cycle.reinit_slow_factor = 0.0;
   CooperativePlanner planner(scenarios::DiffDriveRobot(), o, &clock);
   Scene s = scenarios::StandardProblem(2);
   const PlannerOutput first = planner.Plan(s.Input(Time::FromSeconds(100.0)));
