@@ -39,6 +39,9 @@ constexpr double kCruiseMps = 0.7;  // planner.cycle.cruise_speed_mps (= the PR2
 // 1-20: success 20/20, 0 collisions, aside at 3 m >= 0.134 m in 20/20, passing speed <= 0.48
 // m/s, acceleration after in 20/20; min surface 0.407 m (mean 0.640), >= 0.6 m in 13/20 only
 // (d_s 0.85 was worse: min 0.297 m). Still DISABLED_ for the distance alone.
+// 2026-12-17, shipped config (distance-based first-interval trim, no bands for people behind and
+// leaving or beyond 8 m, deterministic lockstep), seeds 1-20: success 20/20, 0 collisions, min
+// surface 0.136 m (mean 0.413), backward up to 0.49 m. Still DISABLED_: distance < 0.6 m.
 TEST(Corridor, DISABLED_CooperativePassesAsInThePaper) {
   int successes = 0;
   Stats min_d, aside, pass_speed, after_speed;
@@ -94,6 +97,7 @@ TEST(Corridor, DISABLED_CooperativePassesAsInThePaper) {
 // leaves 0.32 m between the two bodies, so any proposal the person can accept is closer than
 // the planner's social distance]
 // person's "delay" -6.73 s (cooperative) vs -8.17 s (reactive): both end early at the collision.
+// [2026-12-17, seeds 1-10: cooperative 1/10 (9 collisions, backward up to 0.38 m), reactive 0/10]
 TEST(ConfinedCorridor, DISABLED_CooperativeYieldsWithoutBackingUp) {
   int successes = 0;
   Stats backward, delay_coop, delay_reactive;
@@ -121,6 +125,8 @@ TEST(ConfinedCorridor, DISABLED_CooperativeYieldsWithoutBackingUp) {
 // <= 1.009 where it arrived, 1 collision; but success 3/20 (time-outs: after the person has
 // passed, the robot does not get through the door within 40 s).
 // [behave, 5 seeds: success 3/5, path ratio <= 1.001; time-outs remain]
+// [2026-12-17, seeds 1-20: success 19/20, 1 collision (min surface 0.000 m), mean min surface
+// 0.694 m; reactive 10/10 over seeds 1-10]
 TEST(Door, DISABLED_RobotWaitsOutsideWhileThePersonPasses) {
   constexpr double kWallMinX = 2.9, kWallMaxX = 3.1, kDoorHalfWidth = 0.5;
   int successes = 0;
@@ -151,6 +157,7 @@ TEST(Door, DISABLED_RobotWaitsOutsideWhileThePersonPasses) {
 // Seeds 1-20 (12 with at least one refusing person): success 0/20, min surface -0.005 m,
 // >= 0.6 m in 0/20.
 // [behave, 5 seeds (all with a refusing person): success 3/5, min surface -0.003 m]
+// [2026-12-17, seeds 1-10: success 5/10, 5 collisions]
 TEST(OpenArea, DISABLED_TwoPeopleIncludingRefusals) {
   int successes = 0, refusing_seeds = 0;
   Stats min_d;
