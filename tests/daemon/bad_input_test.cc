@@ -14,7 +14,7 @@
 
 #include "daemon/config_loader.h"
 #include "daemon/navigator.h"
-#include "global/ompl_log.h"
+#include "tests/daemon/lockstep_scene.h"
 
 namespace coopnav::daemon {
 namespace {
@@ -23,39 +23,14 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 NavigatorOptions TestOptions() {
-  global::InstallOmplLogToSpdlog();
-  NavigatorOptions o =
-      LoadConfig(std::string(COOPNAV_SOURCE_DIR) + "/config/coopnavd.yaml").options;
-  // Deterministic global planning: a work budget and a seed, no wall-clock limit.
-  auto& g = o.global_planner.planner;
-  g.planner = global::PlannerType::kRrtStar;
-  g.max_evaluations = 3000;
-  g.time_budget_s = 5.0;
-  g.warmup_time_s = 0.0;
-  g.random_seed = 11;
-  o.planner.cycle.outer_iterations = 2;
-  o.planner.cycle.inner_iterations = 3;
+  NavigatorOptions o = testing::LockstepOptions(11);
   o.daemon.loop.status_summary_hz = 10.0;  // a status every cycle: each reason is visible
   return o;
 }
 
 // A 12 x 8 m room (0.1 m cells, origin (-6, -4)) with walls and a 1 x 1 m pillar at (2..3, 2..3).
 OccupancyGridMsg Room() {
-  OccupancyGridMsg m;
-  m.header.frame_id = "map";
-  m.resolution_m = 0.1f;
-  m.width = 120;
-  m.height = 80;
-  m.origin = {-6.0, -4.0, 0.0};
-  m.data.assign(m.width * m.height, 0);
-  for (uint32_t x = 0; x < m.width; ++x) {
-    m.data[x] = 100;
-    m.data[(m.height - 1) * m.width + x] = 100;
-  }
-  for (uint32_t y = 0; y < m.height; ++y) {
-    m.data[y * m.width] = 100;
-    m.data[y * m.width + m.width - 1] = 100;
-  }
+  OccupancyGridMsg m = testing::WalledRoom();
   for (uint32_t y = 60; y < 70; ++y) {
     for (uint32_t x = 80; x < 90; ++x) m.data[y * m.width + x] = 100;
   }

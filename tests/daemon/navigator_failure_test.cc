@@ -11,7 +11,7 @@
 
 #include "daemon/config_loader.h"
 #include "daemon/navigator.h"
-#include "global/ompl_log.h"
+#include "tests/daemon/lockstep_scene.h"
 
 namespace coopnav::daemon {
 namespace {
@@ -31,40 +31,13 @@ class LockstepClock final : public Clock {
 };
 
 NavigatorOptions TestOptions() {
-  global::InstallOmplLogToSpdlog();
-  NavigatorOptions o =
-      LoadConfig(std::string(COOPNAV_SOURCE_DIR) + "/config/coopnavd.yaml").options;
-  auto& g = o.global_planner.planner;  // deterministic global planning, as bad_input_test
-  g.planner = global::PlannerType::kRrtStar;
-  g.max_evaluations = 3000;
-  g.time_budget_s = 1e6;  // a work budget only: the clock may be charged per read here
-  g.warmup_time_s = 0.0;
-  g.random_seed = 11;
-  o.planner.cycle.outer_iterations = 2;
-  o.planner.cycle.inner_iterations = 3;
+  // A work budget only: the clock may be charged per read here.
+  NavigatorOptions o = testing::LockstepOptions(11, /*time_budget_s=*/1e6);
   o.daemon.loop.status_summary_hz = 10.0;
   return o;
 }
 
-// A 12 x 8 m room with walls (0.1 m cells, origin (-6, -4)).
-OccupancyGridMsg Room() {
-  OccupancyGridMsg m;
-  m.header.frame_id = "map";
-  m.resolution_m = 0.1f;
-  m.width = 120;
-  m.height = 80;
-  m.origin = {-6.0, -4.0, 0.0};
-  m.data.assign(m.width * m.height, 0);
-  for (uint32_t x = 0; x < m.width; ++x) {
-    m.data[x] = 100;
-    m.data[(m.height - 1) * m.width + x] = 100;
-  }
-  for (uint32_t y = 0; y < m.height; ++y) {
-    m.data[y * m.width] = 100;
-    m.data[y * m.width + m.width - 1] = 100;
-  }
-  return m;
-}
+OccupancyGridMsg Room() { return testing::WalledRoom(); }
 
 bool IsZero(const Twist2D& t) { return t.vx == 0.0 && t.vy == 0.0 && t.omega == 0.0; }
 

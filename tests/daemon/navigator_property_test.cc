@@ -18,7 +18,7 @@
 
 #include "daemon/config_loader.h"
 #include "daemon/navigator.h"
-#include "global/ompl_log.h"
+#include "tests/daemon/lockstep_scene.h"
 
 namespace coopnav::daemon {
 namespace {
@@ -27,37 +27,12 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 NavigatorOptions FastOptions() {
-  global::InstallOmplLogToSpdlog();  // OMPL's own handler prints every plan at DEBUG
-  NavigatorOptions o =
-      LoadConfig(std::string(COOPNAV_SOURCE_DIR) + "/config/coopnavd.yaml").options;
-  // A small, deterministic global planner: work budget and seed instead of wall-clock limits.
-  auto& g = o.global_planner.planner;
-  g.planner = global::PlannerType::kRrtStar;
-  g.max_evaluations = 3000;
-  g.time_budget_s = 5.0;
-  g.warmup_time_s = 0.0;
-  g.random_seed = 5;
-  // Fewer optimiser iterations: the property is about the safety layer, and thousands of
-  // cycles must fit in the test's time.
-  o.planner.cycle.outer_iterations = 2;
-  o.planner.cycle.inner_iterations = 3;
+  NavigatorOptions o = testing::LockstepOptions(5);
   o.planner.cycle.max_humans_in_band = 3;
   return o;
 }
 
-OccupancyGridMsg Room() {
-  OccupancyGridMsg m;
-  m.header.frame_id = "map";
-  m.resolution_m = 0.1f;
-  m.width = 120;
-  m.height = 80;
-  m.origin = {-6.0, -4.0, 0.0};
-  m.data.assign(m.width * m.height, 0);
-  for (uint32_t x = 0; x < m.width; ++x) m.data[x] = m.data[(m.height - 1) * m.width + x] = 100;
-  for (uint32_t y = 0; y < m.height; ++y)
-    m.data[y * m.width] = m.data[y * m.width + m.width - 1] = 100;
-  return m;
-}
+OccupancyGridMsg Room() { return testing::WalledRoom(); }
 
 struct Stream {
   explicit Stream(uint32_t seed) : rng(seed) {}
