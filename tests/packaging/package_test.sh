@@ -24,14 +24,9 @@ fail() {
 
 # ------------------------------------------------------------------ build the package
 start=$SECONDS
-cpack -G DEB --config "$build/CPackConfig.cmake" -B "$tmp/out" >"$tmp/cpack.log" 2>&1 || {
-  cat "$tmp/cpack.log" >&2
-  echo "FAIL: cpack" >&2
-  exit 1
-}
-debs=("$tmp"/out/coopnav_*.deb)
-[[ -f "${debs[0]}" && ${#debs[@]} == 1 ]] || { ls -R "$tmp/out" >&2; echo "FAIL: no single .deb" >&2; exit 1; }
-deb=${debs[0]}
+# shellcheck source=tests/packaging/build_deb.sh
+source "$(dirname "${BASH_SOURCE[0]}")/build_deb.sh"
+build_deb "$build" "$tmp/out"
 echo "built $(basename "$deb") ($(du -k "$deb" | cut -f1) KiB) in $((SECONDS - start)) s"
 
 # ------------------------------------------------------------------ metadata
