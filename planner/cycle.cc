@@ -43,7 +43,7 @@ bool IsHeadOn(Vec2 robot, Vec2 robot_goal, Vec2 human, Vec2 human_band_end) {
   const double d = to_human.Norm();
   if (d < 1e-6 || drive.Norm() < 1e-6 || walk.Norm() < 1e-6) return false;
   return drive.Dot(to_human) > kCosHeadOn * drive.Norm() * d &&
-         walk.Dot(to_human * -1.0) > kCosHeadOn * walk.Norm() * d;
+         walk.Dot(to_human) < -kCosHeadOn * walk.Norm() * d;
 }
 
 // A person behind the robot (relative to its line to the local goal) whose prediction takes
@@ -179,14 +179,15 @@ CycleResult CyclePlanner::Plan(const CycleInput& input) {
 
   // Robot band: warm start (prune what the elapsed time has consumed, pose 0 := measured) or
   // fresh initialisation when there is no usable previous plan or the goal jumped.
+  const double elapsed_s = (input.stamp - last_stamp_).Seconds();
   bool reinit = !have_plan_ || (input.goal_in_map.Position() - last_goal_.Position()).Norm() >
                                    options_.reinit_goal_moved_m;
   if (!reinit && options_.reinit_slow_factor > 0.0) {
-    const double fresh_s = (input.goal_in_map.Position() - input.robot_pose_in_map.Position()).Norm() /
-                           std::max(options_.cruise_speed_mps, 1e-3);
-    const double elapsed_s = std::max((input.stamp - last_stamp_).Seconds(), 0.0);
-    reinit = bands_.duration_s() - elapsed_s >
-                 options_.reinit_slow_factor * fresh_s + options_.dt_ref_s;
+    const double fresh_s =
+        (input.goal_in_map.Position() - input.robot_pose_in_map.Position()).Norm() /
+        std::max(options_.cruise_speed_mps, 1e-3);
+    reinit = bands_.duration_s() - std::max(elapsed_s, 0.0) >
+             options_.reinit_slow_factor * fresh_s + options_.dt_ref_s;
   }
   if (reinit) {
     bands_.InitializeRobot(input.robot_pose_in_map, input.goal_in_map, options_.cruise_speed_mps,
@@ -195,7 +196,6 @@ CycleResult CyclePlanner::Plan(const CycleInput& input) {
     result.reinitialized = true;
     solver_.ResetDamping();  // a new problem: the last cycle's damping says nothing about it
   } else {
-    const double elapsed_s = (input.stamp - last_stamp_).Seconds();
     if (elapsed_s > 0.0 && bands_.PrunePassed(elapsed_s, options_.min_poses,
                                                input.robot_pose_in_map.Position())) {
       structure_dirty_ = true;
@@ -259,7 +259,7 @@ CycleResult CyclePlanner::Plan(const CycleInput& input) {
     }
   }
 
-  if (reinit && head_on && options_.keep_right_m > 0.0) {
+  if (reinit && head_on) {
     bands_.BulgeRight(0, options_.keep_right_m);
   }
   if (structure_dirty_) {
