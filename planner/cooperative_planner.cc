@@ -138,6 +138,7 @@ PlannerOptions ReadPlannerOptions(OptionsReader& r) {
   o.moving_obstacles_per_pose = static_cast<int>(r.GetInt("moving_obstacles_per_pose", 0, 8));
   o.human_pair_relevance_m = r.GetDouble("human_pair_relevance_m", 0.0, 100.0);
   o.human_pair_hysteresis_m = r.GetDouble("human_pair_hysteresis_m", 0.0, 10.0);
+  o.obstacle_crossing_radius_m = r.GetDouble("obstacle_crossing_radius_m", 0.0, 1.0);
   o.max_tracked_humans = static_cast<int>(r.GetInt("max_tracked_humans", 1, 10000));
   o.prediction_horizon_s = r.GetDouble("prediction_horizon_s", 0.5, 30.0);
   o.prediction_samples = static_cast<int>(r.GetInt("prediction_samples", 1, 100));
@@ -176,6 +177,7 @@ CooperativePlanner::CooperativePlanner(const RobotProfile& robot, const PlannerO
   terms_options.moving_obstacles_per_pose = options_.moving_obstacles_per_pose;
   terms_options.human_pair_relevance_m = options_.human_pair_relevance_m;
   terms_options.human_pair_hysteresis_m = options_.human_pair_hysteresis_m;
+  terms_options.obstacle_crossing_radius_m = options_.obstacle_crossing_radius_m;
   const auto [robot_scale, human_scale] = BandScales(options_.effort, options_.effort_ratio);
   terms_options.robot_band_scale = robot_scale;
   terms_options.human_band_scale = human_scale;

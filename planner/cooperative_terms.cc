@@ -137,6 +137,7 @@ CooperativeTerms::CooperativeTerms(const TermsOptions& terms,
   const int k = std::max({options_.obstacles_per_pose, m, 1});
   nearest_index_.assign(k, -1);
   nearest_distance_.assign(k, 0.0);
+  behind_.assign(static_cast<size_t>(max_agents_) * max_poses_, 0);
   human_slots_.reserve(max_agents_);
   pair_active_.assign(static_cast<size_t>(max_agents_) * max_agents_, 0);
 }
@@ -479,6 +480,7 @@ void CooperativeTerms::UpdateObstacles(const BandSet& bands) {
   const int k_max = options_.obstacles_per_pose;
   if (k_max == 0) return;
   const std::span<const Vec2> obstacles = data_.obstacles_in_map;
+  MarkPosesBehindSurfaces(bands);
   // Slots come in groups of k_max consecutive entries per (agent, pose).
   for (size_t g = 0; g + k_max <= obstacle_slots_.size(); g += k_max) {
     const ObstacleSlot& first = obstacle_slots_[g];
@@ -503,12 +505,55 @@ void CooperativeTerms::UpdateObstacles(const BandSet& bands) {
       const ObstacleSlot& s = obstacle_slots_[g + k];
       if (k < count) {
         const Vec2 o = obstacles[nearest_index_[k]];
-        if (s.robot != nullptr) s.robot->set_obstacle(o);
-        if (s.human != nullptr) s.human->set_obstacle(o);
+        const bool behind =
+            behind_[static_cast<size_t>(first.agent) * max_poses_ + first.pose] != 0;
+        if (s.robot != nullptr) s.robot->set_obstacle(o, behind);
+        if (s.human != nullptr) s.human->set_obstacle(o, behind);
         problem_->SetWeight(s.id, weight);
       } else {
         problem_->SetWeight(s.id, 0.0);  // fewer obstacles than slots
       }
+    }
+  }
+}
+
+void CooperativeTerms::MarkPosesBehindSurfaces(const BandSet& bands) {
+  const double r_cross = options_.obstacle_crossing_radius_m;
+  const std::span<const Vec2> obstacles = data_.obstacles_in_map;
+  // Beyond this from every point a pose is clear of them all (its clearance terms are zero on
+  // the free side), wherever it came from.
+  const double zone = std::max({terms_.robot_footprint.radius_m, terms_.human_radius_m, 0.5}) +
+                      std::max(terms_.robot_obstacle.min_distance_m,
+                               terms_.human_obstacle.min_distance_m) +
+                      terms_.penalty_epsilon;
+  for (int a = 0; a < bands.num_agents(); ++a) {
+    uint8_t* behind = &behind_[static_cast<size_t>(a) * max_poses_];
+    behind[0] = 0;  // measured: where the agent is, is free
+    const int n = bands.num_poses(a);
+    for (int i = 1; i < n; ++i) {
+      behind[i] = behind[i - 1];
+      if (r_cross <= 0.0 || obstacles.empty()) {
+        behind[i] = 0;
+        continue;
+      }
+      const double* p0 = bands.pose(a, i - 1);
+      const double* p1 = bands.pose(a, i);
+      const Vec2 from{p0[0], p0[1]};
+      const Vec2 seg{p1[0] - p0[0], p1[1] - p0[1]};
+      const double len2 = seg.SquaredNorm();
+      bool crossed = false;
+      double nearest2 = 1e300;
+      for (const Vec2& o : obstacles) {
+        const Vec2 rel = o - from;
+        const double u = len2 > 1e-18 ? std::clamp(rel.Dot(seg) / len2, 0.0, 1.0) : 0.0;
+        const Vec2 off = rel - u * seg;
+        // Only a pass between the ends crosses: a band that touches the surface at a pose and
+        // turns back has not gone through it.
+        if (u > 1e-9 && u < 1.0 - 1e-9 && off.SquaredNorm() < r_cross * r_cross) crossed = true;
+        nearest2 = std::min(nearest2, (o - Vec2{p1[0], p1[1]}).SquaredNorm());
+      }
+      if (crossed) behind[i] ^= 1;
+      if (nearest2 > zone * zone) behind[i] = 0;
     }
   }
 }

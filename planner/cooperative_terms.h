@@ -82,6 +82,11 @@ struct CooperativeTermsOptions {
   // asks for a rebuild (NeedsRebuild) before the next inner solve.
   double human_pair_relevance_m = 1.0;
   double human_pair_hysteresis_m = 0.5;
+  // Obstacle points lie on surfaces (a wall is a row of cells). A band segment passing within
+  // this distance of a point has crossed the surface: from there on the band's poses are behind
+  // it (until a segment crosses back, or the pose is clear of every obstacle) and their
+  // clearance terms count the depth (human_obstacle_term.h). 0 = off.
+  double obstacle_crossing_radius_m = 0.04;
 };
 
 // Data for one cycle, valid from SetCycleData until the cycle's Plan returns.
@@ -163,6 +168,8 @@ class CooperativeTerms final : public BandTermProvider {
   void AddHumanTerms(const BandGraph& graph, Problem& problem, int agent);
   void AddSocialTerms(const BandGraph& graph, Problem& problem, int agent);
   void UpdateObstacles(const BandSet& bands);
+  // behind_ for every pose of every band (CooperativeTermsOptions::obstacle_crossing_radius_m).
+  void MarkPosesBehindSurfaces(const BandSet& bands);
   void UpdateMovingObstacles(const BandGraph& graph);
   int FindInput(uint64_t id) const;
   // Smallest surface distance of human bands k and l over their common poses 1.. .
@@ -218,6 +225,8 @@ class CooperativeTerms final : public BandTermProvider {
   // Nearest-k scratch, sized once.
   std::vector<int> nearest_index_;
   std::vector<double> nearest_distance_;
+  // [agent * max_poses + i]: pose i of the agent's band is behind a surface (sized once).
+  std::vector<uint8_t> behind_;
 };
 
 // Position on a predicted path at time t after the stamp: linear interpolation from the

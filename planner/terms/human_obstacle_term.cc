@@ -26,9 +26,11 @@ bool HumanObstacleTerm::Evaluate(const double* const* parameters, double* residu
   const double dy = pose[1] - obstacle_.y;
   const double n = std::hypot(dx, dy);
   double k = 0.0;
-  residuals[0] = PenaltyObstacle(n - human_radius_m_, min_distance_m_, epsilon_, shape_s_, &k);
+  const double sign = behind_ ? -1.0 : 1.0;
+  residuals[0] =
+      PenaltyObstacle(sign * n - human_radius_m_, min_distance_m_, epsilon_, shape_s_, &k);
   if (n > 1e-12) {
-    const double g[3] = {k * dx / n, k * dy / n, 0.0};
+    const double g[3] = {sign * k * dx / n, sign * k * dy / n, 0.0};
     WriteRow(jacobians, 0, 0, 3, g);
   }
   return true;

@@ -1,5 +1,7 @@
 #include "planner/terms/robot_obstacle_term.h"
 
+#include <cmath>
+
 #include "planner/terms/band_kinematics.h"
 #include "planner/terms/penalties.h"
 
@@ -21,7 +23,17 @@ bool RobotObstacleTerm::Evaluate(const double* const* parameters, double* residu
     return false;
   }
   double d_pose[3];
-  const double d = footprint_->SignedDistance(pose, obstacle_, d_pose, nullptr);
+  double d = footprint_->SignedDistance(pose, obstacle_, d_pose, nullptr);
+  if (behind_) {
+    const double dx = pose[0] - obstacle_.x;
+    const double dy = pose[1] - obstacle_.y;
+    const double n = std::hypot(dx, dy);
+    d -= 2.0 * n;
+    if (n > 1e-12) {
+      d_pose[0] -= 2.0 * dx / n;
+      d_pose[1] -= 2.0 * dy / n;
+    }
+  }
   double k = 0.0;
   residuals[0] = PenaltyObstacle(d, min_distance_m_, epsilon_, shape_s_, &k);
   WriteScaledRow(jacobians, 0, 0, 3, d_pose, k);

@@ -1,7 +1,11 @@
 // Robot obstacle clearance (paper eq. 3) between a robot band pose and one point obstacle.
 //
-//   d = signed distance from the robot footprint (circle or polygon, social/footprint.h) at
-//       pose i to the obstacle point o (negative inside the footprint)
+//   d = sd = signed distance from the robot footprint (circle or polygon, social/footprint.h)
+//       at pose i to the obstacle point o (negative inside the footprint), or, when the robot's
+//       centre c_i is behind the surface o belongs to (the band crossed it),
+//   d = sd - 2 |c_i - o|  (the depth counts: for a circle -|c_i - o| - R; equal to sd at c_i = o)
+// Why the side: obstacles are points on surfaces; with sd alone a pose pushed past a wall's row
+// of points would be pushed on, deeper into the wall (human_obstacle_term.h).
 //   r = obstacle(d, d_o, eps, S) = ((d_o + eps) - d) / (S d + 1)  if 0 <= d < d_o + eps,
 //                                  (d_o + eps) - d                 if d < 0,  else 0
 // S >= 0 softens the penalty inside the clearance band, so in a tight spot the robot prefers
@@ -21,8 +25,13 @@ class RobotObstacleTerm final : public SizedTerm<1, 3> {
   RobotObstacleTerm(const social::RobotFootprint* footprint, double min_distance_m, double shape_s,
                     double penalty_epsilon);
 
-  void set_obstacle(Vec2 obstacle_in_map) { obstacle_ = obstacle_in_map; }
+  // behind: the pose's centre is on the far side of the surface the point belongs to.
+  void set_obstacle(Vec2 obstacle_in_map, bool behind = false) {
+    obstacle_ = obstacle_in_map;
+    behind_ = behind;
+  }
   Vec2 obstacle() const { return obstacle_; }
+  bool behind() const { return behind_; }
 
   bool Evaluate(const double* const* parameters, double* residuals,
                 double** jacobians) const override;
@@ -34,6 +43,7 @@ class RobotObstacleTerm final : public SizedTerm<1, 3> {
   double shape_s_;
   double epsilon_;
   Vec2 obstacle_;
+  bool behind_ = false;
 };
 
 }  // namespace coopnav::planner

@@ -42,6 +42,7 @@ TEST(PlannerOptions, ShippedConfigEqualsTheStructDefaults) {
   EXPECT_EQ(o.moving_obstacles_per_pose, d.moving_obstacles_per_pose);
   EXPECT_EQ(o.human_pair_relevance_m, d.human_pair_relevance_m);
   EXPECT_EQ(o.human_pair_hysteresis_m, d.human_pair_hysteresis_m);
+  EXPECT_EQ(o.obstacle_crossing_radius_m, d.obstacle_crossing_radius_m);
   EXPECT_EQ(o.max_tracked_humans, d.max_tracked_humans);
   EXPECT_EQ(o.prediction_horizon_s, d.prediction_horizon_s);
   EXPECT_EQ(o.prediction_samples, d.prediction_samples);

@@ -30,6 +30,34 @@ TEST(HumanObstacleTerm, HandComputedValues) {
   EXPECT_EQ(Residual(soft, {{0, 0, 0}}), 0.0);
 }
 
+// Behind the surface (the band crossed a wall's row of points) the depth counts: the cost grows
+// as the pose goes deeper instead of falling, and at the point both forms agree.
+TEST(HumanObstacleTerm, BehindTheSurfaceTheCostGrowsWithTheDepth) {
+  HumanObstacleTerm t(0.3, 0.2, 0.0, 0.05);
+  t.set_obstacle({0.0, 0.1}, /*behind=*/true);  // 0.1 past it: d = -0.1 - 0.3 -> 0.65
+  EXPECT_NEAR(Residual(t, {{0, 0, 0}}), 0.65, 1e-12);
+  t.set_obstacle({0.0, 0.3}, true);  // d = -0.6 -> 0.85
+  EXPECT_NEAR(Residual(t, {{0, 0, 0}}), 0.85, 1e-12);
+  t.set_obstacle({0.0, 0.3}, false);  // the same point on the free side: d = 0 -> 0.25
+  EXPECT_NEAR(Residual(t, {{0, 0, 0}}), 0.25, 1e-12);
+  t.set_obstacle({0.0, 1e-9}, true);  // continuous at the point: -r_H either way
+  const double behind = Residual(t, {{0, 0, 0}});
+  t.set_obstacle({0.0, 1e-9}, false);
+  EXPECT_NEAR(Residual(t, {{0, 0, 0}}), behind, 1e-8);
+  testing::ExpectJacobianFullyWritten(t, {{0, 0, 0}});
+}
+
+TEST(HumanObstacleTerm, JacobianMatchesCentralDifferencesBehind) {
+  HumanObstacleTerm t(0.3, 0.3, 1.5, 0.05);
+  std::mt19937 obstacle_rng(6);
+  const auto s = testing::CheckJacobianAtRandomStates(t, [&](std::mt19937& rng) {
+    t.set_obstacle({testing::Uniform(obstacle_rng, -1, 1), testing::Uniform(obstacle_rng, -1, 1)},
+                   true);
+    return Blocks{testing::RandomPose(rng, 1.0)};
+  });
+  EXPECT_GT(s.active, 200);
+}
+
 TEST(HumanObstacleTerm, JacobianMatchesCentralDifferences) {
   HumanObstacleTerm t(0.3, 0.3, 1.5, 0.05);
   std::mt19937 obstacle_rng(5);

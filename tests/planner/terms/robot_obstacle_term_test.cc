@@ -32,6 +32,37 @@ TEST(RobotObstacleTerm, CircleFootprintEq3HandValues) {
   testing::ExpectJacobianFullyWritten(t, {{0, 0, 0}});
 }
 
+// Behind the surface the robot's depth counts (d = sd - 2 |c - o|): a circle of radius 0.3 whose
+// centre is 0.1 past the point has d = -0.4 - ... = -0.1 - 0.3, not the 0.1 - 0.3 of the free
+// side; and both agree at the point.
+TEST(RobotObstacleTerm, BehindTheSurfaceTheCostGrowsWithTheDepth) {
+  RobotObstacleTerm t(&kCircle, 0.2, 1.0, 0.05);
+  t.set_obstacle({0.1, 0.0}, /*behind=*/true);  // d = -0.2 - 0.2 = -0.4 -> 0.65
+  EXPECT_NEAR(Residual(t, {{0, 0, 0}}), 0.65, 1e-12);
+  t.set_obstacle({0.5, 0.0}, true);  // d = 0.2 - 1.0 = -0.8 -> 1.05 (free side: 0.05 / 1.2)
+  EXPECT_NEAR(Residual(t, {{0, 0, 0}}), 1.05, 1e-12);
+  t.set_obstacle({1e-9, 0.0}, true);
+  const double behind = Residual(t, {{0, 0, 0}});
+  t.set_obstacle({1e-9, 0.0}, false);
+  EXPECT_NEAR(Residual(t, {{0, 0, 0}}), behind, 1e-8);
+  testing::ExpectJacobianFullyWritten(t, {{0, 0, 0}});
+}
+
+TEST(RobotObstacleTerm, JacobianMatchesCentralDifferencesBehind) {
+  const RobotFootprint pentagon =
+      RobotFootprint::Polygon({{0.5, 0.0}, {0.1, -0.3}, {-0.3, -0.25}, {-0.3, 0.25}, {0.1, 0.3}});
+  for (const RobotFootprint* f : {&kCircle, &pentagon}) {
+    RobotObstacleTerm t(f, 0.3, 2.0, 0.05);
+    std::mt19937 obstacle_rng(7);
+    const auto s = testing::CheckJacobianAtRandomStates(t, [&](std::mt19937& rng) {
+      t.set_obstacle(
+          {testing::Uniform(obstacle_rng, -1, 1), testing::Uniform(obstacle_rng, -1, 1)}, true);
+      return Blocks{testing::RandomPose(rng, 0.8)};
+    });
+    EXPECT_GT(s.active, 300);
+  }
+}
+
 TEST(RobotObstacleTerm, PolygonFootprintFollowsTheHeading) {
   RobotObstacleTerm t(&kSquare, 0.2, 1.0, 0.05);
   t.set_obstacle({0.5, 0.0});
