@@ -35,7 +35,7 @@ void SimHuman::Step(double t, double dt, const World& world, std::span<const Nei
   if (spec_.model == HumanModel::kSocialForce) {
     SocialForceStep(dt, world, others, robot);
   } else {
-    FollowPath(dt, robot);
+    FollowPath(t, dt, robot);
   }
   const Vec2 moved = position_ - before;
   walked_m_ += moved.Norm();
@@ -56,10 +56,24 @@ void SimHuman::Step(double t, double dt, const World& world, std::span<const Nei
   }
 }
 
-void SimHuman::FollowPath(double dt, const Neighbour& robot) {
+void SimHuman::FollowPath(double t, double dt, const Neighbour& robot) {
   const double step = spec_.speed_mps * dt;
   if (on_adopted_) {
-    adopted_s_ += step;
+    // Where the proposal has the person at the end of this step; past its last time, no limit.
+    double target = adopted_path_.length();
+    const double t_end = t + dt;
+    const auto& ts = adopted_timing_s_;
+    if (!ts.empty() && t_end < ts.back()) {
+      const size_t k = std::upper_bound(ts.begin(), ts.end(), t_end) - ts.begin();
+      if (k == 0) {
+        target = adopted_timing_arc_m_.front();
+      } else {
+        const double w = (t_end - ts[k - 1]) / std::max(ts[k] - ts[k - 1], 1e-9);
+        target = adopted_timing_arc_m_[k - 1] +
+                 w * (adopted_timing_arc_m_[k] - adopted_timing_arc_m_[k - 1]);
+      }
+    }
+    adopted_s_ += std::clamp(target - adopted_s_, 0.0, step);
     position_ = adopted_path_.At(adopted_s_);
     // Progress along its own path never goes back (a reference for judging proposals).
     global_s_ = global_.Project(position_, global_s_, global_s_ + 3.0);
@@ -122,8 +136,10 @@ void SimHuman::SocialForceStep(double dt, const World& world, std::span<const Ne
   position_ = self.position;
 }
 
-void SimHuman::OnProposal(std::span<const Vec2> band, const Neighbour& robot, const World& world) {
-  if (!started_ || done_ || band.size() < 2) return;
+void SimHuman::OnProposal(double now_s, std::span<const Vec2> band,
+                          std::span<const double> band_times_s, const Neighbour& robot,
+                          const World& world) {
+  if (!started_ || done_ || band.size() < 2 || band_times_s.size() != band.size()) return;
   if (spec_.model != HumanModel::kCooperative && spec_.model != HumanModel::kRefusing) return;
   if (spec_.model == HumanModel::kRefusing) {
     if (refused_) return;  // committed to its own side
@@ -170,14 +186,43 @@ void SimHuman::OnProposal(std::span<const Vec2> band, const Neighbour& robot, co
   std::vector<Vec2> path;
   path.reserve(band.size() + global_.points().size() + 1);
   path.push_back(position_);
+  adopted_timing_s_.assign(1, now_s);
+  adopted_timing_arc_m_.assign(1, 0.0);
   // The band starts at the tracked position, which lags the person (the tracker's window):
   // walk on from the point of the band nearest to where the person really is, never back.
   const Polyline shape(std::vector<Vec2>(band.begin(), band.end()));
   const double s_here = shape.Project(position_);
+  // The proposal's time at that point: the person is ahead of it by the lag, so its timing is
+  // followed from where the person is (shifted earlier by the lag), not waited for.
+  double lag_s = 0.0;
+  {
+    double s_acc = 0.0;
+    for (size_t i = 1; i < band.size(); ++i) {
+      const double len = (band[i] - band[i - 1]).Norm();
+      // The earliest time the band is there (a band that waits at that point: its start).
+      if (s_acc + len >= s_here - 1e-6) {
+        const double w = len > 1e-9 ? std::clamp((s_here - s_acc) / len, 0.0, 1.0) : 0.0;
+        const double t_here = band_times_s[i - 1] + w * (band_times_s[i] - band_times_s[i - 1]);
+        lag_s = std::max(0.0, t_here - now_s);
+        break;
+      }
+      s_acc += len;
+    }
+  }
   double s_acc_band = 0.0;
+  double arc_m = 0.0;
   for (size_t i = 1; i < band.size(); ++i) {
     s_acc_band += (band[i] - band[i - 1]).Norm();
-    if (s_acc_band > s_here + 0.05) path.push_back(band[i]);
+    if (s_acc_band > s_here + 0.05) {
+      arc_m += (band[i] - path.back()).Norm();
+      path.push_back(band[i]);
+    }
+    // A point the person has passed still times it: a proposal to wait there is followed.
+    const double t_i = band_times_s[i] - lag_s;
+    if (t_i > adopted_timing_s_.back()) {
+      adopted_timing_s_.push_back(t_i);
+      adopted_timing_arc_m_.push_back(arc_m);
+    }
   }
   // Rejoin the global path a little ahead of the band's end (no step back).
   const double rejoin = std::min(s_end + 0.5, global_.length());

@@ -47,8 +47,12 @@ class SimHuman {
   // person sees (the robot among them, when present).
   void Step(double t, double dt_s, const World& world, std::span<const Neighbour> others,
             const Neighbour& robot);
-  // A human band proposed for this person (positions from the proposal's time on).
-  void OnProposal(std::span<const Vec2> band, const Neighbour& robot, const World& world);
+  // A human band proposed for this person at simulation time now_s: positions from now on and
+  // their absolute simulation times (same length). A cooperative person who adopts it walks
+  // its path on its timing (never faster than its own speed, never back): the proposal is a
+  // trajectory, and a proposal that asks the person to slow down or wait is followed as such.
+  void OnProposal(double now_s, std::span<const Vec2> band, std::span<const double> band_times_s,
+                  const Neighbour& robot, const World& world);
 
   const HumanSpec& spec() const { return spec_; }
   Pose2D pose() const { return {position_.x, position_.y, heading_}; }
@@ -64,7 +68,7 @@ class SimHuman {
   const Polyline& global_path() const { return global_; }
 
  private:
-  void FollowPath(double dt_s, const Neighbour& robot);
+  void FollowPath(double t_s, double dt_s, const Neighbour& robot);
   void SocialForceStep(double dt_s, const World& world, std::span<const Neighbour> others,
                        const Neighbour& robot);
 
@@ -75,6 +79,10 @@ class SimHuman {
   Polyline adopted_path_;
   double adopted_s_ = 0.0;
   bool on_adopted_ = false;
+  // The adopted proposal's timing: arc length along adopted_path_ reached at each time
+  // (ascending). Beyond the last time the person walks at its own speed.
+  std::vector<double> adopted_timing_s_;
+  std::vector<double> adopted_timing_arc_m_;
   // refusing: committed lateral offset (signed, left positive) and the current one.
   double refuse_target_m_ = 0.0;
   double refuse_offset_m_ = 0.0;

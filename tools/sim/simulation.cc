@@ -239,10 +239,15 @@ void Simulation::OnLocalPlan(const CooperativePlanMsg& plan) {
       if (humans_[i].spec().id != band.human_id) continue;
       // The band from now on (a DDS plan arrives a little after it was stamped).
       band_.clear();
+      band_times_.clear();
       for (const auto& p : band.points) {
-        if (plan_t + p.time_from_start.Seconds() >= now - 1e-9) band_.push_back(p.pose.Position());
+        const double t = plan_t + p.time_from_start.Seconds();
+        if (t >= now - 1e-9) {
+          band_.push_back(p.pose.Position());
+          band_times_.push_back(t);
+        }
       }
-      humans_[i].OnProposal(band_, robot, world_);
+      humans_[i].OnProposal(now, band_, band_times_, robot, world_);
       if (now - last_proposal_s_[i] >= 1.0 - 1e-9) {
         last_proposal_s_[i] = now;
         report::Proposal pr;

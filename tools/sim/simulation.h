@@ -110,6 +110,7 @@ class Simulation {
   std::vector<Disc> discs_;
   std::vector<TrackedAgent> tracked_;
   std::vector<Vec2> band_;
+  std::vector<double> band_times_;  // absolute simulation time of each band_ position
   bool finished_ = false;
   report::RunLog log_;
   SimStats stats_;

@@ -306,7 +306,11 @@ TEST(Humans, CooperativeAdoptsAReasonableProposalAndRefusingTakesTheOtherSide) {
   const Neighbour robot{true, {4.0, 0.0}, {-0.5, 0.0}, 0.34};
   // A proposal to pass on the left (+y) of the robot.
   std::vector<Vec2> band;
-  for (int i = 0; i <= 10; ++i) band.push_back({1.0 + 0.3 * i, 0.06 * i});
+  std::vector<double> times;  // 1 m/s along x from t = 2 s
+  for (int i = 0; i <= 10; ++i) {
+    band.push_back({1.0 + 0.3 * i, 0.06 * i});
+    times.push_back(2.0 + 0.3 * i);
+  }
   SimHuman coop(Walker(HumanModel::kCooperative), Polyline({{0, 0}, {6, 0}}));
   SimHuman refusing(Walker(HumanModel::kRefusing), Polyline({{0, 0}, {6, 0}}));
   double t = 0.0;
@@ -315,8 +319,8 @@ TEST(Humans, CooperativeAdoptsAReasonableProposalAndRefusingTakesTheOtherSide) {
     refusing.Step(t, 0.005, w, {}, robot);
   }
   ASSERT_NEAR(coop.position().x, 1.0, 1e-6);
-  coop.OnProposal(band, robot, w);
-  refusing.OnProposal(band, robot, w);
+  coop.OnProposal(t, band, times, robot, w);
+  refusing.OnProposal(t, band, times, robot, w);
   EXPECT_EQ(coop.proposals_adopted(), 1);
   for (; t < 4.0 - 1e-9; t += 0.005) {
     coop.Step(t, 0.005, w, {}, robot);
@@ -329,8 +333,35 @@ TEST(Humans, CooperativeAdoptsAReasonableProposalAndRefusingTakesTheOtherSide) {
   for (double u = 0.0; u < 2.0 - 1e-9; u += 0.005) other.Step(u, 0.005, w, {}, robot);
   std::vector<Vec2> far = band;
   for (Vec2& p : far) p.y += 2.0;
-  other.OnProposal(far, robot, w);
+  other.OnProposal(2.0, far, times, robot, w);
   EXPECT_EQ(other.proposals_adopted(), 0);
+}
+
+// The proposal is a trajectory: a cooperative person asked to wait 1 s and then walk at half
+// its speed does so, and once the proposal's time is over walks on at its own speed.
+TEST(Humans, CooperativeFollowsTheProposalsTiming) {
+  const World w = OpenWorld();
+  const Neighbour robot{true, {4.0, 1.0}, {}, 0.34};
+  SimHuman coop(Walker(HumanModel::kCooperative), Polyline({{0, 0}, {8, 0}}));
+  double t = 0.0;
+  for (; t < 2.0 - 1e-9; t += 0.005) coop.Step(t, 0.005, w, {}, robot);
+  ASSERT_NEAR(coop.position().x, 1.0, 1e-6);
+  std::vector<Vec2> band{{1.0, 0.0}, {1.0, 0.0}};
+  std::vector<double> times{2.0, 3.0};
+  for (int i = 1; i <= 10; ++i) {
+    band.push_back({1.0 + 0.1 * i, 0.0});  // 0.5 m/s
+    times.push_back(3.0 + 0.2 * i);
+  }
+  coop.OnProposal(t, band, times, robot, w);
+  ASSERT_EQ(coop.proposals_adopted(), 1);
+  for (; t < 3.0 - 1e-9; t += 0.005) coop.Step(t, 0.005, w, {}, robot);
+  EXPECT_NEAR(coop.position().x, 1.0, 0.02);  // waited
+  for (; t < 4.0 - 1e-9; t += 0.005) coop.Step(t, 0.005, w, {}, robot);
+  EXPECT_NEAR(coop.position().x, 1.5, 0.02);  // half speed
+  EXPECT_NEAR(coop.velocity().x, 0.5, 0.02);
+  for (; t < 6.0 - 1e-9; t += 0.005) coop.Step(t, 0.005, w, {}, robot);
+  EXPECT_NEAR(coop.velocity().x, 1.0, 1e-6);  // its own pace after the proposal
+  EXPECT_NEAR(coop.position().x, 3.0, 0.05);
 }
 
 TEST(Humans, SocialForcePersonAvoidsAStandingRobot) {
