@@ -58,6 +58,17 @@ safety:                                     # [dynamic] every key of this sectio
                                             # or older than their timeout on arrival, are dropped
   max_speed_scale: 1.0                      # command velocity limits = the profile's x this, 0.05..1
 
+# The last safety layer before the wheels, independent of the optimiser (daemon/approach_guard.h):
+# the command is scaled down until the robot's own motion over the next horizon_s does not bring
+# it closer than min_surface_distance_m to any tracked person (constant-velocity predictions).
+# Moving is always allowed when it is no worse than stopping, so a person walking up to a
+# standing robot does not freeze or chase it. [static]
+approach_guard:
+  enabled: true
+  horizon_s: 1.5                            # look-ahead [0.1, 10] s (braking from 0.7 m/s at 0.5 m/s2: 1.4 s)
+  step_s: 0.05                              # its time step [0.005, 0.5] s
+  min_surface_distance_m: 0.2               # [0, 2] m
+
 navigation:                                 # [dynamic] every key of this section
   goal_tolerance_m: 0.2
   goal_yaw_tolerance_rad: 0.3
@@ -270,6 +281,11 @@ planner:
   # cost cubic in the number of humans, docs/planner_solver.md). [0, 100] m
   human_pair_relevance_m: 1.0
   human_pair_hysteresis_m: 0.5  # a pair with terms keeps them up to relevance + this [0, 10] m
+  # Obstacles are points on surfaces (the local map's cell centres, 5 cm apart). A band segment
+  # that passes within this distance of one has gone through that surface: the poses beyond it
+  # count as behind it, where the clearance terms grow with the depth instead of pushing them on
+  # into the wall. About the cells' half diagonal; 0 = off. [0, 1] m
+  obstacle_crossing_radius_m: 0.04
   max_tracked_humans: 64        # input buffers sized for this many humans [1, 10000]
   # A human that comes without a predicted path gets a constant-velocity one:
   prediction_horizon_s: 5.0     # [0.5, 30] s (the references' 5 s)
@@ -401,6 +417,9 @@ planner:
 
     human_obstacle:               # eq. 3 on |p - o| - human radius
       enabled: true
+      # The references' 10. In the 1.7 m corridor a band proposed to a person can still end up
+      # against the wall (the safety term costs 84 at contact); 30-100 kept it out in closed loop
+      # but made the robot hurry past instead of yielding in the static confined-corridor test.
       weight: 10.0
       min_distance_m: 0.2         # [0, 5]
       shape_s: 0.0                # [0, 100]

@@ -108,6 +108,12 @@ DaemonOptions ReadDaemonOptions(OptionsReader& root, const std::string& config_d
   o.freshness.max_stamp_lead_s = s.GetDouble("max_stamp_lead_s", 0.0, 10.0);
   o.max_speed_scale = s.GetDouble("max_speed_scale", 0.05, 1.0);
 
+  OptionsReader g = root.Child("approach_guard");
+  o.approach_guard.enabled = g.GetBool("enabled");
+  o.approach_guard.horizon_s = g.GetDouble("horizon_s", 0.1, 10.0);
+  o.approach_guard.step_s = g.GetDouble("step_s", 0.005, 0.5);
+  o.approach_guard.min_surface_distance_m = g.GetDouble("min_surface_distance_m", 0.0, 2.0);
+
   OptionsReader n = root.Child("navigation");
   o.navigation.goal_tolerance_m = n.GetDouble("goal_tolerance_m", 0.01, 5.0);
   o.navigation.goal_yaw_tolerance_rad = n.GetDouble("goal_yaw_tolerance_rad", 0.01, 3.15);

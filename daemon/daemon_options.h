@@ -6,6 +6,7 @@
 
 #include "common/options.h"
 #include "common/robot_profile.h"
+#include "daemon/approach_guard.h"
 #include "daemon/input_freshness.h"
 #include "daemon/nav_state_machine.h"
 #include "transport/participant.h"
@@ -49,6 +50,7 @@ struct DaemonOptions {
   // safety.max_speed_scale: the command limiter's velocity limits are the robot profile's times
   // this factor (0.05..1), e.g. a slow mode near a crowd, switchable at run time (SIGHUP).
   double max_speed_scale = 1.0;
+  ApproachGuardOptions approach_guard;  // approach_guard: (approach_guard.h)
   NavStateOptions navigation;
   std::string robot_profile_name = "pr2";
   std::string robot_profiles_dir = "robots";

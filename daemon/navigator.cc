@@ -44,6 +44,7 @@ Navigator::Navigator(const NavigatorOptions& options, const Clock* clock, bool w
       planner_(std::make_unique<planner::CooperativePlanner>(
           options.daemon.robot, WithLoopBudget(options.planner, options.daemon.loop), clock)),
       limiter_(options.daemon.robot.drive, options.daemon.robot.limits),
+      guard_(options.daemon.approach_guard, options.daemon.robot.footprint.radius_m),
       freshness_(options.daemon.freshness),
       state_(options.daemon.navigation),
       runtime_(RuntimeParametersOf(options)) {
@@ -51,6 +52,8 @@ Navigator::Navigator(const NavigatorOptions& options, const Clock* clock, bool w
   if (worker_threaded_) worker_.Start(Duration::FromSeconds(0.1));
   predictions_.reserve(64);
   planner_humans_.reserve(64);
+  // Every live track (the filter keeps at most max_humans), so the guard sees them all.
+  guard_humans_.reserve(std::max<size_t>(options.perception.track_filter.max_humans, 1));
   predicted_paths_.resize(64);
 }
 
@@ -254,8 +257,21 @@ const TickOutput& Navigator::TickCommand(Time now) {
 
   // The final limiter: a stop is immediate; everything else respects velocity and
   // acceleration limits relative to the previous command.
-  const Twist2D command =
+  Twist2D command =
       usable ? limiter_.Limit(desired, last_command_, dt_s).command : CommandLimiter::Stop();
+  // Then the approach guard: whatever the optimiser said, the robot does not drive itself into a
+  // person it tracks (approach_guard.h). Scaling down is braking, which the limiter never bounds.
+  last_guard_scale_ = 1.0;
+  if (usable) {
+    guard_humans_.clear();
+    for (const auto& t : perception_.tracks()) {
+      assert(guard_humans_.size() < guard_humans_.capacity());  // max_humans caps the tracks
+      guard_humans_.push_back({t.pose.Position(), t.velocity_mps, t.radius_m});
+    }
+    const ApproachGuard::Result guarded = guard_.Guard(command, robot_pose_, guard_humans_);
+    command = guarded.command;
+    last_guard_scale_ = guarded.scale;
+  }
   last_command_ = command;
   out_.command = command;
 

@@ -15,6 +15,7 @@
 #include "common/robot_profile.h"
 #include "common/status.h"
 #include "common/time.h"
+#include "daemon/approach_guard.h"
 #include "daemon/command_limiter.h"
 #include "daemon/daemon_options.h"
 #include "daemon/global_worker.h"
@@ -77,6 +78,8 @@ class Navigator {
   void ApplyRuntime(const RuntimeParameters& params);
   const RuntimeParameters& runtime() const { return runtime_; }
   const CommandLimiter& limiter() const { return limiter_; }
+  // How much the approach guard scaled the last command down (1: not at all).
+  double last_guard_scale() const { return last_guard_scale_; }
 
   // Test hook: force the optimiser's result to fail (the daemon's fault-injection option).
   void InjectPlannerFailure(bool on) { inject_failure_ = on; }
@@ -91,6 +94,7 @@ class Navigator {
   GlobalPlanWorker worker_;
   std::unique_ptr<planner::CooperativePlanner> planner_;
   CommandLimiter limiter_;
+  ApproachGuard guard_;
   InputFreshness freshness_;
   NavStateMachine state_;
 
@@ -109,6 +113,7 @@ class Navigator {
   Time last_worker_update_;
   uint64_t cycles_ = 0;
   bool inject_failure_ = false;
+  double last_guard_scale_ = 1.0;
   RuntimeParameters runtime_;
   bool runtime_applied_ = false;  // a reload happened since the last status
   Time plan_stamp_;               // the cycle whose plan message CompleteTick still owes
@@ -118,6 +123,7 @@ class Navigator {
   std::vector<perception::HumanPrediction> predictions_;
   std::vector<std::vector<planner::PredictedSample>> predicted_paths_;
   std::vector<planner::PlannerHuman> planner_humans_;
+  std::vector<GuardHuman> guard_humans_;
   PathMsg external_path_;
   TickOutput out_;
 };
