@@ -234,10 +234,91 @@ double Dot(const double* a, const double* b, int len) {
   return (s0 + s1) + (s2 + s3);
 }
 
-// LDL^T with row i of L stored densely from its first structural non-zero first(i) (the
-// smallest row index in column i of the upper triangle) to i - 1: the envelope, which contains
-// all fill. Row i: y_j = A_ij - sum_k y_k L_jk for j = first(i) .. i - 1 (y_j = L_ij D_j), then
-// L_ij = y_j / D_j and D_i = A_ii - sum_j y_j L_ij. Every sum runs over contiguous memory.
+// Two doubles in one SSE2 register (GCC / Clang vector extension: the baseline x86-64 and
+// AArch64 instruction sets both have it, and element-wise multiply and add round exactly as the
+// scalar code does, so results do not depend on the machine).
+using Double2 = double __attribute__((vector_size(16)));
+inline Double2 Load2(const double* p) {
+  Double2 v;
+  __builtin_memcpy(&v, p, sizeof(v));  // unaligned load (movupd)
+  return v;
+}
+
+// Rows of L computed together by the envelope factorisation: each loaded entry of an earlier
+// row of L serves this many rows (the load, not the multiply, bounds the one-row kernel).
+constexpr int kEnvelopeGroupRows = 4;
+
+// s[r][c] += sum_{k < len} y[r][k] * l[c][k] for 4 rows r and 2 columns c: the register-blocked
+// inner kernel (8 two-wide accumulators: 6 loads per 8 multiply-adds, against 2 per 1 in a
+// single dot product).
+void Dot4x2(const double* const* y, const double* l0, const double* l1, int len,
+            double s[kEnvelopeGroupRows][2]) {
+  Double2 a00 = {0.0, 0.0}, a01 = a00, a10 = a00, a11 = a00;
+  Double2 a20 = a00, a21 = a00, a30 = a00, a31 = a00;
+  int k = 0;
+  for (; k + 2 <= len; k += 2) {
+    const Double2 m0 = Load2(l0 + k);
+    const Double2 m1 = Load2(l1 + k);
+    Double2 v = Load2(y[0] + k);
+    a00 += v * m0;
+    a01 += v * m1;
+    v = Load2(y[1] + k);
+    a10 += v * m0;
+    a11 += v * m1;
+    v = Load2(y[2] + k);
+    a20 += v * m0;
+    a21 += v * m1;
+    v = Load2(y[3] + k);
+    a30 += v * m0;
+    a31 += v * m1;
+  }
+  s[0][0] += a00[0] + a00[1];
+  s[0][1] += a01[0] + a01[1];
+  s[1][0] += a10[0] + a10[1];
+  s[1][1] += a11[0] + a11[1];
+  s[2][0] += a20[0] + a20[1];
+  s[2][1] += a21[0] + a21[1];
+  s[3][0] += a30[0] + a30[1];
+  s[3][1] += a31[0] + a31[1];
+  for (; k < len; ++k) {
+    for (int r = 0; r < kEnvelopeGroupRows; ++r) {
+      s[r][0] += y[r][k] * l0[k];
+      s[r][1] += y[r][k] * l1[k];
+    }
+  }
+}
+
+// s[r] += sum_{k < len} y[r][k] * l[k] for 4 rows (one column left over).
+void Dot4x1(const double* const* y, const double* l, int len, double s[kEnvelopeGroupRows]) {
+  Double2 a0 = {0.0, 0.0}, a1 = a0, a2 = a0, a3 = a0;
+  int k = 0;
+  for (; k + 2 <= len; k += 2) {
+    const Double2 m = Load2(l + k);
+    a0 += Load2(y[0] + k) * m;
+    a1 += Load2(y[1] + k) * m;
+    a2 += Load2(y[2] + k) * m;
+    a3 += Load2(y[3] + k) * m;
+  }
+  s[0] += a0[0] + a0[1];
+  s[1] += a1[0] + a1[1];
+  s[2] += a2[0] + a2[1];
+  s[3] += a3[0] + a3[1];
+  for (; k < len; ++k) {
+    for (int r = 0; r < kEnvelopeGroupRows; ++r) s[r] += y[r][k] * l[k];
+  }
+}
+
+// LDL^T with row i of L stored densely from first(i) (the smallest row index in column i of the
+// upper triangle) to i - 1: the envelope, which contains all fill. Row i: y_j = A_ij -
+// sum_k y_k L_jk for j = first(i) .. i - 1 (y_j = L_ij D_j), then L_ij = y_j / D_j and D_i =
+// A_ii - sum_j y_j L_ij. Every sum runs over contiguous memory.
+//
+// Rows are computed in groups of kEnvelopeGroupRows consecutive rows, stored from the group's
+// smallest first(i) (the entries a row gains by that are structural zeros and stay exactly
+// zero): against the columns before the group the rows are independent, so one pass over an
+// earlier row of L serves all of them (Dot4x2); inside the group they are finished one after
+// the other. Measured on the planning problem (docs/planner_solver.md, round 4): the
+// factorisation, 72 % of the cycle at 16 humans, became ~2x faster.
 class EnvelopeLdltSolver final : public LinearSolver {
  public:
   bool Analyze(const SymmetricPattern& pattern) override {
@@ -245,11 +326,19 @@ class EnvelopeLdltSolver final : public LinearSolver {
     col_ptr_ = pattern.col_ptr;
     row_idx_ = pattern.row_idx;
     first_.assign(static_cast<size_t>(n_), 0);
+    stored_first_.assign(static_cast<size_t>(n_), 0);
     row_start_.assign(static_cast<size_t>(n_) + 1, 0);
     for (int i = 0; i < n_; ++i) {
       // Rows ascend within a column and the diagonal is last: the first entry is the smallest.
       first_[i] = pattern.row_idx[pattern.col_ptr[i]];
-      row_start_[i + 1] = row_start_[i] + (i - first_[i]);
+    }
+    for (int i0 = 0; i0 < n_; i0 += kEnvelopeGroupRows) {
+      const int end = std::min(n_, i0 + kEnvelopeGroupRows);
+      const int group_first = *std::min_element(first_.begin() + i0, first_.begin() + end);
+      for (int i = i0; i < end; ++i) {
+        stored_first_[i] = group_first;
+        row_start_[i + 1] = row_start_[i] + (i - group_first);
+      }
     }
     envelope_.assign(static_cast<size_t>(row_start_[n_]), 0.0);
     pivots_.assign(static_cast<size_t>(n_), 0.0);
@@ -257,25 +346,71 @@ class EnvelopeLdltSolver final : public LinearSolver {
   }
 
   bool Factorize(const double* values, double shift) override {
-    for (int i = 0; i < n_; ++i) {
-      const int fi = first_[i];
-      double* y = envelope_.data() + row_start_[i];
-      std::fill(y, y + (i - fi), 0.0);
-      const int diagonal = col_ptr_[i + 1] - 1;
-      for (int k = col_ptr_[i]; k < diagonal; ++k) y[row_idx_[k] - fi] = values[k];
-      for (int j = fi; j < i; ++j) {
-        const int k0 = std::max(fi, first_[j]);
-        const double* lj = envelope_.data() + row_start_[j];
-        y[j - fi] -= Dot(y + (k0 - fi), lj + (k0 - first_[j]), j - k0);
+    for (int i0 = 0; i0 < n_; i0 += kEnvelopeGroupRows) {
+      const int rows = std::min(kEnvelopeGroupRows, n_ - i0);
+      const int gf = stored_first_[i0];
+      // y[r][k - gf]: row i0 + r at column k (k >= gf).
+      double* y[kEnvelopeGroupRows];
+      for (int r = 0; r < rows; ++r) {
+        const int i = i0 + r;
+        y[r] = envelope_.data() + row_start_[i];
+        std::fill(y[r], y[r] + (i - gf), 0.0);
+        const int diagonal = col_ptr_[i + 1] - 1;
+        for (int k = col_ptr_[i]; k < diagonal; ++k) y[r][row_idx_[k] - gf] = values[k];
       }
-      double d = values[diagonal] + shift;
-      for (int j = fi; j < i; ++j) {
-        const double l = y[j - fi] / pivots_[j];
-        d -= l * y[j - fi];
-        y[j - fi] = l;
+      int j = gf;
+      if (rows == kEnvelopeGroupRows) {
+        // The columns before the group, two at a time: column j + 1's sums need y[.][j], so
+        // both run over [.., j) and j + 1 gets its last product once y[.][j] is final.
+        const double* at[kEnvelopeGroupRows];
+        for (; j + 1 < i0; j += 2) {
+          const int k0 = std::max(gf, first_[j]);
+          const int k1 = std::max(gf, first_[j + 1]);
+          const int shared = std::min(std::max(k0, k1), j);
+          double s[kEnvelopeGroupRows][2] = {};
+          if (k0 < shared || k1 < shared) {
+            const int lead = std::min(k0, k1);
+            const int c = k0 < shared ? 0 : 1;
+            for (int r = 0; r < kEnvelopeGroupRows; ++r) at[r] = y[r] + (lead - gf);
+            double lead_sum[kEnvelopeGroupRows] = {};
+            Dot4x1(at, L(j + c, lead), shared - lead, lead_sum);
+            for (int r = 0; r < kEnvelopeGroupRows; ++r) s[r][c] = lead_sum[r];
+          }
+          for (int r = 0; r < kEnvelopeGroupRows; ++r) at[r] = y[r] + (shared - gf);
+          Dot4x2(at, L(j, shared), L(j + 1, shared), j - shared, s);
+          const double l1_j = k1 <= j ? *L(j + 1, j) : 0.0;
+          for (int r = 0; r < kEnvelopeGroupRows; ++r) {
+            double& y_j = y[r][j - gf];
+            y_j -= s[r][0];
+            y[r][j + 1 - gf] -= s[r][1] + y_j * l1_j;
+          }
+        }
+        if (j < i0) {
+          const int k0 = std::max(gf, first_[j]);
+          for (int r = 0; r < kEnvelopeGroupRows; ++r) at[r] = y[r] + (k0 - gf);
+          double s0[kEnvelopeGroupRows] = {};
+          Dot4x1(at, L(j, k0), j - k0, s0);
+          for (int r = 0; r < kEnvelopeGroupRows; ++r) y[r][j - gf] -= s0[r];
+          ++j;
+        }
       }
-      if (!(d > 0.0) || !std::isfinite(d)) return false;
-      pivots_[i] = d;
+      // The rest row by row: the columns before the group not done above (a short last
+      // group), then the group's own columns, each needing the rows before it finished.
+      for (int r = 0; r < rows; ++r) {
+        const int i = i0 + r;
+        for (int c = j; c < i; ++c) {
+          const int k0 = std::max(gf, first_[c]);
+          y[r][c - gf] -= Dot(y[r] + (k0 - gf), L(c, k0), c - k0);
+        }
+        double d = values[col_ptr_[i + 1] - 1] + shift;
+        for (int c = gf; c < i; ++c) {
+          const double l = y[r][c - gf] / pivots_[c];
+          d -= l * y[r][c - gf];
+          y[r][c - gf] = l;
+        }
+        if (!(d > 0.0) || !std::isfinite(d)) return false;
+        pivots_[i] = d;
+      }
     }
     return true;
   }
@@ -283,12 +418,12 @@ class EnvelopeLdltSolver final : public LinearSolver {
   bool Solve(const double* rhs, double* x) override {
     for (int i = 0; i < n_; ++i) {  // L z = b
       const int fi = first_[i];
-      x[i] = rhs[i] - Dot(envelope_.data() + row_start_[i], x + fi, i - fi);
+      x[i] = rhs[i] - Dot(L(i, fi), x + fi, i - fi);
     }
     for (int i = 0; i < n_; ++i) x[i] /= pivots_[i];  // D w = z
     for (int i = n_ - 1; i >= 0; --i) {               // L^T x = w
       const int fi = first_[i];
-      const double* li = envelope_.data() + row_start_[i];
+      const double* li = L(i, fi);
       const double xi = x[i];
       for (int k = 0; k < i - fi; ++k) x[fi + k] -= li[k] * xi;
     }
@@ -298,10 +433,16 @@ class EnvelopeLdltSolver final : public LinearSolver {
   double factor_nonzeros() const override { return static_cast<double>(row_start_[n_] + n_); }
 
  private:
+  // Entry (i, k) of L, k in [stored_first_[i], i): row i is contiguous from there.
+  const double* L(int i, int k) const {
+    return envelope_.data() + row_start_[i] + (k - stored_first_[i]);
+  }
+
   int n_ = 0;
   const int* col_ptr_ = nullptr;
   const int* row_idx_ = nullptr;
-  std::vector<int> first_;
+  std::vector<int> first_;         // first structural non-zero of row i
+  std::vector<int> stored_first_;  // where row i's storage starts (its group's smallest first)
   std::vector<int> row_start_;
   std::vector<double> envelope_;
   std::vector<double> pivots_;

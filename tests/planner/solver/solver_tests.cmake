@@ -7,3 +7,6 @@ coopnav_add_test(NAME planner_solver_normal_equations_test
 coopnav_add_test(NAME planner_solver_allocation_test
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/allocation_test.cc
   LIBS coopnav_planner_solver coopnav_deps::cholmod)
+coopnav_add_test(NAME planner_solver_linear_solver_test
+  SOURCES ${CMAKE_CURRENT_LIST_DIR}/linear_solver_test.cc
+  LIBS coopnav_planner_solver)

@@ -1,0 +1,124 @@
+// Every linear solver against a dense LDL^T on random positive definite matrices with varied
+// (banded, staggered, arrow-shaped) patterns and sizes around the envelope solver's row-group
+// boundaries: the blocked kernels have separate code paths for the group's leading columns,
+// pairs of columns, a left-over column and a short last group.
+#include "planner/solver/linear_solver.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <vector>
+
+namespace coopnav::planner {
+namespace {
+
+struct RandomMatrix {
+  int n = 0;
+  std::vector<int> col_ptr;
+  std::vector<int> row_idx;
+  std::vector<double> values;
+  std::vector<std::vector<double>> dense;  // full symmetric matrix
+};
+
+// Column j holds rows from a random first(j) (within `band` of j, sometimes 0: an arrow) to j,
+// each kept with probability `density`; the diagonal dominates, so the matrix is definite.
+RandomMatrix MakeMatrix(unsigned seed, int n, int band, double density) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::uniform_real_distribution<double> p(0.0, 1.0);
+  RandomMatrix m;
+  m.n = n;
+  m.dense.assign(n, std::vector<double>(n, 0.0));
+  m.col_ptr.push_back(0);
+  for (int j = 0; j < n; ++j) {
+    int first = std::max(0, j - static_cast<int>(p(rng) * band));
+    if (p(rng) < 0.05) first = 0;
+    for (int i = first; i < j; ++i) {
+      if (i != first && p(rng) > density) continue;
+      const double v = u(rng);
+      m.row_idx.push_back(i);
+      m.values.push_back(v);
+      m.dense[i][j] = m.dense[j][i] = v;
+    }
+    m.row_idx.push_back(j);
+    m.values.push_back(0.0);
+    m.col_ptr.push_back(static_cast<int>(m.row_idx.size()));
+  }
+  for (int j = 0; j < n; ++j) {
+    double off = 0.0;
+    for (int i = 0; i < n; ++i) off += i == j ? 0.0 : std::abs(m.dense[i][j]);
+    const double d = off + 0.1 + p(rng);
+    m.values[m.col_ptr[j + 1] - 1] = d;
+    m.dense[j][j] = d;
+  }
+  return m;
+}
+
+std::vector<double> DenseSolve(std::vector<std::vector<double>> a, std::vector<double> b) {
+  const int n = static_cast<int>(b.size());
+  for (int c = 0; c < n; ++c) {
+    for (int r = c + 1; r < n; ++r) {
+      const double f = a[r][c] / a[c][c];
+      for (int k = c; k < n; ++k) a[r][k] -= f * a[c][k];
+      b[r] -= f * b[c];
+    }
+  }
+  for (int r = n - 1; r >= 0; --r) {
+    for (int k = r + 1; k < n; ++k) b[r] -= a[r][k] * b[k];
+    b[r] /= a[r][r];
+  }
+  return b;
+}
+
+class LinearSolverTest : public ::testing::TestWithParam<LinearSolverType> {};
+
+TEST_P(LinearSolverTest, MatchesDenseSolutionWithAndWithoutShift) {
+  unsigned seed = 1;
+  for (int n : {1, 2, 3, 4, 5, 7, 8, 9, 13, 16, 31, 64, 97}) {
+    for (int band : {1, 3, 8, 40}) {
+      for (double density : {1.0, 0.5}) {
+        RandomMatrix m = MakeMatrix(++seed, n, band, density);
+        std::mt19937 rng(seed);
+        std::uniform_real_distribution<double> u(-1.0, 1.0);
+        std::vector<double> rhs(n);
+        for (double& v : rhs) v = u(rng);
+        auto solver = MakeLinearSolver(GetParam());
+        ASSERT_TRUE(solver->Analyze({n, m.col_ptr.data(), m.row_idx.data()}));
+        for (double shift : {0.0, 0.7}) {
+          std::vector<std::vector<double>> shifted = m.dense;
+          for (int i = 0; i < n; ++i) shifted[i][i] += shift;
+          const std::vector<double> expected = DenseSolve(shifted, rhs);
+          ASSERT_TRUE(solver->Factorize(m.values.data(), shift));
+          std::vector<double> x(n);
+          ASSERT_TRUE(solver->Solve(rhs.data(), x.data()));
+          for (int i = 0; i < n; ++i) {
+            ASSERT_NEAR(x[i], expected[i], 1e-10 * (1.0 + std::abs(expected[i])))
+                << "n " << n << " band " << band << " density " << density << " shift " << shift
+                << " i " << i;
+          }
+        }
+      }
+    }
+  }
+}
+
+// CHOLMOD's simplicial LDL^T factorises indefinite matrices without complaint (it only stops
+// on a zero pivot), so it is not covered here; the optimiser's H + mu I is definite anyway.
+TEST_P(LinearSolverTest, IndefiniteMatrixIsRefused) {
+  if (GetParam() == LinearSolverType::kCholmodSimplicial) GTEST_SKIP();
+  RandomMatrix m = MakeMatrix(3, 12, 4, 1.0);
+  m.values[m.col_ptr[10] - 1] = -1.0;  // a negative diagonal entry in column 9
+  auto solver = MakeLinearSolver(GetParam());
+  ASSERT_TRUE(solver->Analyze({m.n, m.col_ptr.data(), m.row_idx.data()}));
+  EXPECT_FALSE(solver->Factorize(m.values.data(), 0.0));
+}
+
+INSTANTIATE_TEST_SUITE_P(AllSolvers, LinearSolverTest,
+                         ::testing::Values(LinearSolverType::kEigenSimplicialLdlt,
+                                           LinearSolverType::kCholmodSimplicial,
+                                           LinearSolverType::kEnvelopeLdlt));
+
+}  // namespace
+}  // namespace coopnav::planner
