@@ -43,6 +43,14 @@ std::vector<int> SortedFreeBlocks(const Problem& problem, bool time_major) {
     const BlockKey& kb = problem.block(b).key;
     if (time_major) {
       if (ka.time != kb.time) return ka.time < kb.time;
+      // A shared block (agent < 0: the interval dt_t) after the poses at t_t. The interval
+      // couples the poses at t_(t-1) .. t_(t+2) and a pose at t_t the intervals from t_(t-2):
+      // with dt_t first in its slice every pose row's envelope reached back to the start of
+      // slice t - 2 (2.5 slices wide on average), with dt_t last it reaches back to the same
+      // agent's pose at t_(t-2) (2 slices): -20 % envelope, -35 % factorisation work.
+      const bool shared_a = ka.agent < 0;
+      const bool shared_b = kb.agent < 0;
+      if (shared_a != shared_b) return shared_b;
       return ka.agent < kb.agent;
     }
     if (ka.agent != kb.agent) return ka.agent < kb.agent;
