@@ -245,6 +245,80 @@ bool NormalEquations::AssembleCandidate(const Problem& problem, double* cost) {
   return AssembleInto(problem, 1 - current_, cost);
 }
 
+namespace {
+
+// column(cb)[ra] += sum_k J_a[k][ra] J_b[k][cb] for one block pair of a term: rows ra of block a
+// (all of them, or ra <= cb on a diagonal block), J row-major nr x s. With the sizes known at
+// compile time the loops unroll completely; the sums run in the same order as the generic
+// loop, so H is bit-identical. The assembly was 19 % of the cycle at 16 humans, most of it loop
+// control around 1-3 multiply-adds (docs/planner_solver.md, round 4).
+template <int kNr, int kSa, int kSb>
+void AccumulatePairSized(const double* ja, const double* jb, bool diagonal, const int* col_ptr,
+                         int prefix, double* values) {
+  for (int cb = 0; cb < kSb; ++cb) {
+    double* column = values + col_ptr[cb] + prefix;
+    const int rows = diagonal ? cb + 1 : kSa;
+    for (int ra = 0; ra < rows; ++ra) {
+      double sum = 0.0;
+      for (int k = 0; k < kNr; ++k) sum += ja[k * kSa + ra] * jb[k * kSb + cb];
+      column[ra] += sum;
+    }
+  }
+}
+
+void AccumulatePairGeneric(int nr, int sa, int sb, const double* ja, const double* jb,
+                           bool diagonal, const int* col_ptr, int prefix, double* values) {
+  for (int cb = 0; cb < sb; ++cb) {
+    double* column = values + col_ptr[cb] + prefix;
+    const int rows = diagonal ? cb + 1 : sa;
+    for (int ra = 0; ra < rows; ++ra) {
+      double sum = 0.0;
+      for (int k = 0; k < nr; ++k) sum += ja[k * sa + ra] * jb[k * sb + cb];
+      column[ra] += sum;
+    }
+  }
+}
+
+// The residual dimensions (1-3) and block sizes (pose 3, interval 1) of the planner's terms get
+// the unrolled version; anything else the generic loop.
+template <int kNr>
+bool AccumulatePairForResidual(int sa, int sb, const double* ja, const double* jb,
+                               bool diagonal, const int* col_ptr, int prefix, double* values) {
+  if (sa == kPoseBlockSize && sb == kPoseBlockSize) {
+    AccumulatePairSized<kNr, 3, 3>(ja, jb, diagonal, col_ptr, prefix, values);
+  } else if (sa == kPoseBlockSize && sb == kTimeBlockSize) {
+    AccumulatePairSized<kNr, 3, 1>(ja, jb, diagonal, col_ptr, prefix, values);
+  } else if (sa == kTimeBlockSize && sb == kPoseBlockSize) {
+    AccumulatePairSized<kNr, 1, 3>(ja, jb, diagonal, col_ptr, prefix, values);
+  } else if (sa == kTimeBlockSize && sb == kTimeBlockSize) {
+    AccumulatePairSized<kNr, 1, 1>(ja, jb, diagonal, col_ptr, prefix, values);
+  } else {
+    return false;
+  }
+  return true;
+}
+
+void AccumulatePair(int nr, int sa, int sb, const double* ja, const double* jb, bool diagonal,
+                    const int* col_ptr, int prefix, double* values) {
+  bool done = false;
+  switch (nr) {
+    case 1:
+      done = AccumulatePairForResidual<1>(sa, sb, ja, jb, diagonal, col_ptr, prefix, values);
+      break;
+    case 2:
+      done = AccumulatePairForResidual<2>(sa, sb, ja, jb, diagonal, col_ptr, prefix, values);
+      break;
+    case 3:
+      done = AccumulatePairForResidual<3>(sa, sb, ja, jb, diagonal, col_ptr, prefix, values);
+      break;
+    default:
+      break;
+  }
+  if (!done) AccumulatePairGeneric(nr, sa, sb, ja, jb, diagonal, col_ptr, prefix, values);
+}
+
+}  // namespace
+
 bool NormalEquations::AssembleInto(const Problem& problem, int set, double* cost) {
   assert(built_version_ == problem.structure_version());
   std::vector<double>& values = values_[set];
@@ -311,20 +385,11 @@ bool NormalEquations::AssembleInto(const Problem& problem, int set, double* cost
     const TermLayout& layout = term_layout_[t];
     for (int q = 0; q < layout.num_pairs; ++q) {
       const PairEntry& pair = pairs_[layout.first_pair + q];
-      const double* ja = jacobians[pair.row_local];
-      const double* jb = jacobians[pair.col_local];
       const int sa = sizes[pair.row_local];
       const int sb = sizes[pair.col_local];
-      const bool diagonal = pair.row_local == pair.col_local;
-      for (int cb = 0; cb < sb; ++cb) {
-        double* column = values.data() + col_ptr_[offsets[pair.col_local] + cb] + pair.prefix;
-        const int rows = diagonal ? cb + 1 : sa;
-        for (int ra = 0; ra < rows; ++ra) {
-          double sum = 0.0;
-          for (int k = 0; k < nr; ++k) sum += ja[k * sa + ra] * jb[k * sb + cb];
-          column[ra] += sum;
-        }
-      }
+      AccumulatePair(nr, sa, sb, jacobians[pair.row_local], jacobians[pair.col_local],
+                     pair.row_local == pair.col_local,
+                     col_ptr_.data() + offsets[pair.col_local], pair.prefix, values.data());
     }
   }
   if (!std::isfinite(total)) return false;
