@@ -8,8 +8,8 @@
 //   BM_PlanSolve/h/e/d/s our LM on the fixed structure of P(h)'s first outer iteration, from
 //                        the initial bands, exactly 20 iterations (no early stop), initial
 //                        damping factor tau = 10^-e (4: the default), damping d = 0 identity,
-//                        1 Marquardt's diag(H); s the linear solver (-1: the default
-//                        Eigen LDLT, 1 CHOLMOD simplicial, 2 CHOLMOD supernodal).
+//                        1 Marquardt's diag(H), 2 hybrid; s the linear solver (-1: the
+//                        default, the envelope LDLT; else a LinearSolverType).
 //   BM_PlanCycleCeres/h  the same terms (wrapped as ceres::CostFunction), blocks, bounds and
 //                        start, solved by Ceres 2.1 LM with SPARSE_NORMAL_CHOLESKY, exactly 20
 //                        iterations, one thread: the independent reference.
@@ -235,7 +235,7 @@ void BM_PlanSolve(benchmark::State& state) {
   options.initial_damping_factor = std::pow(10.0, -static_cast<double>(state.range(1)));
   // Third argument: 0 identity damping (mu0 = tau max diag H), 1 Marquardt's diag(H), 2 hybrid.
   options.damping = static_cast<DampingType>(state.range(2));
-  // Optional fourth argument: the linear solver (LinearSolverType), default Eigen LDLT.
+  // Fourth argument: the linear solver (LinearSolverType), -1 the default (envelope LDLT).
   if (state.range(3) >= 0) options.linear_solver = static_cast<LinearSolverType>(state.range(3));
   PlanSolve(state, fp, options);
 }

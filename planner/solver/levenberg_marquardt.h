@@ -85,9 +85,10 @@ struct SolverOptions {
   // current H, which already falls as collisions resolve) and it changed the confined-corridor
   // behaviour (a backward creep; docs/planner_solver.md).
   bool keep_damping = false;
-  // Defaults chosen by measurement on the planning problem (docs/planner_solver.md, round 3):
-  // our envelope LDL^T on the time-major order, x1.4-1.6 faster than Eigen's simplicial LDL^T
-  // on block AMD (its best order) from 8 humans up, and allocation free.
+  // Defaults chosen by measurement on the planning problem (docs/planner_solver.md, rounds 3
+  // and 4): our envelope LDL^T on the time-major order, x1.4-1.6 faster than Eigen's
+  // simplicial LDL^T on block AMD (its best order) from 8 humans up in round 3 and x1.5-1.9
+  // faster again since (four rows per pass, intervals after their slice), allocation free.
   LinearSolverType linear_solver = LinearSolverType::kEnvelopeLdlt;
   VariableOrdering ordering = VariableOrdering::kTimeMajor;
   // Off only for the benchmark: redo the symbolic analysis before every factorisation.

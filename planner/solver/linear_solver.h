@@ -19,9 +19,10 @@ enum class LinearSolverType : uint8_t {
   kEigenSimplicialLdlt = 0,  // Eigen 3.4 SimplicialLDLT (header only)
   kCholmodSimplicial = 1,    // CHOLMOD simplicial LDL^T (SuiteSparse 5.12)
   kCholmodSupernodal = 2,    // CHOLMOD supernodal LL^T (BLAS-3 on dense supernodes)
-  // Ours: LDL^T in envelope (profile) storage, row by row with contiguous dot products. Fill
-  // stays inside the envelope of the given order, so it wants a banded order (time-major); the
-  // inner loops run on contiguous memory instead of Eigen's scattered sparse updates.
+  // Ours: LDL^T in envelope (profile) storage, four rows at a time with contiguous,
+  // register-blocked dot products. Fill stays inside the envelope of the given order, so it
+  // wants a banded order (time-major); the inner loops run on contiguous memory instead of
+  // Eigen's scattered sparse updates.
   kEnvelopeLdlt = 3,
 };
 const char* ToString(LinearSolverType type);

@@ -18,7 +18,8 @@ namespace coopnav::planner {
 // Order of the free blocks in the linear system; it decides the fill-in of the factor.
 enum class VariableOrdering : uint8_t {
   kAgentMajor = 0,  // robot band, then human 1's band, ... (each band in time order)
-  kTimeMajor = 1,   // all agents' poses at t0, then at t1, ... (interleaved)
+  kTimeMajor = 1,   // all agents' poses at t0, then at t1, ... (interleaved); a shared block
+                    // (agent < 0, the interval dt_t) after the poses of its time index
   kAmd = 2,         // approximate minimum degree on the block graph (SuiteSparse AMD)
   // Measured alternatives (docs/planner_solver.md), all on the block graph:
   kMetis = 3,             // METIS_NodeND nested dissection (through cholmod_metis)
