@@ -318,7 +318,7 @@ void Dot4x1(const double* const* y, const double* l, int len, double s[kEnvelope
 // zero): against the columns before the group the rows are independent, so one pass over an
 // earlier row of L serves all of them (Dot4x2); inside the group they are finished one after
 // the other. Measured on the planning problem (docs/planner_solver.md, round 4): the
-// factorisation, 72 % of the cycle at 16 humans, became ~2x faster.
+// factorisation, 72 % of the cycle at 16 humans, became ~1.7x faster.
 class EnvelopeLdltSolver final : public LinearSolver {
  public:
   bool Analyze(const SymmetricPattern& pattern) override {

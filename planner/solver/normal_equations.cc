@@ -250,8 +250,9 @@ namespace {
 // column(cb)[ra] += sum_k J_a[k][ra] J_b[k][cb] for one block pair of a term: rows ra of block a
 // (all of them, or ra <= cb on a diagonal block), J row-major nr x s. With the sizes known at
 // compile time the loops unroll completely; the sums run in the same order as the generic
-// loop, so H is bit-identical. The assembly was 19 % of the cycle at 16 humans, most of it loop
-// control around 1-3 multiply-adds (docs/planner_solver.md, round 4).
+// loop, so H is bit-identical. Written because the assembly was 10-19 % of the cycle at 16
+// humans with the generic loops' control around 1-3 multiply-adds; the gain measured within
+// the machine's noise (docs/planner_solver.md, round 4).
 template <int kNr, int kSa, int kSb>
 void AccumulatePairSized(const double* ja, const double* jb, bool diagonal, const int* col_ptr,
                          int prefix, double* values) {
