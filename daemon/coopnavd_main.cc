@@ -197,12 +197,14 @@ void RunLoop(const NavigatorOptions& options, Endpoints& io, Navigator& nav, con
         last_state = status.state;
       }
     }
-    // Overruns are logged at most every 10 s, with the count since the last message.
-    if (loop.overruns() > reported_overruns && (now - last_overrun_log).Seconds() > 10.0) {
+    // Overruns are logged at most every 10 s (steady clock: a step of the stamp clock neither
+    // silences nor floods it), with the count since the last message.
+    if (loop.overruns() > reported_overruns &&
+        (last_overrun_log.IsZero() || (tick.started - last_overrun_log).Seconds() > 10.0)) {
       spdlog::warn("loop: {} overrun(s) of the {:.0f} ms period", loop.overruns() - reported_overruns,
                    loop.period().Milliseconds());
       reported_overruns = loop.overruns();
-      last_overrun_log = now;
+      last_overrun_log = tick.started;
     }
     // What arrived during the cycle; also when it overran and the loop does not sleep.
     feed_perception();

@@ -52,6 +52,14 @@ class InputFreshness {
   }
   bool AllFresh(Time now);
 
+  // `now` on the monotone loop time, remembered as a check (as AllFresh does): for every other
+  // interval the loop measures between cycles (the status summary, the hand-over to the global
+  // planner, the progress timer), so that a step of the stamp clock does not stall them. Calling
+  // it and AllFresh/StaleReason with the same `now` gives the same time.
+  Time LoopTime(Time now) { return Check(now); }
+  // A time between cycles (a goal's arrival) on the monotone loop time; not a check.
+  Time LoopTimeOf(Time t) { return Monotone(t); }
+
  private:
   struct Arrival {
     Time raw;       // as given, on the loop clock

@@ -103,7 +103,7 @@ void Navigator::OnGoal(const PoseStampedMsg& msg) {
   if (!IsFinite(msg.pose)) return;
   ++goal_sequence_;
   static_people_handed_over_ = false;
-  state_.OnGoal(msg.pose, clock_->Now());
+  state_.OnGoal(msg.pose, freshness_.LoopTimeOf(clock_->Now()));
   worker_.SetGoal(msg.pose, goal_sequence_);
 }
 
@@ -152,8 +152,12 @@ const TickOutput& Navigator::TickCommand(Time now) {
   out_.publish_local_plan = false;
   out_.publish_global_plan = false;
   out_.publish_status = false;
-  const double dt_s = last_tick_.IsZero() ? 0.0 : (now - last_tick_).Seconds();
-  last_tick_ = now;
+  // Intervals between cycles are measured on the monotone loop time (InputFreshness::LoopTime):
+  // the stamp clock may step (NTP), and a step back of d would otherwise stall the status
+  // summary, the global planner's robot updates and the progress timer for d.
+  const Time loop_time = freshness_.LoopTime(now);
+  const double dt_s = last_tick_.IsZero() ? 0.0 : (loop_time - last_tick_).Seconds();
+  last_tick_ = loop_time;
 
   perception_.Expire(now);
   if (!worker_threaded_) worker_.Step();
@@ -175,10 +179,10 @@ const TickOutput& Navigator::TickCommand(Time now) {
       out_.global_plan = global::ToPathMsg(path_.path, Header{now, "map"});
     }
   }
-  if (have_odom_) state_.OnRobotPose(robot_pose_, now);
+  if (have_odom_) state_.OnRobotPose(robot_pose_, loop_time);
 
-  if (have_odom_ && (now - last_worker_update_).Seconds() >= kWorkerUpdatePeriodS) {
-    last_worker_update_ = now;
+  if (have_odom_ && (loop_time - last_worker_update_).Seconds() >= kWorkerUpdatePeriodS) {
+    last_worker_update_ = loop_time;
     std::vector<global::PlanningHuman> humans;  // 5 Hz, off the hot path of the optimiser
     bool static_people = false;
     for (const auto& t : perception_.tracks()) {
@@ -262,8 +266,8 @@ const TickOutput& Navigator::TickCommand(Time now) {
   const bool changed = state_.TakeChanged();
   const double summary_period = 1.0 / options_.daemon.loop.status_summary_hz;
   if (changed || runtime_applied_ || last_summary_.IsZero() ||
-      (now - last_summary_).Seconds() >= summary_period) {
-    last_summary_ = now;
+      (loop_time - last_summary_).Seconds() >= summary_period) {
+    last_summary_ = loop_time;
     out_.publish_status = true;
     if (runtime_applied_) {
       // Once per reload (not the steady state): says which parameter generation is in force.

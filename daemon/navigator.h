@@ -104,6 +104,7 @@ class Navigator {
   bool static_people_handed_over_ = false;  // since the goal was set (see IsDefinitiveFailure)
 
   Twist2D last_command_;
+  // On the monotone loop time (InputFreshness::LoopTime), not the stamp clock.
   Time last_tick_;
   Time last_summary_;
   Time last_worker_update_;

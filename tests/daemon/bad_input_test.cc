@@ -384,6 +384,37 @@ TEST_F(BadInput, ClockJumpFarBackwardsStops) {
   }
 }
 
+// The status summary is scheduled on the monotone loop time, not the stamp clock: after a 10 s
+// step back with the inputs stopped, the 1 Hz summary (and the stale_input it reports) goes on
+// every 10 cycles. It used to wait until the stamp clock had caught up with the last summary's
+// stamp: no status at all for 10 s (100 cycles), since the state does not change.
+TEST_F(BadInput, ClockJumpFarBackwardsKeepsTheStatusSummaryGoing) {
+  StartMoving();
+  RuntimeParameters slow = nav_.runtime();
+  slow.status_summary_hz = 1.0;
+  nav_.ApplyRuntime(slow);
+  int since_status = 0;
+  for (int k = 0; k < 15; ++k) since_status = Cycle().publish_status ? 0 : since_status + 1;
+  clock_.Set(clock_.Now() - Duration::FromSeconds(10.0));
+  send_odom_ = send_scan_ = send_tracks_ = false;
+  int statuses = 0, longest_gap = 0;
+  for (int k = 0; k < 30; ++k) {  // 3 s of loop time
+    const TickOutput& out = Cycle();
+    ++since_status;
+    if (!out.publish_status) continue;
+    longest_gap = std::max(longest_gap, since_status);
+    since_status = 0;
+    ++statuses;
+    EXPECT_EQ(out.status.cycle_status, static_cast<uint8_t>(CycleStatus::kStaleInput));
+    EXPECT_EQ(out.status.state, NavState::kNavigating);
+    EXPECT_NE(out.status.reason.find("stale"), std::string::npos) << out.status.reason;
+  }
+  EXPECT_EQ(statuses, 3) << "summaries in the 3 s after the step";
+  EXPECT_LE(longest_gap, 10) << "cycles between two statuses (1 Hz at 10 Hz)";
+  std::printf("10 s step back, inputs stopped: %d statuses in 30 cycles, longest gap %d cycles\n",
+              statuses, longest_gap);
+}
+
 // The stamp clock steps 10 s back (NTP, a driver restart) while the inputs go on: the
 // odometry history (perception_bridge/odometry_history.cc) and the track filter
 // (perception_bridge/track_filter.cc) restart from the first sample on the new time base
