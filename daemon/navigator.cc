@@ -118,6 +118,9 @@ void Navigator::ApplyRuntime(const RuntimeParameters& params) {
   planner_->SetEffort(params.effort);
   perception_.SetPredictionMode(params.prediction_mode);
   freshness_.SetOptions(params.freshness);
+  // One number, as at start-up (daemon/config_loader.cc): a step back of the odometry stamps
+  // beyond the odometry timeout restarts the history.
+  perception_.SetOdometryResetAge(params.freshness.odom_timeout_s);
   limiter_.SetSpeedScale(params.max_speed_scale);
   state_.SetOptions(params.navigation);
   options_.daemon.loop.status_summary_hz = params.status_summary_hz;

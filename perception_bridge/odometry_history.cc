@@ -43,6 +43,11 @@ CycleStatus OdometryHistory::Add(Time stamp, const Pose2D& pose_in_map) {
   return CycleStatus::kOk;
 }
 
+void OdometryHistory::SetResetAge(double reset_if_older_by_s) {
+  assert(reset_if_older_by_s > 0.0);
+  options_.reset_if_older_by_s = reset_if_older_by_s;
+}
+
 std::optional<Pose2D> OdometryHistory::Newest() const {
   if (size_ == 0) return std::nullopt;
   return At(size_ - 1).pose;

@@ -26,8 +26,9 @@ struct OdometryHistoryOptions {
   // A sample older than the newest by more than this means the stamp clock stepped back (NTP,
   // a driver restart), not a late sample: the history restarts from it, else every sample
   // would be rejected until the clock caught up (the robot stopped for as long as the step).
-  // Not a YAML key: the daemon sets it to its odometry timeout (daemon/config_loader.cc), so a
-  // step shorter than that costs no stop and a longer one a stop of about the timeout.
+  // Not a YAML key: the daemon sets it to its odometry timeout (daemon/config_loader.cc, and
+  // SetResetAge on a run-time change of the timeout), so a step shorter than that costs no stop
+  // and a longer one a stop of about the timeout.
   double reset_if_older_by_s = 0.25;
 };
 
@@ -51,6 +52,9 @@ class OdometryHistory {
   // The pose at `t`, or nullopt when `t` is outside the history (before the oldest sample, past
   // the newest by more than max_extrapolation_s, or inside a gap longer than max_gap_s).
   std::optional<Pose2D> PoseAt(Time t) const;
+  // Run-time change of reset_if_older_by_s (> 0); the samples are kept.
+  void SetResetAge(double reset_if_older_by_s);
+  double reset_age_s() const { return options_.reset_if_older_by_s; }
   std::optional<Pose2D> Newest() const;
   size_t size() const { return size_; }
   const OdometryHistoryCounters& counters() const { return counters_; }

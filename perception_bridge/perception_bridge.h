@@ -47,6 +47,8 @@ class PerceptionBridge {
     predictor_.Predict(now, robot_pose, filter_.tracks(), out);
   }
   void SetPredictionMode(PredictionMode mode) { predictor_.SetMode(mode); }
+  // Run-time change of the odometry history's reset age (the daemon's odometry timeout).
+  void SetOdometryResetAge(double seconds) { odometry_.SetResetAge(seconds); }
 
   const std::vector<FilteredTrack>& tracks() const { return filter_.tracks(); }
   const LocalObstacles& local_obstacles() const { return local_; }

@@ -156,5 +156,56 @@ TEST(RuntimeParameters, ApplyingChangesTheNavigatorsBehaviour) {
   EXPECT_EQ(later.status.reason.find("reload"), std::string::npos) << later.status.reason;
 }
 
+// The odometry history restarts on a sample older than its newest by more than the odometry
+// timeout (a step back of the stamp clock, perception_bridge/odometry_history.h). A reload
+// that changes safety.odom_timeout_s changes that reset age too: it used to stay at the
+// start-up timeout, so with the timeout raised to 1 s a sample 0.5 s late still restarted the
+// history (and one 0.2 s late after lowering it to 0.1 s did not).
+TEST(RuntimeParameters, OdometryTimeoutChangeMovesTheHistoryResetAge) {
+  const LoadedConfig a = Load(ShippedText());
+  ASSERT_EQ(a.options.daemon.freshness.odom_timeout_s, 0.25);
+  ManualClock clock(Time::FromSeconds(100.0));
+  Navigator nav(a.options, &clock, /*worker_threaded=*/false);
+  EXPECT_EQ(nav.perception().odometry().reset_age_s(), 0.25);
+  // 50 Hz odometry for 1 s, arriving at its stamp.
+  auto odom_at = [&](Time stamp) {
+    OdometryMsg o;
+    o.header = {stamp, "map"};
+    o.child_frame_id = "base_link";
+    clock.Set(stamp);
+    nav.OnOdometry(o, stamp);
+  };
+  for (int k = 0; k <= 50; ++k) odom_at(Time::FromSeconds(100.0 + 0.02 * k));
+  const Time newest = Time::FromSeconds(101.0);
+  auto counters = [&] { return nav.perception().counters().odometry; };
+  ASSERT_EQ(counters().accepted, 51u);
+
+  // Reload: odom_timeout_s 0.25 -> 1.0, exactly as SIGHUP does it.
+  const LoadedConfig b =
+      Load(Replace(ShippedText(), "odom_timeout_s: 0.25", "odom_timeout_s: 1.0"));
+  ASSERT_EQ(Decide(DiffConfig(a, b)), ReloadDecision::kApply);
+  nav.ApplyRuntime(RuntimeParametersOf(b.options));
+  EXPECT_EQ(nav.perception().odometry().reset_age_s(), 1.0);
+  // 0.5 s older than the newest: within the new 1 s, a late sample (dropped), not a restart.
+  odom_at(newest - Duration::FromSeconds(0.5));
+  EXPECT_EQ(counters().resets, 0u);
+  EXPECT_EQ(counters().out_of_order, 1u);
+  EXPECT_EQ(nav.perception().odometry().size(), 51u);
+  // 1.5 s older: beyond it, the history restarts from that sample.
+  odom_at(newest - Duration::FromSeconds(1.5));
+  EXPECT_EQ(counters().resets, 1u);
+  EXPECT_EQ(nav.perception().odometry().size(), 1u);
+
+  // Reload: 1.0 -> 0.1; 0.2 s older than the newest (now 99.5 s) restarts it.
+  const LoadedConfig c =
+      Load(Replace(ShippedText(), "odom_timeout_s: 0.25", "odom_timeout_s: 0.1"));
+  nav.ApplyRuntime(RuntimeParametersOf(c.options));
+  EXPECT_EQ(nav.perception().odometry().reset_age_s(), 0.1);
+  for (int k = 1; k <= 10; ++k) odom_at(Time::FromSeconds(99.5 + 0.02 * k));  // newest 99.7 s
+  odom_at(Time::FromSeconds(99.5));
+  EXPECT_EQ(counters().resets, 2u);
+  EXPECT_EQ(counters().out_of_order, 1u);
+}
+
 }  // namespace
 }  // namespace coopnav::daemon

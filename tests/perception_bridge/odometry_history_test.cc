@@ -61,6 +61,21 @@ TEST(OdometryHistory, StepBackBeyondTheResetAgeRestartsTheHistory) {
   EXPECT_EQ(h.counters().out_of_order, 0u);
 }
 
+// SetResetAge (the daemon's run-time odometry timeout) moves the boundary; the samples stay.
+TEST(OdometryHistory, SetResetAgeMovesTheRestartBoundary) {
+  OdometryHistory h(OdometryHistoryOptions{});  // 0.25 s
+  for (int i = 0; i <= 10; ++i) h.Add(Time::FromSeconds(100.0 + 0.1 * i), {0.1 * i, 0.0, 0.0});
+  h.SetResetAge(1.0);
+  EXPECT_EQ(h.size(), 11u);
+  EXPECT_EQ(h.Add(Time::FromSeconds(100.5), {9.0, 0.0, 0.0}), CycleStatus::kInvalidInput);
+  EXPECT_EQ(h.counters().resets, 0u);
+  EXPECT_EQ(h.size(), 11u);
+  h.SetResetAge(0.1);
+  EXPECT_EQ(h.Add(Time::FromSeconds(100.8), {9.0, 0.0, 0.0}), CycleStatus::kOk);
+  EXPECT_EQ(h.counters().resets, 1u);
+  EXPECT_EQ(h.size(), 1u);
+}
+
 // Exactly at the reset age (and below) a sample is only late: dropped, the history kept.
 TEST(OdometryHistory, LateSampleWithinTheResetAgeIsDroppedNotAReset) {
   OdometryHistoryOptions o;
