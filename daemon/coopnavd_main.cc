@@ -6,6 +6,7 @@
 //   loop      the fixed-rate planning loop: drains the mailboxes, runs Navigator::Tick,
 //             publishes the command, plans and status, pings the systemd watchdog;
 //   global    the global planner worker (daemon/global_worker.h), never waited on.
+#include <malloc.h>
 #include <pthread.h>
 #include <sched.h>
 #include <spdlog/sinks/stdout_sinks.h>
@@ -25,6 +26,7 @@
 #include "common/options.h"
 #include "daemon/config_loader.h"
 #include "daemon/fixed_rate_loop.h"
+#include "daemon/loop_timing.h"
 #include "daemon/navigator.h"
 #include "daemon/replay.h"
 #include "daemon/runtime_parameters.h"
@@ -140,7 +142,7 @@ struct Endpoints {
 // The planning loop thread's body.
 void RunLoop(const NavigatorOptions& options, Endpoints& io, Navigator& nav, const Clock& stamps,
              const LatestValueMailbox<RuntimeParameters>& runtime, SystemdNotifier& notifier,
-             std::atomic<bool>& stop) {
+             std::atomic<bool>& stop, LoopTimingRecorder* timing) {
   SetUpRealtime(options.daemon.loop);
   SteadyClock steady;
   RealSleeper real_sleeper;
@@ -169,6 +171,16 @@ void RunLoop(const NavigatorOptions& options, Endpoints& io, Navigator& nav, con
     // The cycle's stamp is taken when its inputs are: the command's stamp says how old the data
     // it was computed from is (bench_daemon_process measures stamp -> arrival).
     const Time now = stamps.Now();
+    CycleTiming* t = timing != nullptr ? timing->Begin() : nullptr;
+    int64_t involuntary0 = 0, voluntary0 = 0;
+    if (t != nullptr) {
+      t->stamp_ns = now.ns;
+      t->scheduled_ns = tick.scheduled.ns;
+      t->woke_ns = sleeper.last_wake().ns;
+      t->started_ns = tick.started.ns;
+      t->stamped_ns = steady.Now().ns;
+      LoopTimingRecorder::ContextSwitches(&involuntary0, &voluntary0);
+    }
     // Run-time parameters change only here, between two cycles.
     if (runtime.CopyIfNewer(&runtime_seen, &params)) nav.ApplyRuntime(params);
     // One consistent snapshot of the inputs; no lock is held while planning. Scans are left
@@ -182,8 +194,20 @@ void RunLoop(const NavigatorOptions& options, Endpoints& io, Navigator& nav, con
     while (io.cancel.queue().TryPop()) nav.OnCancel();
     while (auto g = io.goal.queue().TryPop()) nav.OnGoal(g->msg);
 
+    if (t != nullptr) t->snapshot_ns = steady.Now().ns;
     const TickOutput& out = nav.TickCommand(now);
+    if (t != nullptr) t->command_ns = steady.Now().ns;
     io.PublishCommand(out.command, now);  // first: the robot waits for nothing else
+    if (t != nullptr) {
+      t->published_ns = steady.Now().ns;
+      int64_t involuntary1 = 0, voluntary1 = 0;
+      LoopTimingRecorder::ContextSwitches(&involuntary1, &voluntary1);
+      t->involuntary_switches = static_cast<int32_t>(involuntary1 - involuntary0);
+      t->voluntary_switches = static_cast<int32_t>(voluntary1 - voluntary0);
+      t->before_plan_ns = out.before_plan.ns;
+      t->plan_ns = out.plan_elapsed.ns;
+      t->after_plan_ns = out.after_plan.ns;
+    }
     nav.CompleteTick();
     if (out.publish_local_plan) io.local_plan.Write(out.local_plan);
     if (out.publish_global_plan) io.global_plan.Write(out.global_plan);
@@ -209,8 +233,42 @@ void RunLoop(const NavigatorOptions& options, Endpoints& io, Navigator& nav, con
     // What arrived during the cycle; also when it overran and the loop does not sleep.
     feed_perception();
     if (watchdog.Due(tick.started)) notifier.Watchdog();
+    if (t != nullptr) {
+      t->done_ns = steady.Now().ns;
+      t->overruns = static_cast<int32_t>(loop.overruns());
+    }
   }
   io.PublishCommand(CommandLimiter::Stop(), stamps.Now());
+}
+
+// --malloc-stats-s: glibc's heap as the allocator sees it (investigating RSS steps, see
+// docs/reliability.md): bytes in use and free in the main arena (sbrk) and in the other arenas
+// (mmapped heaps, up to 8 x cores arenas, one per thread that allocates while others hold
+// theirs), chunks served by mmap directly, and how many arenas exist (from malloc_info's XML).
+// Main thread only; nothing in the loop.
+void LogMallocStats() {
+  const struct mallinfo2 mi = mallinfo2();
+  char* xml = nullptr;
+  size_t xml_size = 0;
+  int arenas = 0;
+  size_t arena_bytes_total = 0;
+  if (FILE* f = open_memstream(&xml, &xml_size)) {
+    malloc_info(0, f);
+    std::fclose(f);
+    for (const char* p = xml; (p = std::strstr(p, "<heap nr=")) != nullptr; ++p) ++arenas;
+    // The last <system type="current" size="N"/> is the total over every arena.
+    static constexpr char kCurrent[] = "<system type=\"current\" size=\"";
+    const char* last = nullptr;
+    for (const char* p = xml; (p = std::strstr(p, kCurrent)) != nullptr; ++p) last = p;
+    if (last != nullptr) arena_bytes_total = std::strtoull(last + sizeof(kCurrent) - 1, nullptr, 10);
+    std::free(xml);
+  }
+  constexpr double kMb = 1.0 / (1024.0 * 1024.0);
+  spdlog::info("malloc: arenas {}, arena system bytes {:.1f} MB (mallinfo2 arena {:.1f} MB), "
+               "in use {:.1f} MB, free in arenas {:.1f} MB (releasable top {:.1f} MB), mmapped "
+               "chunks {} = {:.1f} MB",
+               arenas, arena_bytes_total * kMb, mi.arena * kMb, mi.uordblks * kMb,
+               mi.fordblks * kMb, mi.keepcost * kMb, mi.hblks, mi.hblkhd * kMb);
 }
 
 // SIGHUP: re-read and validate the whole file; hand the dynamic parameters to the loop (which
@@ -257,6 +315,8 @@ int Main(int argc, char** argv) {
   bool print_config = false;
   int domain_override = -1;
   bool inject_failure = false;
+  std::string loop_timing_path;
+  double malloc_stats_s = 0.0;
   ReplayOptions replay;
   app.add_option("-c,--config", config, "configuration file");
   app.add_option("--check-config", check_config, "validate FILE and exit (0 = valid)");
@@ -264,6 +324,14 @@ int Main(int argc, char** argv) {
   app.add_option("--domain", domain_override, "override dds.domain_id")->check(CLI::Range(0, 232));
   app.add_flag("--inject-planner-failure", inject_failure,
                "testing: treat every optimiser result as a failure (the robot must stay still)");
+  app.add_option("--loop-timing", loop_timing_path,
+                 "investigations: record every cycle's phase times (wake-up, snapshot, plan, "
+                 "publication) and the loop thread's context switches; CSV written to FILE at "
+                 "shutdown");
+  app.add_option("--malloc-stats-s", malloc_stats_s,
+                 "investigations: log glibc malloc statistics (mallinfo2, arenas) every S s "
+                 "from the main thread; 0 = off")
+      ->check(CLI::Range(0.0, 3600.0));
   auto* replay_opt = app.add_option("--replay", replay.input_path,
                                     "deterministic replay: run the navigator on the input topics "
                                     "of this MCAP recording instead of DDS, then exit")
@@ -339,22 +407,31 @@ int Main(int argc, char** argv) {
   LatestValueMailbox<RuntimeParameters> runtime;
   uint64_t reloads = 0;
   // The loop gets its own copy: a reload replaces `running` on this thread.
+  std::unique_ptr<LoopTimingRecorder> timing;
+  if (!loop_timing_path.empty()) timing = std::make_unique<LoopTimingRecorder>(loop_timing_path);
   std::thread loop([&, loop_options = options] {
-    RunLoop(loop_options, *io, *nav, stamps, runtime, notifier, stop);
+    RunLoop(loop_options, *io, *nav, stamps, runtime, notifier, stop, timing.get());
   });
   spdlog::info("ready: robot {}, loop {:.0f} Hz, DDS domain {}", options.daemon.robot.name,
                options.daemon.loop.rate_hz, participant->domain_id());
   notifier.Ready("planning at " + std::to_string(static_cast<int>(options.daemon.loop.rate_hz)) + " Hz");
 
+  SteadyClock steady;
+  Time next_malloc_stats = steady.Now();
   while (true) {
-    const SignalEvent ev = WaitForSignal(Duration::FromSeconds(1.0));
+    const SignalEvent ev = WaitForSignal(Duration::FromSeconds(malloc_stats_s > 0.0 ? 0.2 : 1.0));
     if (ev == SignalEvent::kShutdown) break;
     if (ev == SignalEvent::kReload) Reload(config, &running, &runtime, &reloads);
+    if (malloc_stats_s > 0.0 && steady.Now() >= next_malloc_stats) {
+      next_malloc_stats = next_malloc_stats + Duration::FromSeconds(malloc_stats_s);
+      LogMallocStats();
+    }
   }
   notifier.Stopping();
   spdlog::info("shutting down");
   stop.store(true, std::memory_order_release);
   loop.join();
+  if (timing && !timing->Write()) spdlog::error("--loop-timing: cannot write {}", loop_timing_path);
   nav.reset();
   io.reset();
   participant.reset();  // deletes every DDS entity: no /dev/shm leftovers

@@ -155,6 +155,7 @@ const TickOutput& Navigator::TickCommand(Time now) {
   out_.publish_local_plan = false;
   out_.publish_global_plan = false;
   out_.publish_status = false;
+  out_.before_plan = out_.plan_elapsed = out_.after_plan = Duration::Zero();
   // Intervals between cycles are measured on the monotone loop time (InputFreshness::LoopTime):
   // the stamp clock may step (NTP), and a step back of d would otherwise stall the status
   // summary, the global planner's robot updates and the progress timer for d.
@@ -204,6 +205,7 @@ const TickOutput& Navigator::TickCommand(Time now) {
 
   Twist2D desired;
   bool usable = false;
+  Time plan_end;  // stays zero without a plan
   std::string reason;
   if (!state_.has_goal()) {
     out_.cycle_status = CycleStatus::kNoGoal;
@@ -247,7 +249,11 @@ const TickOutput& Navigator::TickCommand(Time now) {
     in.global_path_in_map = path_.path;
     in.humans = planner_humans_;
     in.obstacles_in_map = perception_.local_obstacles().points_in_map();
+    const Time plan_start = clock_->Now();
+    out_.before_plan = plan_start - now;
     const planner::PlannerOutput result = planner_->Plan(in);
+    plan_end = clock_->Now();
+    out_.plan_elapsed = plan_end - plan_start;
     out_.cycle_status = inject_failure_ ? CycleStatus::kSolverFailure : result.status;
     out_.status.cycle_time_ms = result.elapsed.Milliseconds();
     out_.status.iterations = static_cast<uint32_t>(result.lm_iterations);
@@ -280,6 +286,7 @@ const TickOutput& Navigator::TickCommand(Time now) {
     }
     FillStatus(now, reason.empty() ? state_.reason() : reason);
   }
+  if (!plan_end.IsZero()) out_.after_plan = clock_->Now() - plan_end;
   return out_;
 }
 

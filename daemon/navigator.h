@@ -36,6 +36,12 @@ struct TickOutput {
   CooperativePlanMsg local_plan;
   bool publish_global_plan = false;
   PathMsg global_plan;
+  // Where TickCommand's time went, on the stamp clock (coopnavd --loop-timing; zero in a cycle
+  // without a plan): the cycle's `now` -> the optimiser's start, the optimiser, its end -> the
+  // end of TickCommand.
+  Duration before_plan;
+  Duration plan_elapsed;
+  Duration after_plan;
 };
 
 class Navigator {

@@ -38,12 +38,16 @@ class WorkingSleeper final : public Sleeper {
       if (now >= t) break;
       const Time wake = now + poll_ < t ? now + poll_ : t;
       inner_->SleepUntil(wake);
+      last_wake_ = clock_->Now();
       work_();
       ++runs_;
     }
   }
 
   uint64_t runs() const { return runs_; }
+  // When the inner sleeper last returned (before that poll's work): the last one before a tick
+  // says how late the scheduler woke the thread (coopnavd --loop-timing).
+  Time last_wake() const { return last_wake_; }
 
  private:
   const Clock* clock_;
@@ -51,6 +55,7 @@ class WorkingSleeper final : public Sleeper {
   Duration poll_;
   std::function<void()> work_;
   uint64_t runs_ = 0;
+  Time last_wake_;
 };
 
 }  // namespace coopnav::daemon

@@ -14,6 +14,22 @@
 //   odom_to_cmd_p50_ms / _p99_ms  odometry write here -> the first command computed from it
 //        arrives here: adds the wait for the next 10 Hz cycle (0..100 ms by design);
 //   rss_mb, hwm_mb                coopnavd's VmRSS at the end and VmHWM (peak), from /proc.
+// The second argument is the loop's scheduling: 0 = normal (CFS), 1 = loop.realtime_priority 50
+// (SCHED_FIFO; needs root or LimitRTPRIO), 2 = that and loop.cpu_affinity 1. The variants of one
+// people count run back to back, so they see the same machine load.
+// coopnavd runs with --loop-timing, and its per-cycle phases (daemon/loop_timing.h) are joined
+// with the commands by stamp, all on the daemon's clocks except the DDS leg:
+//   daemon_beyond_plan_p50/_p99_ms  stamp -> the command's Write returned, minus the plan: the
+//        issue #6 measure inside the daemon (no DDS delivery);
+//   dds_leg_p50/_p99_ms             Write returned -> arrival here (delivery and this process's
+//        reader thread waking up);
+//   drain_p99_ms (snapshot of the inputs), pre_plan_p99_ms (Navigator before the optimiser),
+//   post_plan_p99_ms (limiter, status), write_p99_ms (the command's Write): the phases;
+//   wake_late_p99_ms                the tick was due -> the sleeper's last wake-up;
+//   last_feed_p99_ms                that wake-up -> the tick (the sleeper's last perception feed);
+//   preempted_pct                   cycles whose loop thread was switched out involuntarily
+//        between stamp and Write (getrusage ru_nivcsw);
+//   beyond_plan_preempted_p99_ms / _not_preempted_p99_ms  daemon_beyond_plan split by that.
 // COOPNAV_BENCH_COOPNAVD=PATH runs another coopnavd build; COOPNAV_BENCH_EDIT edits the
 // configuration (docs/daemon.md, "Benchmarks").
 #include <benchmark/benchmark.h>
@@ -25,6 +41,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -49,7 +66,7 @@ using bench_hall::kX1;
 using bench_hall::kY0;
 using bench_hall::kY1;
 
-std::string WriteConfig() {
+std::string WriteConfig(int realtime) {
   const std::string dir = std::string(COOPNAV_SOURCE_DIR) + "/config/";
   std::ifstream in(dir + "coopnavd.yaml");
   std::string text((std::istreambuf_iterator<char>(in)), {});
@@ -61,6 +78,8 @@ std::string WriteConfig() {
   set("profiles_dir: ", "profiles_dir: " + dir);
   set("cmd_vel_stamped: false", "cmd_vel_stamped: true");
   set("status_summary_hz: 1.0", "status_summary_hz: 10.0");
+  if (realtime >= 1) set("realtime_priority: 0 ", "realtime_priority: 50 ");
+  if (realtime >= 2) set("cpu_affinity: -1 ", "cpu_affinity: 1 ");
   // Investigations: COOPNAV_BENCH_EDIT="from=>to;from=>to" edits the configuration further
   // (e.g. "roadmap_max_vertices: 10000=>roadmap_max_vertices: 2000").
   if (const char* edit = std::getenv("COOPNAV_BENCH_EDIT")) {
@@ -97,9 +116,52 @@ double Percentile(std::vector<double> v, double p) {
 
 using bench_hall::HallMap;
 
+// One row of coopnavd's --loop-timing CSV (daemon/loop_timing.h), the fields used here.
+struct CycleRow {
+  int64_t stamp_ns, scheduled_ns, woke_ns, started_ns, stamped_ns, snapshot_ns, command_ns,
+      published_ns, done_ns;
+  int involuntary, voluntary, overruns;
+  int64_t before_plan_ns, plan_ns, after_plan_ns;
+};
+
+std::vector<CycleRow> ReadLoopTiming(const std::string& path) {
+  std::vector<CycleRow> rows;
+  FILE* f = std::fopen(path.c_str(), "r");
+  if (f == nullptr) return rows;
+  char header[512];
+  if (std::fgets(header, sizeof(header), f) == nullptr) {
+    std::fclose(f);
+    return rows;
+  }
+  CycleRow r{};
+  long long v[12];
+  while (std::fscanf(f, "%lld,%lld,%lld,%lld,%lld,%lld,%lld,%lld,%lld,%d,%d,%d,%lld,%lld,%lld",
+                     &v[0], &v[1], &v[2], &v[3], &v[4], &v[5], &v[6], &v[7], &v[8],
+                     &r.involuntary, &r.voluntary, &r.overruns, &v[9], &v[10], &v[11]) == 15) {
+    r.stamp_ns = v[0];
+    r.scheduled_ns = v[1];
+    r.woke_ns = v[2];
+    r.started_ns = v[3];
+    r.stamped_ns = v[4];
+    r.snapshot_ns = v[5];
+    r.command_ns = v[6];
+    r.published_ns = v[7];
+    r.done_ns = v[8];
+    r.before_plan_ns = v[9];
+    r.plan_ns = v[10];
+    r.after_plan_ns = v[11];
+    rows.push_back(r);
+  }
+  std::fclose(f);
+  return rows;
+}
+
 void BM_DaemonProcess(benchmark::State& state) {
   const int humans = static_cast<int>(state.range(0));
-  const std::string config = WriteConfig();
+  const int realtime = static_cast<int>(state.range(1));
+  const std::string config = WriteConfig(realtime);
+  const std::string timing_path = "/tmp/bench_daemon_process_" + std::to_string(getpid()) + "_" +
+                                  std::to_string(humans) + "_" + std::to_string(realtime) + ".csv";
   transport::ParticipantOptions po;
   po.domain_id = kDomain;
   std::string error;
@@ -132,7 +194,8 @@ void BM_DaemonProcess(benchmark::State& state) {
   std::vector<std::string> args = {binary != nullptr ? std::string(binary)
                                                      : std::string(COOPNAV_BIN_DIR) + "/coopnavd",
                                    "--config", config,
-                                   "--domain", std::to_string(kDomain)};
+                                   "--domain", std::to_string(kDomain),
+                                   "--loop-timing", timing_path};
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -144,6 +207,7 @@ void BM_DaemonProcess(benchmark::State& state) {
   posix_spawn_file_actions_destroy(&actions);
 
   std::vector<double> latency_ms, plan_ms, beyond_ms, odom_to_cmd_ms;
+  std::map<int64_t, double> command_latency_by_stamp;
   double rss = 0, hwm = 0;
   for (auto _ : state) {
     goal_w.WaitForReaders(1, Duration::FromSeconds(20));
@@ -234,6 +298,7 @@ void BM_DaemonProcess(benchmark::State& state) {
     }
     rss = ProcStatusMb(pid, "VmRSS:");
     hwm = ProcStatusMb(pid, "VmHWM:");
+    command_latency_by_stamp = cmd_latency;
     for (const auto& [stamp, ms] : cmd_latency) {
       latency_ms.push_back(ms);
       if (auto it = cycle_plan.find(stamp); it != cycle_plan.end()) {
@@ -245,6 +310,36 @@ void BM_DaemonProcess(benchmark::State& state) {
   kill(pid, SIGTERM);
   waitpid(pid, nullptr, 0);
   std::remove(config.c_str());
+  // The daemon's own view of each planning cycle, joined with the command's arrival by stamp.
+  const std::map<int64_t, double>& arrival_ms = command_latency_by_stamp;  // stamp -> latency
+  std::vector<double> daemon_beyond, dds_leg, drain, pre_plan, post_plan, write, wake_late,
+      last_feed, beyond_preempted, beyond_not_preempted;
+  size_t preempted = 0, planned = 0;
+  for (const CycleRow& r : ReadLoopTiming(timing_path)) {
+    if (r.scheduled_ns <= r.woke_ns && r.woke_ns <= r.started_ns) {  // the loop slept
+      wake_late.push_back((r.woke_ns - r.scheduled_ns) * 1e-6);
+      last_feed.push_back((r.started_ns - r.woke_ns) * 1e-6);
+    }
+    if (r.plan_ns <= 0 || r.published_ns == 0) continue;
+    ++planned;
+    const double to_write_ms = (r.published_ns - r.stamped_ns) * 1e-6;
+    const double beyond = to_write_ms - r.plan_ns * 1e-6;
+    daemon_beyond.push_back(beyond);
+    (r.involuntary > 0 ? beyond_preempted : beyond_not_preempted).push_back(beyond);
+    if (r.involuntary > 0) ++preempted;
+    drain.push_back((r.snapshot_ns - r.stamped_ns) * 1e-6);
+    pre_plan.push_back(r.before_plan_ns * 1e-6 - (r.snapshot_ns - r.stamped_ns) * 1e-6);
+    post_plan.push_back(r.after_plan_ns * 1e-6);
+    write.push_back((r.published_ns - r.command_ns) * 1e-6);
+    if (auto it = arrival_ms.find(r.stamp_ns); it != arrival_ms.end()) {
+      dds_leg.push_back(it->second - to_write_ms);
+    }
+  }
+  if (std::getenv("COOPNAV_BENCH_KEEP_TIMING") == nullptr) {
+    std::remove(timing_path.c_str());
+  } else {
+    std::fprintf(stderr, "loop timing kept in %s\n", timing_path.c_str());
+  }
   state.counters["cmd_latency_p50_ms"] = Percentile(latency_ms, 0.5);
   state.counters["cmd_latency_p99_ms"] = Percentile(latency_ms, 0.99);
   state.counters["plan_p50_ms"] = Percentile(plan_ms, 0.5);
@@ -255,10 +350,35 @@ void BM_DaemonProcess(benchmark::State& state) {
   state.counters["odom_to_cmd_p99_ms"] = Percentile(odom_to_cmd_ms, 0.99);
   state.counters["planning_cycles"] = static_cast<double>(plan_ms.size());
   state.counters["commands"] = static_cast<double>(latency_ms.size());
+  state.counters["daemon_beyond_plan_p50_ms"] = Percentile(daemon_beyond, 0.5);
+  state.counters["daemon_beyond_plan_p99_ms"] = Percentile(daemon_beyond, 0.99);
+  state.counters["dds_leg_p50_ms"] = Percentile(dds_leg, 0.5);
+  state.counters["dds_leg_p99_ms"] = Percentile(dds_leg, 0.99);
+  state.counters["drain_p99_ms"] = Percentile(drain, 0.99);
+  state.counters["pre_plan_p99_ms"] = Percentile(pre_plan, 0.99);
+  state.counters["post_plan_p99_ms"] = Percentile(post_plan, 0.99);
+  state.counters["write_p99_ms"] = Percentile(write, 0.99);
+  state.counters["wake_late_p50_ms"] = Percentile(wake_late, 0.5);
+  state.counters["wake_late_p99_ms"] = Percentile(wake_late, 0.99);
+  state.counters["last_feed_p99_ms"] = Percentile(last_feed, 0.99);
+  state.counters["preempted_pct"] =
+      planned == 0 ? 0.0 : 100.0 * static_cast<double>(preempted) / static_cast<double>(planned);
+  state.counters["beyond_plan_preempted_p99_ms"] = Percentile(beyond_preempted, 0.99);
+  state.counters["beyond_plan_not_preempted_p99_ms"] = Percentile(beyond_not_preempted, 0.99);
   state.counters["rss_mb"] = rss;
   state.counters["hwm_mb"] = hwm;
 }
-BENCHMARK(BM_DaemonProcess)->Arg(0)->Arg(2)->Arg(8)->Iterations(1)->Unit(benchmark::kMillisecond);
+// Interleaved: the three scheduling variants of one people count back to back.
+void DaemonProcessArgs(benchmark::internal::Benchmark* b) {
+  b->ArgNames({"people", "rt"});
+  for (int people : {0, 2, 8}) {
+    for (int rt : {0, 1, 2}) b->Args({people, rt});
+  }
+}
+BENCHMARK(BM_DaemonProcess)
+    ->Apply(DaemonProcessArgs)
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace coopnav

@@ -11,6 +11,14 @@
 // The status topic keeps only the last sample, so some statuses are missed under load: the
 // period is taken over consecutive cycle counts only, and the commands' inter-arrival times
 // (one command per cycle) are reported too.
+//
+// Where the memory goes: every progress line splits coopnavd's resident memory by mapping
+// (/proc/<pid>/smaps): the main heap ([heap], brk), other anonymous memory (glibc's per-thread
+// malloc arenas, thread stacks, large mmapped allocations), Fast DDS shared-memory segments
+// (/dev/shm) and file-backed pages (libraries); coopnavd logs glibc's own statistics
+// (--malloc-stats-s 10: arenas, bytes in use and free) to --daemon-log. --loop-timing FILE keeps
+// coopnavd's per-cycle phase record (daemon/loop_timing.h), and the result names the phase that
+// made each overrun.
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
@@ -18,6 +26,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -50,6 +59,9 @@ struct Args {
   double rate_multiplier = 10.0;
   int domain = 203;
   double warmup_s = 10.0;
+  int realtime = 0;          // 1: loop.realtime_priority 50 (SCHED_FIFO); 2: and cpu_affinity 1
+  std::string daemon_log = "";   // coopnavd's stderr (default /tmp/bench_soak_<pid>_coopnavd.log)
+  std::string loop_timing = "";  // keep coopnavd's --loop-timing CSV here
 };
 
 void PrintHelp() {
@@ -60,6 +72,11 @@ void PrintHelp() {
       "  --humans N           people walking in the hall (default 20)\n"
       "  --rate-multiplier K  inputs at K x (odom 50 Hz, scan 20 Hz, tracks 20 Hz) (default 10)\n"
       "  --domain D           DDS domain (default 203)\n"
+      "  --realtime R         0 normal scheduling, 1 loop.realtime_priority 50 (SCHED_FIFO),\n"
+      "                       2 that and loop.cpu_affinity 1 (default 0)\n"
+      "  --daemon-log FILE    coopnavd's log, with malloc statistics every 10 s\n"
+      "                       (default /tmp/bench_soak_<pid>_coopnavd.log)\n"
+      "  --loop-timing FILE   keep coopnavd's per-cycle phase times (CSV) in FILE\n"
       "  --help               this text\n");
 }
 
@@ -81,19 +98,28 @@ bool ParseArgs(int argc, char** argv, Args* a) {
       a->rate_multiplier = std::atof(v);
     } else if (k == "--domain" && (v = value())) {
       a->domain = std::atoi(v);
+    } else if (k == "--realtime" && (v = value())) {
+      a->realtime = std::atoi(v);
+    } else if (k == "--daemon-log" && (v = value())) {
+      a->daemon_log = v;
+    } else if (k == "--loop-timing" && (v = value())) {
+      a->loop_timing = v;
     } else {
       std::fprintf(stderr, "bench_soak: bad argument %s (see --help)\n", k.c_str());
       return false;
     }
   }
-  if (!(a->duration_s > 0) || a->humans < 0 || !(a->rate_multiplier > 0)) {
-    std::fprintf(stderr, "bench_soak: duration and rate multiplier must be > 0, humans >= 0\n");
+  if (!(a->duration_s > 0) || a->humans < 0 || !(a->rate_multiplier > 0) || a->realtime < 0 ||
+      a->realtime > 2) {
+    std::fprintf(stderr,
+                 "bench_soak: duration and rate multiplier must be > 0, humans >= 0, "
+                 "realtime 0..2\n");
     return false;
   }
   return true;
 }
 
-std::string WriteConfig() {
+std::string WriteConfig(int realtime) {
   const std::string dir = std::string(COOPNAV_SOURCE_DIR) + "/config/";
   std::ifstream in(dir + "coopnavd.yaml");
   std::string text((std::istreambuf_iterator<char>(in)), {});
@@ -108,6 +134,8 @@ std::string WriteConfig() {
   set("profiles_file: ", "profiles_file: " + dir);
   set("profiles_dir: ", "profiles_dir: " + dir);
   set("status_summary_hz: 1.0", "status_summary_hz: 10.0");
+  if (realtime >= 1) set("realtime_priority: 0 ", "realtime_priority: 50 ");
+  if (realtime >= 2) set("cpu_affinity: -1 ", "cpu_affinity: 1 ");
   const std::string path = "/tmp/bench_soak_" + std::to_string(getpid()) + ".yaml";
   std::ofstream(path) << text;
   return path;
@@ -138,6 +166,57 @@ double ProcCpuSeconds(pid_t pid) {
   return static_cast<double>(utime + stime) / static_cast<double>(sysconf(_SC_CLK_TCK));
 }
 
+// Resident memory by kind of mapping, from /proc/<pid>/smaps (MB).
+struct RssSplit {
+  double heap = 0;   // [heap]: the main arena (brk)
+  double anon = 0;   // other anonymous: thread arenas (64 MB reservations), stacks, mmapped chunks
+  double shm = 0;    // /dev/shm: Fast DDS shared-memory transport segments
+  double file = 0;   // file-backed: libraries, data files
+  double Total() const { return heap + anon + shm + file; }
+};
+
+RssSplit ProcRssSplit(pid_t pid) {
+  RssSplit r;
+  std::ifstream in("/proc/" + std::to_string(pid) + "/smaps");
+  std::string line, name;
+  while (std::getline(in, line)) {
+    // A mapping's header: "lo-hi perms offset dev inode [path]"; its fields are "Key: value".
+    const size_t dash = line.find('-');
+    const bool header = dash != std::string::npos && dash > 0 &&
+                        std::isxdigit(static_cast<unsigned char>(line[0])) &&
+                        line.find(' ') > dash && line.find(':') > line.find(' ');
+    if (header) {
+      std::istringstream f(line);
+      std::string range, perms, offset, dev, inode;
+      f >> range >> perms >> offset >> dev >> inode;
+      std::getline(f, name);
+      name.erase(0, std::min(name.size(), name.find_first_not_of(' ')));
+      continue;
+    }
+    if (line.rfind("Rss:", 0) != 0) continue;
+    const double mb = std::atof(line.c_str() + 4) / 1024.0;
+    if (name == "[heap]") {
+      r.heap += mb;
+    } else if (name.rfind("/dev/shm/", 0) == 0) {
+      r.shm += mb;
+    } else if (name.empty() || name[0] == '[') {
+      r.anon += mb;
+    } else {
+      r.file += mb;
+    }
+  }
+  return r;
+}
+
+int ProcThreads(pid_t pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/status");
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("Threads:", 0) == 0) return std::atoi(line.c_str() + 8);
+  }
+  return 0;
+}
+
 std::string LoadAverage() {
   std::ifstream in("/proc/loadavg");
   std::string a, b, c;
@@ -153,8 +232,84 @@ double Percentile(std::vector<double> v, double p) {
 
 using bench_hall::HallMap;
 
+// Which phase made the loop overrun, from coopnavd's --loop-timing CSV (daemon/loop_timing.h):
+// for each cycle that ended after the next tick was due, the wake-up delay, the sleeper's last
+// perception feed, the input drain, the optimiser, the rest of TickCommand, the command's
+// Write, and the rest (plans, status, the after-publication perception feed).
+void PrintOverrunPhases(const std::string& path, bool remove_file) {
+  FILE* f = std::fopen(path.c_str(), "r");
+  if (f == nullptr) {
+    std::printf("loop timing: %s not written\n", path.c_str());
+    return;
+  }
+  char header[512];
+  if (std::fgets(header, sizeof(header), f) == nullptr) {
+    std::fclose(f);
+    return;
+  }
+  long long v[15];
+  std::vector<double> cycle_ms, plan_ms, after_ms, wake_ms, feed_ms;
+  int over = 0, over_plan = 0, over_after = 0, over_wake = 0, preempted = 0, cycles = 0;
+  double sum_plan = 0, sum_after = 0, sum_wake_feed = 0, sum_rest = 0;
+  while (std::fscanf(f, "%lld,%lld,%lld,%lld,%lld,%lld,%lld,%lld,%lld,%lld,%lld,%lld,%lld,%lld,%lld",
+                     &v[0], &v[1], &v[2], &v[3], &v[4], &v[5], &v[6], &v[7], &v[8], &v[9], &v[10],
+                     &v[11], &v[12], &v[13], &v[14]) == 15) {
+    const double scheduled = v[1] * 1e-6, woke = v[2] * 1e-6, started = v[3] * 1e-6;
+    const double command = v[6] * 1e-6, done = v[8] * 1e-6;
+    const double plan = v[13] * 1e-6;
+    if (v[8] == 0) continue;
+    ++cycles;
+    if (v[9] > 0) ++preempted;
+    const bool slept = v[1] <= v[2] && v[2] <= v[3];
+    const double wake_feed = started - scheduled;  // late wake-up + the sleeper's last feed
+    const double after = done - command;           // Write, plans, status, perception feed
+    cycle_ms.push_back(done - scheduled);
+    plan_ms.push_back(plan);
+    after_ms.push_back(after);
+    if (slept) {
+      wake_ms.push_back(woke - scheduled);
+      feed_ms.push_back(started - woke);
+    }
+    if (done - scheduled > 100.0) {  // ended after the next tick (10 Hz) was due
+      ++over;
+      sum_plan += plan;
+      sum_after += after;
+      sum_wake_feed += wake_feed;
+      sum_rest += (done - scheduled) - plan - after - wake_feed;
+      const double biggest = std::max({plan, after, wake_feed});
+      if (biggest == plan) ++over_plan;
+      else if (biggest == after) ++over_after;
+      else ++over_wake;
+    }
+  }
+  std::fclose(f);
+  if (remove_file) std::remove(path.c_str());
+  std::printf("loop timing (%d cycles, whole run): tick due -> cycle done p50 %.1f p99 %.1f ms; "
+              "optimiser p50 %.1f p99 %.1f ms; after TickCommand (Write, plans, status, "
+              "perception feed) p50 %.1f p99 %.1f ms; wake-up late p99 %.2f ms; the sleeper's "
+              "last feed p99 %.2f ms; loop thread preempted in %.1f %% of cycles\n",
+              cycles, Percentile(cycle_ms, 0.5), Percentile(cycle_ms, 0.99),
+              Percentile(plan_ms, 0.5), Percentile(plan_ms, 0.99), Percentile(after_ms, 0.5),
+              Percentile(after_ms, 0.99), Percentile(wake_ms, 0.99), Percentile(feed_ms, 0.99),
+              cycles == 0 ? 0.0 : 100.0 * preempted / cycles);
+  if (over > 0) {
+    std::printf("overrunning cycles %d: mean optimiser %.1f ms, after TickCommand %.1f ms, "
+                "wake-up + last feed %.1f ms, the rest (drain, Navigator) %.1f ms; largest "
+                "part: optimiser %d, after TickCommand %d, wake-up/feed %d\n",
+                over, sum_plan / over, sum_after / over, sum_wake_feed / over, sum_rest / over,
+                over_plan, over_after, over_wake);
+  }
+}
+
 int Run(const Args& args) {
-  const std::string config = WriteConfig();
+  const std::string config = WriteConfig(args.realtime);
+  const std::string daemon_log = args.daemon_log.empty()
+                                     ? "/tmp/bench_soak_" + std::to_string(getpid()) +
+                                           "_coopnavd.log"
+                                     : args.daemon_log;
+  const std::string timing_path =
+      args.loop_timing.empty() ? "/tmp/bench_soak_" + std::to_string(getpid()) + "_timing.csv"
+                               : args.loop_timing;
   transport::ParticipantOptions po;
   po.domain_id = args.domain;
   std::string error;
@@ -180,14 +335,16 @@ int Run(const Args& args) {
   map_w.Write(HallMap());
 
   std::vector<std::string> argv_s = {std::string(COOPNAV_BIN_DIR) + "/coopnavd", "--config", config,
-                                     "--domain", std::to_string(args.domain)};
+                                     "--domain", std::to_string(args.domain),
+                                     "--malloc-stats-s", "10", "--loop-timing", timing_path};
   std::vector<char*> argv;
   for (auto& a : argv_s) argv.push_back(a.data());
   argv.push_back(nullptr);
   pid_t pid = -1;
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 2, daemon_log.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
+                                   0644);
   const int spawn_rc = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
   if (spawn_rc != 0) {
@@ -202,9 +359,9 @@ int Run(const Args& args) {
   }
   std::printf(
       "bench_soak: coopnavd pid %d, %d people, inputs x%.1f (odom %.0f Hz, scan and "
-      "tracks %.0f Hz), warm-up %.0f s, measuring %.0f s; load %s\n",
+      "tracks %.0f Hz), warm-up %.0f s, measuring %.0f s, realtime %d; load %s; coopnavd log %s\n",
       pid, args.humans, args.rate_multiplier, 50 * args.rate_multiplier, 20 * args.rate_multiplier,
-      args.warmup_s, args.duration_s, LoadAverage().c_str());
+      args.warmup_s, args.duration_s, args.realtime, LoadAverage().c_str(), daemon_log.c_str());
   std::fflush(stdout);
 
   SystemClock system_clock;
@@ -242,6 +399,7 @@ int Run(const Args& args) {
   uint64_t prev_cycle = 0, first_overruns = 0, last_overruns = 0, cycles = 0;
   Time prev_stamp;
   double rss_start = 0, cpu_start = 0, max_period = 0;
+  RssSplit split_start;
   uint64_t odom_sent = 0, scans_sent = 0, tracks_sent = 0, commands = 0, nonfinite = 0;
   std::vector<double> cmd_gap_ms;  // command arrival intervals here (steady clock)
   Time prev_cmd_arrival;
@@ -254,6 +412,7 @@ int Run(const Args& args) {
     if (!measuring && t >= measure_from) {
       measuring = true;
       rss_start = ProcStatusMb(pid, "VmRSS:");
+      split_start = ProcRssSplit(pid);
       cpu_start = ProcCpuSeconds(pid);
       first_overruns = last_overruns;
       std::printf("warm-up done: VmRSS %.1f MB, overruns so far %llu\n", rss_start,
@@ -338,14 +497,16 @@ int Run(const Args& args) {
     }
     if (measuring && t >= next_progress) {
       next_progress += std::chrono::seconds(10);
+      const RssSplit split = ProcRssSplit(pid);
       std::printf(
           "%5.0f s: cycles %llu, period p50 %.1f p99 %.1f max %.1f ms, overruns %llu, "
-          "VmRSS %.1f MB, load %s\n",
+          "VmRSS %.1f MB (heap %.1f, anon %.1f, shm %.1f, file %.1f), threads %d, load %s\n",
           std::chrono::duration<double>(t - measure_from).count(),
           static_cast<unsigned long long>(cycles), Percentile(period_ms, 0.5),
           Percentile(period_ms, 0.99), max_period,
           static_cast<unsigned long long>(last_overruns - first_overruns),
-          ProcStatusMb(pid, "VmRSS:"), LoadAverage().c_str());
+          ProcStatusMb(pid, "VmRSS:"), split.heap, split.anon, split.shm, split.file,
+          ProcThreads(pid), LoadAverage().c_str());
       std::fflush(stdout);
     }
     if (waitpid(pid, nullptr, WNOHANG) == pid) {
@@ -357,6 +518,7 @@ int Run(const Args& args) {
   const double elapsed = std::chrono::duration<double>(Clk::now() - measure_from).count();
   const double rss_end = ProcStatusMb(pid, "VmRSS:");
   const double hwm = ProcStatusMb(pid, "VmHWM:");
+  const RssSplit split_end = ProcRssSplit(pid);
   const double cpu = ProcCpuSeconds(pid) - cpu_start;
   const long cores = sysconf(_SC_NPROCESSORS_ONLN);
   kill(pid, SIGTERM);
@@ -383,6 +545,11 @@ int Run(const Args& args) {
               static_cast<unsigned long long>(last_overruns));
   std::printf("VmRSS start %.1f MB, end %.1f MB (%+.1f MB), VmHWM %.1f MB\n", rss_start, rss_end,
               rss_end - rss_start, hwm);
+  std::printf("  by mapping, start -> end: heap %.1f -> %.1f, other anonymous %.1f -> %.1f, "
+              "/dev/shm %.1f -> %.1f, file-backed %.1f -> %.1f MB\n",
+              split_start.heap, split_end.heap, split_start.anon, split_end.anon, split_start.shm,
+              split_end.shm, split_start.file, split_end.file);
+  PrintOverrunPhases(timing_path, args.loop_timing.empty());
   std::printf("coopnavd CPU: %.1f s over %.0f s = %.1f %% of one core, %.1f %% of %ld cores\n", cpu,
               elapsed, 100.0 * cpu / elapsed, 100.0 * cpu / elapsed / cores, cores);
   std::printf("commands received %llu, non-finite %llu; coopnavd exit %d; load %s\n",

@@ -22,6 +22,8 @@ TEST(WorkingSleeper, WorksEveryPollUntilTheTickAndOnceAtIt) {
   EXPECT_EQ(at[3], Time::FromSeconds(10) + Duration::FromMilliseconds(12));
   EXPECT_EQ(clock.Now(), Time::FromSeconds(10) + Duration::FromMilliseconds(12));
   EXPECT_EQ(sleeper.runs(), 4u);
+  // The last wake-up was at the tick, before its work (coopnavd --loop-timing).
+  EXPECT_EQ(sleeper.last_wake(), Time::FromSeconds(10) + Duration::FromMilliseconds(12));
 }
 
 TEST(WorkingSleeper, LongWorkStillSleepsAPollAndAPastTickRunsItOnce) {
