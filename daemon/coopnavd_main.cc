@@ -245,7 +245,8 @@ void RunLoop(const NavigatorOptions& options, Endpoints& io, Navigator& nav, con
 // docs/reliability.md): bytes in use and free in the main arena (sbrk) and in the other arenas
 // (mmapped heaps, up to 8 x cores arenas, one per thread that allocates while others hold
 // theirs), chunks served by mmap directly, and how many arenas exist (from malloc_info's XML).
-// Main thread only; nothing in the loop.
+// Main thread only; nothing in the loop (mallinfo2 and malloc_info take each arena's lock for a
+// moment, so a loop allocation may wait that long every S s while the option is on).
 void LogMallocStats() {
   const struct mallinfo2 mi = mallinfo2();
   char* xml = nullptr;

@@ -1,5 +1,5 @@
 // A Sleeper for FixedRateLoop that does the loop thread's between-cycle work while it waits:
-// until the next tick it runs `work` every `poll` (and once more on waking), so that work is
+// until the next tick it runs `work` every `poll` (not in the last poll before it), so that work is
 // done while the loop would otherwise sleep instead of between a cycle's input snapshot and its
 // command. coopnavd uses it for perception: inserting scans into the OctoMap and filtering
 // tracks as they arrive (docs/daemon.md, "Where the time between input and command goes").
@@ -27,9 +27,12 @@ class WorkingSleeper final : public Sleeper {
   WorkingSleeper(const Clock* clock, Sleeper* inner, Duration poll, std::function<void()> work)
       : clock_(clock), inner_(inner), poll_(poll), work_(std::move(work)) {}
 
-  // Runs `work` now, then every `poll` until `t`, and once at `t`: whatever arrived up to the
-  // tick is worked off before the cycle starts. Work that overruns `t` delays the tick; it never
-  // makes it earlier.
+  // Runs `work` now, then every `poll` while at least one `poll` is left before `t`, then
+  // sleeps until `t` and returns without working: work started closer to the tick than that
+  // would run into it and delay the cycle's start (1-4 ms of scan insertion at 10x input rates
+  // made the loop period's p99 102-104 ms under SCHED_FIFO, bench_soak, docs/reliability.md).
+  // What arrived in the last one to two polls is worked off right after the cycle's
+  // publication. Work that overruns `t` delays the tick; it never makes it earlier.
   void SleepUntil(Time t) override {
     work_();
     ++runs_;
@@ -39,6 +42,7 @@ class WorkingSleeper final : public Sleeper {
       const Time wake = now + poll_ < t ? now + poll_ : t;
       inner_->SleepUntil(wake);
       last_wake_ = clock_->Now();
+      if (t - last_wake_ < poll_) continue;  // too close to the tick
       work_();
       ++runs_;
     }

@@ -7,22 +7,21 @@
 namespace coopnav::daemon {
 namespace {
 
-TEST(WorkingSleeper, WorksEveryPollUntilTheTickAndOnceAtIt) {
+TEST(WorkingSleeper, WorksEveryPollButNotWithinAPollOfTheTick) {
   ManualClock clock(Time::FromSeconds(10));
   ManualClockSleeper inner(&clock);
   std::vector<Time> at;
   WorkingSleeper sleeper(&clock, &inner, Duration::FromMilliseconds(5),
                          [&] { at.push_back(clock.Now()); });
   sleeper.SleepUntil(Time::FromSeconds(10) + Duration::FromMilliseconds(12));
-  // Now, +5, +10, and at the tick (+12): the last poll is shortened to the tick, not skipped.
-  ASSERT_EQ(at.size(), 4u);
+  // Now and +5; the wake-up at +10 is within a poll of the tick (+12), so no work starts there
+  // that could delay the cycle; the sleeper returns at the tick without working.
+  ASSERT_EQ(at.size(), 2u);
   EXPECT_EQ(at[0], Time::FromSeconds(10));
   EXPECT_EQ(at[1], Time::FromSeconds(10) + Duration::FromMilliseconds(5));
-  EXPECT_EQ(at[2], Time::FromSeconds(10) + Duration::FromMilliseconds(10));
-  EXPECT_EQ(at[3], Time::FromSeconds(10) + Duration::FromMilliseconds(12));
   EXPECT_EQ(clock.Now(), Time::FromSeconds(10) + Duration::FromMilliseconds(12));
-  EXPECT_EQ(sleeper.runs(), 4u);
-  // The last wake-up was at the tick, before its work (coopnavd --loop-timing).
+  EXPECT_EQ(sleeper.runs(), 2u);
+  // The last wake-up was at the tick (coopnavd --loop-timing).
   EXPECT_EQ(sleeper.last_wake(), Time::FromSeconds(10) + Duration::FromMilliseconds(12));
 }
 
@@ -56,8 +55,9 @@ TEST(WorkingSleeper, DrivesAFixedRateLoopWithoutMovingItsTicks) {
     EXPECT_EQ(tick.started, Time::FromSeconds(0) + Duration::FromMilliseconds(100) * k);
     clock.Advance(Duration::FromMilliseconds(60));  // the cycle
   }
-  // 40 ms of waiting per cycle after the first: a run at its start, every 5 ms, and at the tick.
-  EXPECT_EQ(runs, 4 * (40 / 5 + 1));
+  // 40 ms of waiting per cycle after the first: a run at its start and every 5 ms up to 5 ms
+  // before the tick (60, 65, ..., 95 ms), none at the tick.
+  EXPECT_EQ(runs, 4 * (40 / 5));
   EXPECT_EQ(loop.overruns(), 0u);
 }
 
