@@ -106,7 +106,7 @@ void Navigator::OnGoal(const PoseStampedMsg& msg) {
   if (!IsFinite(msg.pose)) return;
   ++goal_sequence_;
   static_people_handed_over_ = false;
-  state_.OnGoal(msg.pose, clock_->Now());
+  state_.OnGoal(msg.pose, freshness_.LoopTimeOf(clock_->Now()));
   worker_.SetGoal(msg.pose, goal_sequence_);
 }
 
@@ -121,6 +121,9 @@ void Navigator::ApplyRuntime(const RuntimeParameters& params) {
   planner_->SetEffort(params.effort);
   perception_.SetPredictionMode(params.prediction_mode);
   freshness_.SetOptions(params.freshness);
+  // One number, as at start-up (daemon/config_loader.cc): a step back of the odometry stamps
+  // beyond the odometry timeout restarts the history.
+  perception_.SetOdometryResetAge(params.freshness.odom_timeout_s);
   limiter_.SetSpeedScale(params.max_speed_scale);
   state_.SetOptions(params.navigation);
   options_.daemon.loop.status_summary_hz = params.status_summary_hz;
@@ -155,8 +158,13 @@ const TickOutput& Navigator::TickCommand(Time now) {
   out_.publish_local_plan = false;
   out_.publish_global_plan = false;
   out_.publish_status = false;
-  const double dt_s = last_tick_.IsZero() ? 0.0 : (now - last_tick_).Seconds();
-  last_tick_ = now;
+  out_.before_plan = out_.plan_elapsed = out_.after_plan = Duration::Zero();
+  // Intervals between cycles are measured on the monotone loop time (InputFreshness::LoopTime):
+  // the stamp clock may step (NTP), and a step back of d would otherwise stall the status
+  // summary, the global planner's robot updates and the progress timer for d.
+  const Time loop_time = freshness_.LoopTime(now);
+  const double dt_s = last_tick_.IsZero() ? 0.0 : (loop_time - last_tick_).Seconds();
+  last_tick_ = loop_time;
 
   perception_.Expire(now);
   if (!worker_threaded_) worker_.Step();
@@ -178,10 +186,10 @@ const TickOutput& Navigator::TickCommand(Time now) {
       out_.global_plan = global::ToPathMsg(path_.path, Header{now, "map"});
     }
   }
-  if (have_odom_) state_.OnRobotPose(robot_pose_, now);
+  if (have_odom_) state_.OnRobotPose(robot_pose_, loop_time);
 
-  if (have_odom_ && (now - last_worker_update_).Seconds() >= kWorkerUpdatePeriodS) {
-    last_worker_update_ = now;
+  if (have_odom_ && (loop_time - last_worker_update_).Seconds() >= kWorkerUpdatePeriodS) {
+    last_worker_update_ = loop_time;
     std::vector<global::PlanningHuman> humans;  // 5 Hz, off the hot path of the optimiser
     bool static_people = false;
     for (const auto& t : perception_.tracks()) {
@@ -200,6 +208,7 @@ const TickOutput& Navigator::TickCommand(Time now) {
 
   Twist2D desired;
   bool usable = false;
+  Time plan_end;  // stays zero without a plan
   std::string reason;
   if (!state_.has_goal()) {
     out_.cycle_status = CycleStatus::kNoGoal;
@@ -243,7 +252,11 @@ const TickOutput& Navigator::TickCommand(Time now) {
     in.global_path_in_map = path_.path;
     in.humans = planner_humans_;
     in.obstacles_in_map = perception_.local_obstacles().points_in_map();
+    const Time plan_start = clock_->Now();
+    out_.before_plan = plan_start - now;
     const planner::PlannerOutput result = planner_->Plan(in);
+    plan_end = clock_->Now();
+    out_.plan_elapsed = plan_end - plan_start;
     out_.cycle_status = inject_failure_ ? CycleStatus::kSolverFailure : result.status;
     out_.status.cycle_time_ms = result.elapsed.Milliseconds();
     out_.status.iterations = static_cast<uint32_t>(result.lm_iterations);
@@ -278,8 +291,8 @@ const TickOutput& Navigator::TickCommand(Time now) {
   const bool changed = state_.TakeChanged();
   const double summary_period = 1.0 / options_.daemon.loop.status_summary_hz;
   if (changed || runtime_applied_ || last_summary_.IsZero() ||
-      (now - last_summary_).Seconds() >= summary_period) {
-    last_summary_ = now;
+      (loop_time - last_summary_).Seconds() >= summary_period) {
+    last_summary_ = loop_time;
     out_.publish_status = true;
     if (runtime_applied_) {
       // Once per reload (not the steady state): says which parameter generation is in force.
@@ -289,6 +302,7 @@ const TickOutput& Navigator::TickCommand(Time now) {
     }
     FillStatus(now, reason.empty() ? state_.reason() : reason);
   }
+  if (!plan_end.IsZero()) out_.after_plan = clock_->Now() - plan_end;
   return out_;
 }
 

@@ -37,6 +37,12 @@ struct TickOutput {
   CooperativePlanMsg local_plan;
   bool publish_global_plan = false;
   PathMsg global_plan;
+  // Where TickCommand's time went, on the stamp clock (coopnavd --loop-timing; zero in a cycle
+  // without a plan): the cycle's `now` -> the optimiser's start, the optimiser, its end -> the
+  // end of TickCommand.
+  Duration before_plan;
+  Duration plan_elapsed;
+  Duration after_plan;
 };
 
 class Navigator {
@@ -108,6 +114,7 @@ class Navigator {
   bool static_people_handed_over_ = false;  // since the goal was set (see IsDefinitiveFailure)
 
   Twist2D last_command_;
+  // On the monotone loop time (InputFreshness::LoopTime), not the stamp clock.
   Time last_tick_;
   Time last_summary_;
   Time last_worker_update_;
