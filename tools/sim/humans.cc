@@ -13,6 +13,7 @@ constexpr double kProposalMaxDeviationM = 1.5;
 constexpr double kProposalMaxRegressM = 0.3;
 constexpr double kRefuseLateralSpeedMps = 0.6;
 constexpr double kMinSpeedForHeadingMps = 0.05;
+constexpr double kBodyClearanceM = 0.05;  // a person who sees the robot stops this far from it
 
 }  // namespace
 
@@ -35,7 +36,27 @@ void SimHuman::Step(double t, double dt, const World& world, std::span<const Nei
   if (spec_.model == HumanModel::kSocialForce) {
     SocialForceStep(dt, world, others, robot);
   } else {
+    const double global_s = global_s_;
+    const double adopted_s = adopted_s_;
+    const bool on_adopted = on_adopted_;
+    const double refuse_offset = refuse_offset_m_;
     FollowPath(t, dt, robot);
+    // A cooperative or refusing person sees the robot and does not walk into it: a step that
+    // would bring them within kBodyClearanceM of it, closer than they are, is not taken (they
+    // wait). Path followers stay blind (the paper's teleport controller): avoiding them is the
+    // robot's job alone.
+    if (robot.present && spec_.model != HumanModel::kPathFollower) {
+      const double reach = robot.radius_m + spec_.radius_m;
+      const double now_d = (before - robot.position).Norm() - reach;
+      const double next_d = (position_ - robot.position).Norm() - reach;
+      if (next_d < kBodyClearanceM && next_d < now_d) {
+        position_ = before;
+        global_s_ = global_s;
+        adopted_s_ = adopted_s;
+        on_adopted_ = on_adopted;
+        refuse_offset_m_ = refuse_offset;
+      }
+    }
   }
   const Vec2 moved = position_ - before;
   walked_m_ += moved.Norm();

@@ -364,6 +364,28 @@ TEST(Humans, CooperativeFollowsTheProposalsTiming) {
   EXPECT_NEAR(coop.position().x, 3.0, 0.05);
 }
 
+// A cooperative person sees the robot: walking its path into a standing robot it stops 5 cm
+// short and goes on once the robot has moved; a path follower (the paper's teleport
+// controller) stays blind and walks through.
+TEST(Humans, CooperativeStopsShortOfTheRobotAPathFollowerDoesNot) {
+  const World w = OpenWorld();
+  SimHuman coop(Walker(HumanModel::kCooperative), Polyline({{0, 0}, {8, 0}}));
+  SimHuman blind(Walker(HumanModel::kPathFollower), Polyline({{0, 0}, {8, 0}}));
+  Neighbour robot{true, {4.0, 0.0}, {}, 0.34};
+  double t = 0.0;
+  for (; t < 7.0 - 1e-9; t += 0.005) {
+    coop.Step(t, 0.005, w, {}, robot);
+    blind.Step(t, 0.005, w, {}, robot);
+  }
+  const double surface = (coop.position() - robot.position).Norm() - 0.34 - 0.3;
+  EXPECT_GE(surface, 0.05 - 1e-9);
+  EXPECT_LT(surface, 0.06);
+  EXPECT_GT(blind.position().x, 5.0);
+  robot.position = {4.0, 2.0};  // out of the way
+  for (; t < 9.0 - 1e-9; t += 0.005) coop.Step(t, 0.005, w, {}, robot);
+  EXPECT_GT(coop.position().x, 4.5);
+}
+
 TEST(Humans, SocialForcePersonAvoidsAStandingRobot) {
   const World w = OpenWorld();
   HumanSpec spec = Walker(HumanModel::kSocialForce);
