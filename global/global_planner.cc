@@ -21,6 +21,7 @@
 #include <ompl/geometric/planners/rrt/InformedRRTstar.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/geometric/planners/rrt/RRTstar.h>
+#include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 #include <utility>
 
@@ -233,10 +234,18 @@ GlobalPlanner::GlobalPlanner(const CostmapOptions& costmap_options,
     : costmap_options_(costmap_options),
       human_options_(human_options),
       planner_options_(planner_options) {
-  // OMPL's seed is process-wide and only deterministic if set before its first random number.
-  static std::once_flag seeded;
+  // OMPL seeds every random number generator it creates from one process-wide seed generator.
+  // Reseeding it here makes the generators this planner creates from now on (its planners', its
+  // samplers') follow from the seed alone, so a second planner in the same process (the next run
+  // of a `coopnav eval` batch) plans as it would in a process of its own: with the seed set once
+  // per process, a batch's runs depended on the runs before them. OMPL reports an error when it
+  // is reseeded after drawing numbers (generators created earlier keep their sequence); ours are
+  // all created after this, so the message is not shown.
   if (planner_options.random_seed != 0) {
-    std::call_once(seeded, [&] { ompl::RNG::setSeed(planner_options.random_seed); });
+    const ompl::msg::LogLevel level = ompl::msg::getLogLevel();
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+    ompl::RNG::setSeed(planner_options.random_seed);
+    ompl::msg::setLogLevel(level);
   }
 }
 

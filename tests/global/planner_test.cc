@@ -377,6 +377,34 @@ TEST(GlobalPlannerTest, ViaPointsAtFixedSpacing) {
   EXPECT_NEAR(PolylineLength(std::span<const Pose2D>(r.via_points)), r.length_m, 0.05 * r.length_m);
 }
 
+// OMPL's seed generator is process-wide: a seeded planner must plan the same path whatever
+// planners ran in the process before it (a `coopnav eval` batch runs many in one process).
+TEST(GlobalPlannerTest, SeededPlanDoesNotDependOnEarlierPlannersInTheProcess) {
+  auto plan = [] {
+    GlobalPlanner planner(CostmapOptions{}, HumanCostOptions{},
+                          TestPlannerOptions(PlannerType::kRrtStar));
+    EXPECT_EQ(planner.SetMap(testing::CorridorWithDoors()), "");
+    return planner.Plan({1.0, 1.0, 0.0}, {19.0, 1.0, 0.0});
+  };
+  const GlobalPlanResult first = plan();
+  ASSERT_TRUE(first.ok()) << first.message;
+  {
+    // Someone else draws from OMPL in between (another planner, another seed).
+    OmplPlannerOptions other = TestPlannerOptions(PlannerType::kRrtStar);
+    other.random_seed = 7;
+    GlobalPlanner planner(CostmapOptions{}, HumanCostOptions{}, other);
+    ASSERT_EQ(planner.SetMap(testing::CorridorWithDoors()), "");
+    ASSERT_TRUE(planner.Plan({1.0, 1.0, 0.0}, {19.0, 1.0, 0.0}).ok());
+  }
+  const GlobalPlanResult again = plan();
+  ASSERT_TRUE(again.ok()) << again.message;
+  ASSERT_EQ(again.waypoints.size(), first.waypoints.size());
+  for (size_t i = 0; i < first.waypoints.size(); ++i) {
+    EXPECT_EQ(again.waypoints[i].x, first.waypoints[i].x) << i;
+    EXPECT_EQ(again.waypoints[i].y, first.waypoints[i].y) << i;
+  }
+}
+
 TEST(GlobalPlannerTest, OmplLogIsRoutedToOurCallback) {
   std::vector<std::string> messages;
   InstallOmplLogCallback(
