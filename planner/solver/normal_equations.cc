@@ -143,7 +143,8 @@ std::vector<int> BlockGraphOrder(const Problem& problem, const std::vector<int>&
 void NormalEquations::Build(const Problem& problem, VariableOrdering ordering) {
   const int num_blocks = problem.num_blocks();
   std::vector<int> order = SortedFreeBlocks(problem, ordering == VariableOrdering::kTimeMajor);
-  std::vector<int> position(num_blocks, -1);
+  std::vector<int>& position = position_;
+  position.assign(num_blocks, -1);
   for (size_t p = 0; p < order.size(); ++p) position[order[p]] = static_cast<int>(p);
   if (ordering != VariableOrdering::kAgentMajor && ordering != VariableOrdering::kTimeMajor) {
     order = BlockGraphOrder(problem, order, position, ordering);
@@ -152,16 +153,18 @@ void NormalEquations::Build(const Problem& problem, VariableOrdering ordering) {
   const int nfree = static_cast<int>(order.size());
 
   block_offset_.assign(num_blocks, -1);
-  std::vector<int> offset_at(nfree + 1, 0);
+  std::vector<int>& offset_at = offset_at_;
+  offset_at.assign(nfree + 1, 0);
   for (int p = 0; p < nfree; ++p) {
     block_offset_[order[p]] = offset_at[p];
     offset_at[p + 1] = offset_at[p] + problem.block(order[p]).size;
   }
   n_ = offset_at[nfree];
 
-  // Row blocks of every column block (earlier-or-equal positions sharing a term).
-  std::vector<std::vector<int>> rows_of(nfree);
-  for (int p = 0; p < nfree; ++p) rows_of[p].push_back(p);
+  // Row blocks of every column block (earlier-or-equal positions sharing a term), in one flat
+  // array: count, place, then sort and deduplicate each column's segment in place.
+  rows_start_.assign(nfree + 1, 0);
+  for (int p = 0; p < nfree; ++p) rows_start_[p + 1] = 1;  // the diagonal block
   for (Problem::TermId t = 0; t < problem.num_terms(); ++t) {
     const auto ids = problem.term_blocks(t);
     for (size_t i = 0; i < ids.size(); ++i) {
@@ -169,20 +172,44 @@ void NormalEquations::Build(const Problem& problem, VariableOrdering ordering) {
         const int pi = position[ids[i]];
         const int pj = position[ids[j]];
         if (pi < 0 || pj < 0 || pi >= pj) continue;
-        rows_of[pj].push_back(pi);
+        ++rows_start_[pj + 1];
       }
     }
   }
-  // prefix_of[p][k]: offset of row block rows_of[p][k] inside each column of block p.
-  std::vector<std::vector<int>> prefix_of(nfree);
+  for (int p = 0; p < nfree; ++p) rows_start_[p + 1] += rows_start_[p];
+  rows_.assign(rows_start_[nfree], 0);
+  fill_.assign(rows_start_.begin(), rows_start_.end() - 1);
+  for (int p = 0; p < nfree; ++p) rows_[fill_[p]++] = p;
+  for (Problem::TermId t = 0; t < problem.num_terms(); ++t) {
+    const auto ids = problem.term_blocks(t);
+    for (size_t i = 0; i < ids.size(); ++i) {
+      for (size_t j = 0; j < ids.size(); ++j) {
+        const int pi = position[ids[i]];
+        const int pj = position[ids[j]];
+        if (pi < 0 || pj < 0 || pi >= pj) continue;
+        rows_[fill_[pj]++] = pi;
+      }
+    }
+  }
+  // Compact: column p's unique sorted rows move to [rows_start_[p], new end).
+  int write = 0;
   for (int p = 0; p < nfree; ++p) {
-    auto& rows = rows_of[p];
-    std::sort(rows.begin(), rows.end());
-    rows.erase(std::unique(rows.begin(), rows.end()), rows.end());
+    const auto first = rows_.begin() + rows_start_[p];
+    const auto last = rows_.begin() + rows_start_[p + 1];
+    std::sort(first, last);
+    const auto end = std::unique(first, last);
+    rows_start_[p] = write;
+    for (auto it = first; it != end; ++it) rows_[write++] = *it;
+  }
+  rows_start_[nfree] = write;
+  rows_.resize(write);
+  // prefix_[k]: offset of row block rows_[k] inside each column of its column block.
+  prefix_.assign(write, 0);
+  for (int p = 0; p < nfree; ++p) {
     int prefix = 0;
-    for (int a : rows) {
-      prefix_of[p].push_back(prefix);
-      prefix += problem.block(order[a]).size;
+    for (int k = rows_start_[p]; k < rows_start_[p + 1]; ++k) {
+      prefix_[k] = prefix;
+      prefix += problem.block(order[rows_[k]]).size;
     }
   }
 
@@ -192,7 +219,8 @@ void NormalEquations::Build(const Problem& problem, VariableOrdering ordering) {
     const int size = problem.block(order[p]).size;
     for (int c = 0; c < size; ++c) {
       const int column = offset_at[p] + c;
-      for (int a : rows_of[p]) {
+      for (int k = rows_start_[p]; k < rows_start_[p + 1]; ++k) {
+        const int a = rows_[k];
         const int row_size = (a == p) ? c + 1 : problem.block(order[a]).size;
         for (int r = 0; r < row_size; ++r) row_idx_.push_back(offset_at[a] + r);
       }
@@ -220,11 +248,12 @@ void NormalEquations::Build(const Problem& problem, VariableOrdering ordering) {
       for (size_t j = 0; j < ids.size(); ++j) {
         const int pj = position[ids[j]];
         if (pj < 0 || pi > pj) continue;  // (row, column) with row position <= column position
-        const auto& rows = rows_of[pj];
-        const auto it = std::lower_bound(rows.begin(), rows.end(), pi);
-        assert(it != rows.end() && *it == pi);
+        const auto first = rows_.begin() + rows_start_[pj];
+        const auto last = rows_.begin() + rows_start_[pj + 1];
+        const auto it = std::lower_bound(first, last, pi);
+        assert(it != last && *it == pi);
         pairs_.push_back(PairEntry{static_cast<int>(i), static_cast<int>(j),
-                                   prefix_of[pj][static_cast<size_t>(it - rows.begin())]});
+                                   prefix_[static_cast<size_t>(it - rows_.begin())]});
       }
     }
     layout.num_pairs = static_cast<int>(pairs_.size()) - layout.first_pair;

@@ -100,6 +100,16 @@ class NormalEquations {
   std::vector<PairEntry> pairs_;
   std::vector<double> jacobian_scratch_;
   std::vector<double> residual_scratch_;
+  // Build() scratch, kept so a structure change reuses its capacity (the cycle rebuilds
+  // several times a cycle when the people in bands change: one vector per block there was
+  // ~40 k allocations a second in the 20-person soak). Row blocks of column block p are
+  // rows_[rows_start_[p] .. rows_start_[p + 1]), sorted, with their offsets in prefix_.
+  std::vector<int> position_;
+  std::vector<int> offset_at_;
+  std::vector<int> rows_start_;
+  std::vector<int> rows_;
+  std::vector<int> prefix_;
+  std::vector<int> fill_;
 };
 
 }  // namespace coopnav::planner
