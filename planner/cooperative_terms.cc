@@ -129,7 +129,6 @@ CooperativeTerms::CooperativeTerms(const TermsOptions& terms,
                                      terms_.visibility.range_m, eps);
   // The shared terms above went to owned_ through Make; keep them for the object's life.
   shared_ = std::move(owned_);
-  owned_.clear();
 
   const int m = options_.moving_obstacles_per_pose;
   moving_values_.assign(static_cast<size_t>(max_poses_) * std::max(m, 1) * 3, 0.0);
@@ -146,10 +145,7 @@ CooperativeTerms::~CooperativeTerms() = default;
 
 template <typename T, typename... Args>
 T* CooperativeTerms::Make(Args&&... args) {
-  auto term = std::make_unique<T>(std::forward<Args>(args)...);
-  T* raw = term.get();
-  owned_.push_back(std::move(term));
-  return raw;
+  return owned_.New<T>(std::forward<Args>(args)...);
 }
 
 void CooperativeTerms::SetBandScales(double robot_band_scale, double human_band_scale) {
@@ -169,7 +165,7 @@ void CooperativeTerms::AddScaled(Problem& problem, const Term* term, double weig
 }
 
 void CooperativeTerms::AddTerms(const BandGraph& graph, Problem& problem) {
-  owned_.clear();
+  owned_.Clear();
   obstacle_slots_.clear();
   via_slots_.clear();
   moving_slots_.clear();

@@ -42,6 +42,7 @@
 #include "planner/cycle.h"
 #include "planner/social/footprint.h"
 #include "planner/solver/problem.h"
+#include "planner/solver/term_arena.h"
 #include "planner/terms/terms_options.h"
 
 namespace coopnav::planner {
@@ -186,7 +187,7 @@ class CooperativeTerms final : public BandTermProvider {
   Problem* problem_ = nullptr;  // the problem the terms were last added to
 
   // Shared terms (no per-cycle data), created once.
-  std::vector<std::unique_ptr<Term>> shared_;
+  TermArena shared_;
   const Term* robot_velocity_ = nullptr;
   const Term* robot_acceleration_ = nullptr;
   const Term* kinematics_ = nullptr;
@@ -204,7 +205,7 @@ class CooperativeTerms final : public BandTermProvider {
   RobotHolonomicBoundaryAccelerationTerm* holonomic_goal_ = nullptr;
 
   // Per-structure terms, recreated in AddTerms.
-  std::vector<std::unique_ptr<Term>> owned_;
+  TermArena owned_;  // storage reused across rebuilds (term_arena.h)
   std::vector<ObstacleSlot> obstacle_slots_;
   std::vector<ViaSlot> via_slots_;
   std::vector<MovingSlot> moving_slots_;

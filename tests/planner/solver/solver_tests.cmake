@@ -10,3 +10,6 @@ coopnav_add_test(NAME planner_solver_allocation_test
 coopnav_add_test(NAME planner_solver_linear_solver_test
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/linear_solver_test.cc
   LIBS coopnav_planner_solver)
+coopnav_add_test(NAME planner_solver_term_arena_test
+  SOURCES ${CMAKE_CURRENT_LIST_DIR}/term_arena_test.cc
+  LIBS coopnav_planner_solver)
