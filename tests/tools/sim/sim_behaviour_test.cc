@@ -42,6 +42,10 @@ constexpr double kCruiseMps = 0.7;  // planner.cycle.cruise_speed_mps (= the PR2
 // 2026-12-17, shipped config (distance-based first-interval trim, no bands for people behind and
 // leaving or beyond 8 m, deterministic lockstep), seeds 1-20: success 20/20, 0 collisions, min
 // surface 0.136 m (mean 0.413), backward up to 0.49 m. Still DISABLED_: distance < 0.6 m.
+// [later on 2026-12-17 (obstacle side, approach guard; people who follow a proposal's timing
+// and stop 5 cm short of the robot), seeds 1-20: success 20/20, 0 collisions, min surface 0.472 m
+// (mean 0.598), aside at 3 m min 0.005 m, passing speed max 0.70 m/s. Still DISABLED_: the
+// distance, the moving aside early and the passing speed.]
 TEST(Corridor, DISABLED_CooperativePassesAsInThePaper) {
   int successes = 0;
   Stats min_d, aside, pass_speed, after_speed;
@@ -98,6 +102,10 @@ TEST(Corridor, DISABLED_CooperativePassesAsInThePaper) {
 // the planner's social distance]
 // person's "delay" -6.73 s (cooperative) vs -8.17 s (reactive): both end early at the collision.
 // [2026-12-17, seeds 1-10: cooperative 1/10 (9 collisions, backward up to 0.38 m), reactive 0/10]
+// [later on 2026-12-17 (obstacle side, approach guard; people who follow a proposal's timing
+// and stop 5 cm short of the robot), seeds 1-20: success 0/20, no collision: every run a stand-off, the
+// person 5 cm in front of the robot until the time limit; backward up to 0.704 m; the person's
+// delay 29.52 s, the same as with reactive.]
 TEST(ConfinedCorridor, DISABLED_CooperativeYieldsWithoutBackingUp) {
   int successes = 0;
   Stats backward, delay_coop, delay_reactive;
@@ -127,6 +135,9 @@ TEST(ConfinedCorridor, DISABLED_CooperativeYieldsWithoutBackingUp) {
 // [behave, 5 seeds: success 3/5, path ratio <= 1.001; time-outs remain]
 // [2026-12-17, seeds 1-20: success 19/20, 1 collision (min surface 0.000 m), mean min surface
 // 0.694 m; reactive 10/10 over seeds 1-10]
+// [later on 2026-12-17 (obstacle side, approach guard; people who follow a proposal's timing
+// and stop 5 cm short of the robot), seeds 1-20: success 16/20, no collision, path ratio <= 1.028; the 4
+// failures are stand-offs at the door; reactive 20/20]
 TEST(Door, DISABLED_RobotWaitsOutsideWhileThePersonPasses) {
   constexpr double kWallMinX = 2.9, kWallMaxX = 3.1, kDoorHalfWidth = 0.5;
   int successes = 0;
@@ -158,6 +169,8 @@ TEST(Door, DISABLED_RobotWaitsOutsideWhileThePersonPasses) {
 // >= 0.6 m in 0/20.
 // [behave, 5 seeds (all with a refusing person): success 3/5, min surface -0.003 m]
 // [2026-12-17, seeds 1-10: success 5/10, 5 collisions]
+// [later on 2026-12-17 (obstacle side, approach guard; people who follow a proposal's timing
+// and stop 5 cm short of the robot), seeds 1-20: success 16/20, no collision, min surface 0.050 m]
 TEST(OpenArea, DISABLED_TwoPeopleIncludingRefusals) {
   int successes = 0, refusing_seeds = 0;
   Stats min_d;
@@ -180,6 +193,9 @@ TEST(OpenArea, DISABLED_TwoPeopleIncludingRefusals) {
 // Cooperative vs reactive on confined corridor and door: higher success or lower human delay.
 // Seeds 1-20: confined corridor 0 vs 0 successes (delays -6.82 vs -8.24 s, both runs end at the
 // collision); door 1 vs 15 successes, the person's delay 3.86 vs 0.00 s: reactive is better.
+// [later on 2026-12-17 (obstacle side, approach guard; people who follow a proposal's timing
+// and stop 5 cm short of the robot), seeds 1-20: confined corridor 0 vs 0 (delay 29.52 vs 29.52 s);
+// door 16 vs 20 successes: reactive is still better.]
 TEST(CooperativeVsReactive, DISABLED_BetterOnConfinedCorridorAndDoor) {
   for (const char* name : {"confined_corridor", "door"}) {
     int ok_c = 0, ok_r = 0;
