@@ -163,34 +163,28 @@ void NormalEquations::Build(const Problem& problem, VariableOrdering ordering) {
 
   // Row blocks of every column block (earlier-or-equal positions sharing a term), in one flat
   // array: count, place, then sort and deduplicate each column's segment in place.
-  rows_start_.assign(nfree + 1, 0);
-  for (int p = 0; p < nfree; ++p) rows_start_[p + 1] = 1;  // the diagonal block
-  for (Problem::TermId t = 0; t < problem.num_terms(); ++t) {
-    const auto ids = problem.term_blocks(t);
-    for (size_t i = 0; i < ids.size(); ++i) {
-      for (size_t j = 0; j < ids.size(); ++j) {
-        const int pi = position[ids[i]];
-        const int pj = position[ids[j]];
-        if (pi < 0 || pj < 0 || pi >= pj) continue;
-        ++rows_start_[pj + 1];
+  // Calls fn(row position, column position) for every pair of free blocks sharing a term, the
+  // row block earlier in the order.
+  auto for_each_coupling = [&](auto&& fn) {
+    for (Problem::TermId t = 0; t < problem.num_terms(); ++t) {
+      const auto ids = problem.term_blocks(t);
+      for (size_t i = 0; i < ids.size(); ++i) {
+        for (size_t j = 0; j < ids.size(); ++j) {
+          const int pi = position[ids[i]];
+          const int pj = position[ids[j]];
+          if (pi >= 0 && pj >= 0 && pi < pj) fn(pi, pj);
+        }
       }
     }
-  }
+  };
+  rows_start_.assign(nfree + 1, 0);
+  for (int p = 0; p < nfree; ++p) rows_start_[p + 1] = 1;  // the diagonal block
+  for_each_coupling([&](int /*pi*/, int pj) { ++rows_start_[pj + 1]; });
   for (int p = 0; p < nfree; ++p) rows_start_[p + 1] += rows_start_[p];
   rows_.assign(rows_start_[nfree], 0);
   fill_.assign(rows_start_.begin(), rows_start_.end() - 1);
   for (int p = 0; p < nfree; ++p) rows_[fill_[p]++] = p;
-  for (Problem::TermId t = 0; t < problem.num_terms(); ++t) {
-    const auto ids = problem.term_blocks(t);
-    for (size_t i = 0; i < ids.size(); ++i) {
-      for (size_t j = 0; j < ids.size(); ++j) {
-        const int pi = position[ids[i]];
-        const int pj = position[ids[j]];
-        if (pi < 0 || pj < 0 || pi >= pj) continue;
-        rows_[fill_[pj]++] = pi;
-      }
-    }
-  }
+  for_each_coupling([&](int pi, int pj) { rows_[fill_[pj]++] = pi; });
   // Compact: column p's unique sorted rows move to [rows_start_[p], new end).
   int write = 0;
   for (int p = 0; p < nfree; ++p) {
