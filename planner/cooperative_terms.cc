@@ -137,6 +137,10 @@ CooperativeTerms::CooperativeTerms(const TermsOptions& terms,
   nearest_index_.assign(k, -1);
   nearest_distance_.assign(k, 0.0);
   behind_.assign(static_cast<size_t>(max_agents_) * max_poses_, 0);
+  pose_nearest_count_.assign(static_cast<size_t>(max_agents_) * max_poses_, 0);
+  pose_nearest_.assign(static_cast<size_t>(max_agents_) * max_poses_ *
+                           std::max(options_.obstacles_per_pose, 1),
+                       -1);
   human_slots_.reserve(max_agents_);
   pair_active_.assign(static_cast<size_t>(max_agents_) * max_agents_, 0);
 }
@@ -476,33 +480,19 @@ void CooperativeTerms::UpdateObstacles(const BandSet& bands) {
   const int k_max = options_.obstacles_per_pose;
   if (k_max == 0) return;
   const std::span<const Vec2> obstacles = data_.obstacles_in_map;
-  MarkPosesBehindSurfaces(bands);
+  FindNearestObstacles(bands);
   // Slots come in groups of k_max consecutive entries per (agent, pose).
   for (size_t g = 0; g + k_max <= obstacle_slots_.size(); g += k_max) {
     const ObstacleSlot& first = obstacle_slots_[g];
-    const double* p = bands.pose(first.agent, first.pose);
-    const Vec2 at{p[0], p[1]};
-    int count = 0;
-    for (int o = 0; o < static_cast<int>(obstacles.size()); ++o) {
-      const double d = (obstacles[o] - at).SquaredNorm();
-      if (count == k_max && d >= nearest_distance_[count - 1]) continue;
-      int pos = count < k_max ? count++ : count - 1;
-      while (pos > 0 && nearest_distance_[pos - 1] > d) {
-        nearest_distance_[pos] = nearest_distance_[pos - 1];
-        nearest_index_[pos] = nearest_index_[pos - 1];
-        --pos;
-      }
-      nearest_distance_[pos] = d;
-      nearest_index_[pos] = o;
-    }
+    const size_t at = static_cast<size_t>(first.agent) * max_poses_ + first.pose;
+    const int count = pose_nearest_count_[at];
+    const bool behind = behind_[at] != 0;
     const double weight =
         first.agent == 0 ? terms_.robot_obstacle.weight : terms_.human_obstacle.weight;
     for (int k = 0; k < k_max; ++k) {
       const ObstacleSlot& s = obstacle_slots_[g + k];
       if (k < count) {
-        const Vec2 o = obstacles[nearest_index_[k]];
-        const bool behind =
-            behind_[static_cast<size_t>(first.agent) * max_poses_ + first.pose] != 0;
+        const Vec2 o = obstacles[pose_nearest_[at * k_max + k]];
         if (s.robot != nullptr) s.robot->set_obstacle(o, behind);
         if (s.human != nullptr) s.human->set_obstacle(o, behind);
         problem_->SetWeight(s.id, weight);
@@ -513,7 +503,8 @@ void CooperativeTerms::UpdateObstacles(const BandSet& bands) {
   }
 }
 
-void CooperativeTerms::MarkPosesBehindSurfaces(const BandSet& bands) {
+void CooperativeTerms::FindNearestObstacles(const BandSet& bands) {
+  const int k_max = options_.obstacles_per_pose;
   const double r_cross = options_.obstacle_crossing_radius_m;
   const std::span<const Vec2> obstacles = data_.obstacles_in_map;
   // Beyond this from every point a pose is clear of them all (its clearance terms are zero on
@@ -523,33 +514,47 @@ void CooperativeTerms::MarkPosesBehindSurfaces(const BandSet& bands) {
                                terms_.human_obstacle.min_distance_m) +
                       terms_.penalty_epsilon;
   for (int a = 0; a < bands.num_agents(); ++a) {
-    uint8_t* behind = &behind_[static_cast<size_t>(a) * max_poses_];
-    behind[0] = 0;  // measured: where the agent is, is free
+    const size_t base = static_cast<size_t>(a) * max_poses_;
     const int n = bands.num_poses(a);
-    for (int i = 1; i < n; ++i) {
-      behind[i] = behind[i - 1];
-      if (r_cross <= 0.0 || obstacles.empty()) {
-        behind[i] = 0;
-        continue;
-      }
-      const double* p0 = bands.pose(a, i - 1);
+    for (int i = 0; i < n; ++i) {
+      // One pass over the points per pose: its k nearest, and whether the segment from the
+      // previous pose passes between two ends within r_cross of one (a crossing: a band that
+      // touches the surface at a pose and turns back has not gone through it).
       const double* p1 = bands.pose(a, i);
+      const Vec2 to{p1[0], p1[1]};
+      const double* p0 = bands.pose(a, i > 0 ? i - 1 : 0);
       const Vec2 from{p0[0], p0[1]};
-      const Vec2 seg{p1[0] - p0[0], p1[1] - p0[1]};
+      const Vec2 seg = to - from;
       const double len2 = seg.SquaredNorm();
+      const bool check_crossing = i > 0 && r_cross > 0.0;
       bool crossed = false;
-      double nearest2 = 1e300;
-      for (const Vec2& o : obstacles) {
-        const Vec2 rel = o - from;
-        const double u = len2 > 1e-18 ? std::clamp(rel.Dot(seg) / len2, 0.0, 1.0) : 0.0;
-        const Vec2 off = rel - u * seg;
-        // Only a pass between the ends crosses: a band that touches the surface at a pose and
-        // turns back has not gone through it.
-        if (u > 1e-9 && u < 1.0 - 1e-9 && off.SquaredNorm() < r_cross * r_cross) crossed = true;
-        nearest2 = std::min(nearest2, (o - Vec2{p1[0], p1[1]}).SquaredNorm());
+      int count = 0;
+      for (int o = 0; o < static_cast<int>(obstacles.size()); ++o) {
+        if (check_crossing && !crossed) {
+          const Vec2 rel = obstacles[o] - from;
+          const double u = len2 > 1e-18 ? std::clamp(rel.Dot(seg) / len2, 0.0, 1.0) : 0.0;
+          const Vec2 off = rel - u * seg;
+          crossed = u > 1e-9 && u < 1.0 - 1e-9 && off.SquaredNorm() < r_cross * r_cross;
+        }
+        const double d = (obstacles[o] - to).SquaredNorm();
+        if (count == k_max && d >= nearest_distance_[count - 1]) continue;
+        int pos = count < k_max ? count++ : count - 1;
+        while (pos > 0 && nearest_distance_[pos - 1] > d) {
+          nearest_distance_[pos] = nearest_distance_[pos - 1];
+          nearest_index_[pos] = nearest_index_[pos - 1];
+          --pos;
+        }
+        nearest_distance_[pos] = d;
+        nearest_index_[pos] = o;
       }
-      if (crossed) behind[i] ^= 1;
-      if (nearest2 > zone * zone) behind[i] = 0;
+      pose_nearest_count_[base + i] = count;
+      for (int k = 0; k < count; ++k) pose_nearest_[(base + i) * k_max + k] = nearest_index_[k];
+      // The measured pose 0 is free (the agent is there); then the side flips at each crossing,
+      // and a pose clear of every point is outside whatever it came through.
+      uint8_t behind = i == 0 || r_cross <= 0.0 ? 0 : behind_[base + i - 1];
+      if (crossed) behind ^= 1;
+      if (count == 0 || nearest_distance_[0] > zone * zone) behind = 0;
+      behind_[base + i] = behind;
     }
   }
 }

@@ -169,8 +169,9 @@ class CooperativeTerms final : public BandTermProvider {
   void AddHumanTerms(const BandGraph& graph, Problem& problem, int agent);
   void AddSocialTerms(const BandGraph& graph, Problem& problem, int agent);
   void UpdateObstacles(const BandSet& bands);
-  // behind_ for every pose of every band (CooperativeTermsOptions::obstacle_crossing_radius_m).
-  void MarkPosesBehindSurfaces(const BandSet& bands);
+  // For every pose of every band: its obstacles_per_pose nearest obstacle points and behind_
+  // (CooperativeTermsOptions::obstacle_crossing_radius_m), in one pass over the points.
+  void FindNearestObstacles(const BandSet& bands);
   void UpdateMovingObstacles(const BandGraph& graph);
   int FindInput(uint64_t id) const;
   // Smallest surface distance of human bands k and l over their common poses 1.. .
@@ -226,8 +227,12 @@ class CooperativeTerms final : public BandTermProvider {
   // Nearest-k scratch, sized once.
   std::vector<int> nearest_index_;
   std::vector<double> nearest_distance_;
-  // [agent * max_poses + i]: pose i of the agent's band is behind a surface (sized once).
+  // [agent * max_poses + i]: pose i of the agent's band is behind a surface, and how many nearest
+  // obstacle points it has in pose_nearest_ ([(agent * max_poses + i) * obstacles_per_pose + k],
+  // nearest first). Sized once.
   std::vector<uint8_t> behind_;
+  std::vector<int> pose_nearest_count_;
+  std::vector<int> pose_nearest_;
 };
 
 // Position on a predicted path at time t after the stamp: linear interpolation from the
