@@ -9,12 +9,19 @@ namespace {
 // delay between reading the loop's time and draining its inputs: stale at once, whatever the
 // monotone age says (a large step is no moment to keep driving on old data).
 constexpr Duration kMaxArrivalLead{1'000'000'000};  // 1 s
+// How far before the previous check an arrival may lie without counting as a step back (see the
+// class comment): a poll period (5 ms) plus a reader thread's preemption on a loaded machine.
+// A real step back smaller than this makes arrivals look up to this much older than they are:
+// an early stop at worst.
+constexpr Duration kLateArrivalTolerance{100'000'000};  // 0.1 s
 
 }  // namespace
 
-Time InputFreshness::Monotone(Time t) {
+Time InputFreshness::Monotone(Time t) { return Bridge(t, Duration{}); }
+
+Time InputFreshness::Bridge(Time t, Duration tolerance) {
   Time m = t + offset_;
-  if (!last_check_.IsZero() && m < last_check_) {
+  if (!last_check_.IsZero() && m < last_check_ - tolerance) {
     const Time bridged = last_check_ + last_period_;
     offset_ = offset_ + (bridged - m);
     m = bridged;
@@ -27,7 +34,7 @@ void InputFreshness::Record(Time t, Arrival* a) {
     *a = Arrival{};
     return;
   }
-  *a = Arrival{t, Monotone(t), true};
+  *a = Arrival{t, Bridge(t, kLateArrivalTolerance), true};
 }
 
 Time InputFreshness::Check(Time now) {

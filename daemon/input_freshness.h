@@ -20,12 +20,19 @@ struct FreshnessOptions {
 };
 
 // Arrival times and checks are on the loop's clock, which may step (NTP, a replay's clock).
-// Ages are measured on a monotone version of it: a backward step, seen as an arrival or a check
-// earlier than the previous check (nothing on an unstepped loop clock is: arrivals are taken
-// after the previous check's time was read), is bridged by assuming one more period of the
-// last length has passed. Without that, arrivals from before a step back of d would count as
-// fresh for d + timeout after they arrived (a robot driving on for 1.15 s without odometry).
-// Counting a bridged period too many errs towards an early stop, never a late one.
+// Ages are measured on a monotone version of it: a backward step, seen as a check earlier than
+// the previous check, or as an arrival more than kLateArrivalTolerance earlier than it, is
+// bridged by assuming one more period of the last length has passed. Without that, arrivals
+// from before a step back of d would count as fresh for d + timeout after they arrived (a robot
+// driving on for 1.15 s without odometry). Counting a bridged period too many errs towards an
+// early stop, never a late one.
+// An arrival a little before the previous check is no step: the loop reads the cycle's time
+// before it drains, and some samples are drained after that check (scans that came within one
+// poll before the tick wait until after the publication; a reader thread can be preempted
+// between taking the arrival time and queuing the sample). Bridging on those made the monotone
+// time run ahead of the clock by a period each time, up to twice as fast with scans at 200 Hz,
+// so every age and the BLOCKED timer ran fast too (daemon_publisher_faults_test went BLOCKED
+// with "human tracks stale (14.29 s old)" a few seconds after a 2 s outage).
 class InputFreshness {
  public:
   explicit InputFreshness(const FreshnessOptions& options) : options_(options) {}
@@ -68,6 +75,8 @@ class InputFreshness {
   };
   // `t` on the monotone loop time; notices a backward step.
   Time Monotone(Time t);
+  // The same, counting only a step back of more than `tolerance` before the last check.
+  Time Bridge(Time t, Duration tolerance);
   void Record(Time t, Arrival* a);
   Time Check(Time now);  // Monotone(now), and remembers it as the last check
   bool Stale(const Arrival& a, Time now, Time now_monotone, double timeout_s) const;

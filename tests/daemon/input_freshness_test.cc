@@ -114,5 +114,34 @@ TEST(InputFreshness, ArrivalJustAfterTheCyclesTimeIsFresh) {
   EXPECT_FALSE(f.AllFresh(t0 + Duration::FromSeconds(0.29)));
 }
 
+// The daemon's order of events with fast scans: each cycle checks at its tick, then drains a
+// scan that arrived 2 ms before the tick (the sleeper leaves it until after the publication),
+// and odometry arrives every 20 ms. No clock stepped, so the loop time stays the clock's time,
+// and ages are real: 60 s of this must not make 60 s look like 120 s (it did: every late scan
+// counted as a step back and moved the loop time a period ahead).
+TEST(InputFreshness, ScansDrainedAfterTheCheckAreNoClockStep) {
+  InputFreshness f(FreshnessOptions{});
+  const Time t0 = Time::FromSeconds(100);
+  const Duration period = Duration::FromSeconds(0.1);
+  const Duration odom_period = Duration::FromSeconds(0.02);
+  for (int k = 0; k < 600; ++k) {
+    const Time tick = t0 + period * k;
+    if (k > 0) {
+      ASSERT_TRUE(f.AllFresh(tick)) << k << ": " << f.StaleReason(tick);
+      ASSERT_NEAR((f.LoopTime(tick) - tick).Seconds(), 0.0, 1e-9) << k;
+    }
+    f.ScanArrived(tick - Duration::FromMilliseconds(2));
+    f.TracksArrived(tick - Duration::FromMilliseconds(30));  // a reader preempted for 30 ms
+    for (int j = 0; j < 5; ++j) f.OdomArrived(tick + Duration::FromMilliseconds(1) + odom_period * j);
+  }
+  // And the tracks stop: stale 0.5 s after their last arrival, by the clock.
+  const Time last_tracks = t0 + period * 599 - Duration::FromMilliseconds(30);
+  const Time check = t0 + period * 604;
+  f.OdomArrived(check - Duration::FromMilliseconds(1));
+  f.ScanArrived(check - Duration::FromMilliseconds(1));
+  ASSERT_NEAR((check - last_tracks).Seconds(), 0.53, 1e-9);
+  EXPECT_EQ(f.StaleReason(check), "human tracks stale (0.53 s old, timeout 0.50 s)");
+}
+
 }  // namespace
 }  // namespace coopnav::daemon
