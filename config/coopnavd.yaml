@@ -45,8 +45,16 @@ loop:
   rate_hz: 10.0                             # planning loop rate, 1..50 Hz
   planning_budget_fraction: 0.7             # share of the period the optimiser may use, 0.1..0.95
   status_summary_hz: 1.0                    # periodic status summaries [dynamic]
-  realtime_priority: 0                      # SCHED_FIFO priority for the loop, 1..99; 0 = off
+  realtime_priority: 50                     # SCHED_FIFO priority for the loop, 1..99; 0 = off.
+                                            # Needs root, CAP_SYS_NICE or an RLIMIT_RTPRIO this
+                                            # high (the unit sets LimitRTPRIO=80); without it
+                                            # coopnavd says so and runs with normal scheduling.
+                                            # Only with it is the command's p99 latency within
+                                            # plan + 2 ms on a loaded 2-core computer (daemon.md)
   cpu_affinity: -1                          # pin the loop thread to this CPU; -1 = no pinning
+  memory_trim_period_s: 10.0                # the loop gives the free pages inside glibc's
+                                            # arenas back to the system this often (malloc_trim:
+                                            # fragmentation made RSS grow in steps), s; 0 = never
 
 safety:                                     # [dynamic] every key of this section
   # the robot stops within one cycle if an input is older than its timeout

@@ -3,7 +3,7 @@
 # systemd notification and signal handling.
 add_library(coopnav_daemon_core STATIC
   approach_guard.cc command_limiter.cc fixed_rate_loop.cc input_freshness.cc nav_state_machine.cc
-  signals.cc systemd_notify.cc daemon_options.cc)
+  malloc_policy.cc signals.cc systemd_notify.cc daemon_options.cc)
 coopnav_common_settings(coopnav_daemon_core)
 target_link_libraries(coopnav_daemon_core PUBLIC coopnav_common coopnav_transport PRIVATE PkgConfig::COOPNAV_SYSTEMD)
 

@@ -27,6 +27,7 @@
 #include "daemon/config_loader.h"
 #include "daemon/fixed_rate_loop.h"
 #include "daemon/loop_timing.h"
+#include "daemon/malloc_policy.h"
 #include "daemon/navigator.h"
 #include "daemon/replay.h"
 #include "daemon/runtime_parameters.h"
@@ -46,6 +47,8 @@ constexpr int kExitDds = 3;
 // How often the waiting loop looks for new inputs: scans and tracks come at 10-40 Hz, so a
 // few milliseconds keep the map current for the snapshot without busy-waiting.
 constexpr Duration kInputPollPeriod = Duration::FromMilliseconds(5);
+// Memory is only trimmed when the next tick is at least this far away (a trim took 1-2 ms).
+constexpr Duration kTrimMinSlack = Duration::FromMilliseconds(20);
 
 void SetUpRealtime(const LoopOptions& loop) {
   if (loop.cpu_affinity >= 0) {
@@ -65,7 +68,8 @@ void SetUpRealtime(const LoopOptions& loop) {
     const int rc = pthread_setschedparam(pthread_self(), SCHED_FIFO, &param);
     if (rc != 0) {
       spdlog::warn("loop: SCHED_FIFO priority {} not permitted ({}); running with normal "
-                   "scheduling (grant CAP_SYS_NICE or LimitRTPRIO= in the unit)",
+                   "scheduling (grant CAP_SYS_NICE or LimitRTPRIO= in the unit; "
+                   "loop.realtime_priority: 0 asks for none)",
                    loop.realtime_priority, std::strerror(rc));
     } else {
       spdlog::info("loop: SCHED_FIFO priority {}", loop.realtime_priority);
@@ -166,6 +170,9 @@ void RunLoop(const NavigatorOptions& options, Endpoints& io, Navigator& nav, con
   uint64_t reported_overruns = 0;
   Time last_overrun_log;
   NavState last_state = NavState::kIdle;
+  const Duration trim_period = Duration::FromSeconds(options.daemon.loop.memory_trim_period_s);
+  Time next_trim = steady.Now() + trim_period;
+  Duration longest_trim;
   while (!stop.load(std::memory_order_acquire)) {
     const FixedRateLoop::Tick tick = loop.WaitForNextTick();
     // The cycle's stamp is taken when its inputs are: the command's stamp says how old the data
@@ -232,6 +239,23 @@ void RunLoop(const NavigatorOptions& options, Endpoints& io, Navigator& nav, con
     }
     // What arrived during the cycle; also when it overran and the loop does not sleep.
     feed_perception();
+    // Free pages inside the allocator's arenas go back to the system every memory_trim_period_s
+    // (daemon/malloc_policy.h), here in the loop's own slack after the publication rather than
+    // on another thread: malloc_trim holds each arena's lock while it walks it, and a
+    // normal-priority thread preempted there (it took 15 ms on the loaded machine) would stall
+    // this real-time thread at its next allocation.
+    if (trim_period.ns > 0 && tick.started >= next_trim &&
+        tick.scheduled + loop.period() - steady.Now() > kTrimMinSlack) {
+      next_trim = tick.started + trim_period;
+      const Time start = steady.Now();
+      ReleaseFreeMemory();
+      const Duration took = steady.Now() - start;
+      if (took > longest_trim) {  // a new longest only: a handful of lines per run
+        longest_trim = took;
+        spdlog::info("malloc: returning free arena pages took {:.2f} ms (longest so far)",
+                     took.Milliseconds());
+      }
+    }
     if (watchdog.Due(tick.started)) notifier.Watchdog();
     if (t != nullptr) {
       t->done_ns = steady.Now().ns;
@@ -310,6 +334,8 @@ void Reload(const std::string& path, LoadedConfig* running,
 }
 
 int Main(int argc, char** argv) {
+  // Before anything can start a thread (daemon/malloc_policy.h: why).
+  const MallocPolicyResult malloc_policy = ApplyMallocPolicy(MallocPolicy{});
   CLI::App app{"coopnavd: cooperative navigation among people (Fast DDS, ROS 2 topics)."};
   std::string config = "/etc/coopnav/coopnavd.yaml";
   std::string check_config;
@@ -367,6 +393,7 @@ int Main(int argc, char** argv) {
     return 0;
   }
   if (domain_override >= 0) options.daemon.dds.domain_id = domain_override;
+  spdlog::info("malloc: {}", malloc_policy.reason);
   if (!replay.input_path.empty()) {
     ReplaySummary summary;
     std::string error;

@@ -99,6 +99,7 @@ DaemonOptions ReadDaemonOptions(OptionsReader& root, const std::string& config_d
   o.loop.status_summary_hz = loop.GetDouble("status_summary_hz", 0.1, 10.0);
   o.loop.realtime_priority = static_cast<int>(loop.GetInt("realtime_priority", 0, 99));
   o.loop.cpu_affinity = static_cast<int>(loop.GetInt("cpu_affinity", -1, 1023));
+  o.loop.memory_trim_period_s = loop.GetDouble("memory_trim_period_s", 0.0, 3600.0);
 
   OptionsReader s = root.Child("safety");
   o.freshness.odom_timeout_s = s.GetDouble("odom_timeout_s", 0.01, 5.0);

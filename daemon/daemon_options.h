@@ -40,6 +40,7 @@ struct LoopOptions {
   double status_summary_hz = 1.0;
   int realtime_priority = 0;             // SCHED_FIFO priority 1..99; 0 = normal scheduling
   int cpu_affinity = -1;                 // pin the loop to this CPU; -1 = no pinning
+  double memory_trim_period_s = 10.0;    // free arena pages back to the OS this often; 0 = never
 };
 
 struct DaemonOptions {

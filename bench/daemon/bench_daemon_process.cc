@@ -14,8 +14,9 @@
 //   odom_to_cmd_p50_ms / _p99_ms  odometry write here -> the first command computed from it
 //        arrives here: adds the wait for the next 10 Hz cycle (0..100 ms by design);
 //   rss_mb, hwm_mb                coopnavd's VmRSS at the end and VmHWM (peak), from /proc.
-// The second argument is the loop's scheduling: 0 = normal (CFS), 1 = loop.realtime_priority 50
-// (SCHED_FIFO; needs root or LimitRTPRIO), 2 = that and loop.cpu_affinity 1. The variants of one
+// The second argument is the loop's scheduling: 0 = normal (CFS, loop.realtime_priority 0),
+// 1 = the shipped loop.realtime_priority 50 (SCHED_FIFO; needs root or LimitRTPRIO), 2 = that
+// and loop.cpu_affinity 1. The variants of one
 // people count run back to back, so they see the same machine load.
 // coopnavd runs with --loop-timing, and its per-cycle phases (daemon/loop_timing.h) are joined
 // with the commands by stamp, all on the daemon's clocks except the DDS leg:
@@ -78,7 +79,7 @@ std::string WriteConfig(int realtime) {
   set("profiles_dir: ", "profiles_dir: " + dir);
   set("cmd_vel_stamped: false", "cmd_vel_stamped: true");
   set("status_summary_hz: 1.0", "status_summary_hz: 10.0");
-  if (realtime >= 1) set("realtime_priority: 0 ", "realtime_priority: 50 ");
+  if (realtime == 0) set("realtime_priority: 50 ", "realtime_priority: 0 ");  // shipped: 50
   if (realtime >= 2) set("cpu_affinity: -1 ", "cpu_affinity: 1 ");
   // Investigations: COOPNAV_BENCH_EDIT="from=>to;from=>to" edits the configuration further
   // (e.g. "roadmap_max_vertices: 10000=>roadmap_max_vertices: 2000").

@@ -59,7 +59,7 @@ struct Args {
   double rate_multiplier = 10.0;
   int domain = 203;
   double warmup_s = 10.0;
-  int realtime = 0;          // 1: loop.realtime_priority 50 (SCHED_FIFO); 2: and cpu_affinity 1
+  int realtime = 1;  // 0: loop.realtime_priority 0; 1: shipped (50, SCHED_FIFO); 2: and cpu_affinity 1
   std::string daemon_log = "";   // coopnavd's stderr (default /tmp/bench_soak_<pid>_coopnavd.log)
   std::string loop_timing = "";  // keep coopnavd's --loop-timing CSV here
 };
@@ -72,8 +72,9 @@ void PrintHelp() {
       "  --humans N           people walking in the hall (default 20)\n"
       "  --rate-multiplier K  inputs at K x (odom 50 Hz, scan 20 Hz, tracks 20 Hz) (default 10)\n"
       "  --domain D           DDS domain (default 203)\n"
-      "  --realtime R         0 normal scheduling, 1 loop.realtime_priority 50 (SCHED_FIFO),\n"
-      "                       2 that and loop.cpu_affinity 1 (default 0)\n"
+      "  --realtime R         0 normal scheduling (loop.realtime_priority 0), 1 the shipped\n"
+      "                       loop.realtime_priority 50 (SCHED_FIFO), 2 that and\n"
+      "                       loop.cpu_affinity 1 (default 1)\n"
       "  --daemon-log FILE    coopnavd's log, with malloc statistics every 10 s\n"
       "                       (default /tmp/bench_soak_<pid>_coopnavd.log)\n"
       "  --loop-timing FILE   keep coopnavd's per-cycle phase times (CSV) in FILE\n"
@@ -134,7 +135,7 @@ std::string WriteConfig(int realtime) {
   set("profiles_file: ", "profiles_file: " + dir);
   set("profiles_dir: ", "profiles_dir: " + dir);
   set("status_summary_hz: 1.0", "status_summary_hz: 10.0");
-  if (realtime >= 1) set("realtime_priority: 0 ", "realtime_priority: 50 ");
+  if (realtime == 0) set("realtime_priority: 50 ", "realtime_priority: 0 ");  // shipped: 50
   if (realtime >= 2) set("cpu_affinity: -1 ", "cpu_affinity: 1 ");
   const std::string path = "/tmp/bench_soak_" + std::to_string(getpid()) + ".yaml";
   std::ofstream(path) << text;
