@@ -4,7 +4,8 @@
 #   Builds a GoogleTest binary into build/bin/tests. Plain tests are registered one ctest entry
 #   per TEST (gtest_discover_tests). DDS tests are registered as one ctest entry per binary and
 #   given a domain id of their own in COOPNAV_TEST_DOMAIN_ID (0..232), so `ctest -j2` never lets
-#   two tests discover each other.
+#   two tests discover each other; cmake/run_on_free_dds_domain.sh moves a test to another free
+#   domain while a second build tree on the host runs the same test.
 set(COOPNAV_NEXT_TEST_DOMAIN 10 CACHE INTERNAL "")
 set_property(GLOBAL PROPERTY COOPNAV_NEXT_TEST_DOMAIN 10)
 
@@ -27,7 +28,10 @@ function(coopnav_add_test)
     endif()
     math(EXPR next "${domain} + 1")
     set_property(GLOBAL PROPERTY COOPNAV_NEXT_TEST_DOMAIN ${next})
-    add_test(NAME ${ARG_NAME} COMMAND ${ARG_NAME})
+    # Another build tree's tests use the same numbers: the wrapper moves to a free domain.
+    add_test(NAME ${ARG_NAME}
+             COMMAND ${PROJECT_SOURCE_DIR}/cmake/run_on_free_dds_domain.sh ${domain}
+                     $<TARGET_FILE:${ARG_NAME}>)
     set_tests_properties(${ARG_NAME} PROPERTIES
       ENVIRONMENT "COOPNAV_TEST_DOMAIN_ID=${domain};SKIP_DEFAULT_XML_FILE=1"
       TIMEOUT ${ARG_TIMEOUT} LABELS "dds;${ARG_LABELS}")

@@ -31,8 +31,8 @@ struct FreshnessOptions {
 // poll before the tick wait until after the publication; a reader thread can be preempted
 // between taking the arrival time and queuing the sample). Bridging on those made the monotone
 // time run ahead of the clock by a period each time, up to twice as fast with scans at 200 Hz,
-// so every age and the BLOCKED timer ran fast too (daemon_publisher_faults_test went BLOCKED
-// with "human tracks stale (14.29 s old)" a few seconds after a 2 s outage).
+// so every age and the BLOCKED timer ran fast too (input_freshness_test,
+// ScansDrainedAfterTheCheckAreNoClockStep).
 class InputFreshness {
  public:
   explicit InputFreshness(const FreshnessOptions& options) : options_(options) {}

@@ -11,7 +11,8 @@ get_property(_coopnav_package_domain GLOBAL PROPERTY COOPNAV_NEXT_TEST_DOMAIN)
 math(EXPR _coopnav_next_domain "${_coopnav_package_domain} + 1")
 set_property(GLOBAL PROPERTY COOPNAV_NEXT_TEST_DOMAIN ${_coopnav_next_domain})
 add_test(NAME packaging_package_test
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+         COMMAND ${PROJECT_SOURCE_DIR}/cmake/run_on_free_dds_domain.sh ${_coopnav_package_domain}
+                 ${CMAKE_CURRENT_SOURCE_DIR}/package_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 set_tests_properties(packaging_package_test PROPERTIES TIMEOUT 120 LABELS "package;dds"
   ENVIRONMENT "COOPNAV_TEST_DOMAIN_ID=${_coopnav_package_domain}"
   # cpack writes _CPack_Packages/ in the build tree: never two at once.

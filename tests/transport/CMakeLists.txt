@@ -11,9 +11,11 @@ math(EXPR _next "${_domain} + 2")
 set_property(GLOBAL PROPERTY COOPNAV_NEXT_TEST_DOMAIN ${_next})
 math(EXPR _domain2 "${_domain} + 1")
 add_test(NAME transport_two_process_test
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/two_process_test.sh ${CMAKE_BINARY_DIR}/bin ${_domain})
+         COMMAND ${PROJECT_SOURCE_DIR}/cmake/run_on_free_dds_domain.sh ${_domain}
+                 ${CMAKE_CURRENT_SOURCE_DIR}/two_process_test.sh ${CMAKE_BINARY_DIR}/bin ${_domain})
 add_test(NAME transport_two_process_shm_test
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/two_process_test.sh ${CMAKE_BINARY_DIR}/bin ${_domain2}
+         COMMAND ${PROJECT_SOURCE_DIR}/cmake/run_on_free_dds_domain.sh ${_domain2}
+                 ${CMAKE_CURRENT_SOURCE_DIR}/two_process_test.sh ${CMAKE_BINARY_DIR}/bin ${_domain2}
                  --profiles-file ${PROJECT_SOURCE_DIR}/config/dds/coopnav_profiles.xml --profile coopnav_shm)
 set_tests_properties(transport_two_process_test transport_two_process_shm_test PROPERTIES
   TIMEOUT 60 LABELS dds ENVIRONMENT SKIP_DEFAULT_XML_FILE=1)

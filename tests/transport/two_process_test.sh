@@ -4,7 +4,8 @@
 # contents (it exits non-zero otherwise). Usage: two_process_test.sh BIN_DIR DOMAIN [PROFILE_ARGS]
 set -euo pipefail
 bin=$1
-domain=$2
+# The domain run_on_free_dds_domain.sh chose, if it ran us; else the one given.
+domain=${COOPNAV_TEST_DOMAIN_ID:-$2}
 shift 2
 "$bin/coopnav_dds_sub" --domain "$domain" --reliable --expect-tracks 300 --expect-scans 120 \
   --timeout 30 "$@" &
