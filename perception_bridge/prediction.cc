@@ -278,6 +278,18 @@ PredictionMode HumanPredictor::Select(const PredictionContext& ctx, const Filter
   if (moving) {
     const Vec2 to_robot = ctx.robot_pose.Position() - h.pose.Position();
     const double d = to_robot.Norm();
+    // An encounter in progress keeps its prediction until the person has walked past the goal
+    // chosen behind the robot: beside the robot the two no longer face each other, and a
+    // constant-velocity prediction of a person stepping aside ran into the corridor's walls
+    // (corridor seed 4: proposals through the wall, the person stepping back towards the robot
+    // it was passing, 0.39 m).
+    if (const std::optional<Vec2> goal = behind_.GoalOf(h.uid);
+        goal && d <= options_.interaction_range_m) {
+      const Vec2 to_goal = *goal - h.pose.Position();
+      if (to_goal.Norm() > options_.goal_reached_m && to_goal.Dot(h.velocity_mps) > 0.0) {
+        return PredictionMode::kBehindRobot;
+      }
+    }
     if (d > 1e-6 && d <= options_.interaction_range_m) {
       const double bearing = std::atan2(to_robot.y, to_robot.x);
       const double human_off = std::abs(NormalizeAngle(bearing - h.pose.theta));

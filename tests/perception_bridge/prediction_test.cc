@@ -189,6 +189,38 @@ TEST_F(PolicyFixture, FacingEachOtherInACorridorIsBehindRobot) {
   EXPECT_NEAR(p.behind_robot().GoalOf(h.uid)->x, 9.0 + 3.0 * 5.0 / std::hypot(5.0, 0.2), 1e-9);
 }
 
+// Beside the robot the two no longer face each other; the encounter keeps its goal behind the
+// robot until the person has walked past it (a constant-velocity prediction of someone stepping
+// aside runs into the wall).
+TEST_F(PolicyFixture, EncounterKeepsBehindRobotWhileThePersonPasses) {
+  HumanPredictor p(o);
+  ASSERT_EQ(p.SetStaticMap(testing::StraightCorridor()), CycleStatus::kOk);
+  const Pose2D robot{9.0, 5.0, std::numbers::pi};
+  const FilteredTrack first = Walking(1, {4.0, 5.2}, {1.0, 0.0});
+  std::vector<HumanPrediction> out;
+  p.Predict(Time::FromSeconds(5.0), robot, {&first, 1}, out);
+  ASSERT_EQ(out[0].used, PredictionMode::kBehindRobot);
+  const Vec2 goal = *p.behind_robot().GoalOf(first.uid);
+  // Stepping aside next to the robot, 95 degrees off the line to it (limit 45).
+  const FilteredTrack beside = Walking(1, {8.7, 5.6}, {0.8, 0.5});
+  EXPECT_EQ(p.Select(Ctx(robot), beside), PredictionMode::kBehindRobot);
+  p.Predict(Time::FromSeconds(9.0), robot, {&beside, 1}, out);
+  ASSERT_EQ(out[0].used, PredictionMode::kBehindRobot);
+  for (const auto& q : out[0].trajectory.points) {
+    EXPECT_GT(q.pose.y, 4.0) << q.time_from_start.Seconds();  // inside the corridor
+    EXPECT_LT(q.pose.y, 6.0) << q.time_from_start.Seconds();
+  }
+  EXPECT_GT(out[0].trajectory.points.back().pose.x, 11.0);  // on towards the goal
+  // A new person beside the robot has no encounter: constant velocity, as before.
+  EXPECT_EQ(p.Select(Ctx(robot), Walking(2, {8.7, 5.6}, {0.8, 0.5})),
+            PredictionMode::kConstantVelocity);
+  // Turned back, or past the goal: the encounter is over.
+  EXPECT_EQ(p.Select(Ctx(robot), Walking(1, {8.7, 5.6}, {-1.0, 0.0})),
+            PredictionMode::kConstantVelocity);
+  EXPECT_EQ(p.Select(Ctx(robot), Walking(1, {goal.x + 0.6, 5.0}, {1.0, 0.0})),
+            PredictionMode::kConstantVelocity);
+}
+
 TEST_F(PolicyFixture, SameEncounterInOpenSpaceIsConstantVelocity) {
   HumanPredictor p(o);
   ASSERT_EQ(p.SetStaticMap(testing::OpenSpace()), CycleStatus::kOk);
