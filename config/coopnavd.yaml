@@ -286,6 +286,16 @@ planner:
   # count as behind it, where the clearance terms grow with the depth instead of pushing them on
   # into the wall. About the cells' half diagonal; 0 = off. [0, 1] m
   obstacle_crossing_radius_m: 0.04
+  # Keep right (paper Fig. 1: the robot moves to its right well before the person is near): the
+  # robot's via-points move this far to the right of the global path at the poses where a
+  # person with a band walks head-on towards the robot in its lane (within ~25 degrees; a
+  # crossing person, as at the door, has a side already), until that person is 1-2 m behind,
+  # times the robot's share of the avoidance (robot_takes_load, ratio 8: 8/9 of it; equal 1/2;
+  # rude 1/9). Without it the head-on encounter is laterally symmetric and the robot stopped in
+  # the middle of the corridor until the safety term acted. Corridor seeds 1-20 (lockstep): 0
+  # -> 0.45 m: moved aside at 3 m min 0.005 -> 0.385 m, backward max 0.57 -> 0.25 m, person's
+  # delay 12.6 -> 5.6 s, min surface 0.610 -> 0.622 m; door 16/20 both. [0, 2] m
+  pass_right_m: 0.45
   max_tracked_humans: 64        # input buffers sized for this many humans [1, 10000]
   # A human that comes without a predicted path gets a constant-velocity one:
   prediction_horizon_s: 5.0     # [0.5, 30] s (the references' 5 s)

@@ -139,6 +139,7 @@ PlannerOptions ReadPlannerOptions(OptionsReader& r) {
   o.human_pair_relevance_m = r.GetDouble("human_pair_relevance_m", 0.0, 100.0);
   o.human_pair_hysteresis_m = r.GetDouble("human_pair_hysteresis_m", 0.0, 10.0);
   o.obstacle_crossing_radius_m = r.GetDouble("obstacle_crossing_radius_m", 0.0, 1.0);
+  o.pass_right_m = r.GetDouble("pass_right_m", 0.0, 2.0);
   o.max_tracked_humans = static_cast<int>(r.GetInt("max_tracked_humans", 1, 10000));
   o.prediction_horizon_s = r.GetDouble("prediction_horizon_s", 0.5, 30.0);
   o.prediction_samples = static_cast<int>(r.GetInt("prediction_samples", 1, 100));
@@ -178,6 +179,7 @@ CooperativePlanner::CooperativePlanner(const RobotProfile& robot, const PlannerO
   terms_options.human_pair_relevance_m = options_.human_pair_relevance_m;
   terms_options.human_pair_hysteresis_m = options_.human_pair_hysteresis_m;
   terms_options.obstacle_crossing_radius_m = options_.obstacle_crossing_radius_m;
+  terms_options.pass_right_m = options_.pass_right_m;
   const auto [robot_scale, human_scale] = BandScales(options_.effort, options_.effort_ratio);
   terms_options.robot_band_scale = robot_scale;
   terms_options.human_band_scale = human_scale;

@@ -59,6 +59,7 @@ struct PlannerOptions {
   double human_pair_relevance_m = 1.0;
   double human_pair_hysteresis_m = 0.5;
   double obstacle_crossing_radius_m = 0.04;  // see CooperativeTermsOptions
+  double pass_right_m = 0.45;                // see CooperativeTermsOptions
   int max_tracked_humans = 64;        // buffers sized for this many input humans
   double prediction_horizon_s = 5.0;  // constant-velocity prediction when a human has none
   int prediction_samples = 10;

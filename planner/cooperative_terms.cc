@@ -81,6 +81,24 @@ Vec2 NearestPointOnPolyline(std::span<const Vec2> polyline, Vec2 p) {
   return best;
 }
 
+Vec2 PolylineTangentNear(std::span<const Vec2> polyline, Vec2 p) {
+  Vec2 best{1.0, 0.0};
+  double best_d2 = std::numeric_limits<double>::infinity();
+  for (size_t k = 1; k < polyline.size(); ++k) {
+    const Vec2 a = polyline[k - 1];
+    const Vec2 ab = polyline[k] - a;
+    const double len2 = ab.SquaredNorm();
+    if (len2 < 1e-12) continue;
+    const double f = std::clamp((p - a).Dot(ab) / len2, 0.0, 1.0);
+    const double d2 = (a + f * ab - p).SquaredNorm();
+    if (d2 < best_d2) {
+      best_d2 = d2;
+      best = (1.0 / std::sqrt(len2)) * ab;
+    }
+  }
+  return best;
+}
+
 CooperativeTerms::CooperativeTerms(const TermsOptions& terms,
                                    const CooperativeTermsOptions& options, int max_agents,
                                    int max_poses)
@@ -451,13 +469,18 @@ void CooperativeTerms::Update(const CycleInput& /*input*/, const BandGraph& grap
   if (holonomic_start_ != nullptr) holonomic_start_->set_reference_velocity(v0);
   if (holonomic_goal_ != nullptr) holonomic_goal_->set_reference_velocity({data_.goal_speed_mps, 0.0, 0.0});
 
-  // Via-points: the robot's on the local path nearest to each pose; a human's on its predicted
-  // path at the pose's time (it keeps its timing unless the optimiser finds a reason).
+  // Via-points: the robot's on the local path nearest to each pose (moved right while a person
+  // walks towards it, pass_right_m); a human's on its predicted path at the pose's time (it
+  // keeps its timing unless the optimiser finds a reason).
+  const double scale_sum = options_.robot_band_scale + options_.human_band_scale;
+  const double pass_right =
+      scale_sum > 0.0 ? options_.pass_right_m * options_.human_band_scale / scale_sum : 0.0;
   for (const ViaSlot& via : via_slots_) {
     const double* p = bands.pose(via.agent, via.pose);
     Vec2 target{p[0], p[1]};
     if (via.agent == 0) {
       target = NearestPointOnPolyline(data_.local_path_in_map, target);
+      if (pass_right > 0.0) target = target + pass_right * PassRightShift(graph, target, via.pose);
     } else {
       const int idx = human_slots_[via.agent - 1].input_index;
       if (idx >= 0) {
@@ -474,6 +497,37 @@ void CooperativeTerms::Update(const CycleInput& /*input*/, const BandGraph& grap
   }
   UpdateObstacles(bands);
   UpdateMovingObstacles(graph);
+}
+
+Vec2 CooperativeTerms::PassRightShift(const BandGraph& graph, Vec2 via, int pose) const {
+  // Full shift until the person is kPassFullUntilM behind the via-point, none from
+  // kPassNoneFromM behind: the robot keeps right through the pass and returns after it.
+  constexpr double kPassFullUntilM = -1.0;
+  constexpr double kPassNoneFromM = -2.0;
+  constexpr double kTowardsMps = 0.2;  // walking towards the robot at least this fast
+  constexpr double kCosHeadOn = 0.9;
+  const Vec2 tangent = PolylineTangentNear(data_.local_path_in_map, via);
+  const Vec2 right{tangent.y, -tangent.x};
+  double f = 0.0;
+  for (int a = 1; a < graph.num_agents(); ++a) {
+    const int idx = human_slots_[a - 1].input_index;
+    if (idx < 0) continue;
+    const PlannerHuman& h = data_.humans[idx];
+    const Vec2 v{h.velocity_in_map.vx, h.velocity_in_map.vy};
+    if (v.Dot(tangent) > -kTowardsMps) continue;
+    // Head-on only: the predicted walk within ~25 degrees of straight against the path (as
+    // cycle.cc's IsHeadOn). A person crossing or turning has a side already (the door: through
+    // it and on to the robot's right; keeping right there cost 5 of 20 seeds).
+    if (!h.predicted_path.empty()) {
+      const Vec2 walk = h.predicted_path.back().position - h.pose_in_map.Position();
+      if (walk.Dot(tangent) > -kCosHeadOn * walk.Norm()) continue;
+    }
+    const Vec2 at = PredictedPositionAt(h.pose_in_map.Position(), h.predicted_path, grid_times_[pose]);
+    if (std::abs((at - via).Dot(right)) > kPassLaneHalfWidthM) continue;
+    const double along = (at - via).Dot(tangent);
+    f = std::max(f, std::clamp((along - kPassNoneFromM) / (kPassFullUntilM - kPassNoneFromM), 0.0, 1.0));
+  }
+  return f * right;
 }
 
 void CooperativeTerms::UpdateObstacles(const BandSet& bands) {

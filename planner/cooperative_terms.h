@@ -69,6 +69,10 @@ struct PlannerHuman {
   std::span<const PredictedSample> predicted_path;  // times after the cycle's stamp
 };
 
+// Half width of the robot's lane for pass_right_m: a person predicted farther to the side of a
+// robot via-point at that pose's time is not walking towards the robot.
+inline constexpr double kPassLaneHalfWidthM = 1.5;
+
 struct CooperativeTermsOptions {
   int obstacles_per_pose = 3;         // nearest obstacle points per band pose
   int moving_obstacles_per_pose = 2;  // nearest humans without a band per robot pose
@@ -88,6 +92,15 @@ struct CooperativeTermsOptions {
   // it (until a segment crosses back, or the pose is clear of every obstacle) and their
   // clearance terms count the depth (human_obstacle_term.h). 0 = off.
   double obstacle_crossing_radius_m = 0.04;
+  // Keep right: the robot's via-points move this far to the right of the local path at the
+  // poses where a person with a band walks head-on towards the robot (predicted walk within
+  // ~25 degrees of straight against the path) in its lane (within kPassLaneHalfWidthM of the
+  // via-point at that pose's time) and has not yet passed it by more
+  // than 1 m (fading out by 2 m behind), times the robot's share of the avoidance under the
+  // effort preset, h / (r + h) of the band scales (robot_takes_load with ratio 8: 8/9). The
+  // head-on encounter is otherwise laterally symmetric: the robot had no reason to move aside
+  // before the safety term acted, at the encounter itself, and stopped in the middle. 0 = off.
+  double pass_right_m = 0.45;
 };
 
 // Data for one cycle, valid from SetCycleData until the cycle's Plan returns.
@@ -168,6 +181,9 @@ class CooperativeTerms final : public BandTermProvider {
   void AddRobotTerms(const BandGraph& graph, Problem& problem);
   void AddHumanTerms(const BandGraph& graph, Problem& problem, int agent);
   void AddSocialTerms(const BandGraph& graph, Problem& problem, int agent);
+  // Unit lateral direction (times the fade factor in [0, 1]) the robot via-point `via` of
+  // robot pose `pose` moves by for pass_right_m; {0, 0} when nobody walks towards it.
+  Vec2 PassRightShift(const BandGraph& graph, Vec2 via, int pose) const;
   void UpdateObstacles(const BandSet& bands);
   // For every pose of every band: its obstacles_per_pose nearest obstacle points and behind_
   // (CooperativeTermsOptions::obstacle_crossing_radius_m), in one pass over the points.
@@ -242,5 +258,7 @@ Vec2 PredictedPositionAt(Vec2 measured, std::span<const PredictedSample> path, d
 
 // The point of a polyline nearest to p (the single point if it has one).
 Vec2 NearestPointOnPolyline(std::span<const Vec2> polyline, Vec2 p);
+// Unit direction of the polyline's segment nearest to p ({1, 0} for fewer than two points).
+Vec2 PolylineTangentNear(std::span<const Vec2> polyline, Vec2 p);
 
 }  // namespace coopnav::planner

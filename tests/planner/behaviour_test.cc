@@ -93,6 +93,39 @@ TEST(Behaviour, CorridorHeadOnRobotKeepsRightAndSlowsWhilePassing) {
   EXPECT_GT(scenarios::MinY(b, 0), -1.1 + kRobotRadius);  // and not into the wall
 }
 
+// Paper Fig. 1: the robot moves to its right well before the person is near. A person 7 m ahead
+// walking towards the robot in a 2.5 m corridor: where the band has the person 3 m away, the
+// robot is already >= 0.1 m to its right. On this one snapshot the optimiser finds that with
+// or without pass_right_m (-0.53 / -0.45 m, printed); in closed loop it did not without it
+// (re-planned every cycle, the robot kept postponing the move: corridor seeds 1-20 min 0.005 m
+// aside at 3 m without, 0.385 m with; tests/tools/sim/sim_behaviour_test.cc).
+double LateralWhenThreeMetresApart(double pass_right_m, std::string* bands) {
+  Scene s = Corridor(2.5);
+  s.walkers[0].position = {7.0, 0.05};
+  s.robot_velocity = {0.7, 0.0, 0.0};
+  PlannerOptions o = TestOptions();
+  o.pass_right_m = pass_right_m;
+  CooperativePlanner planner(scenarios::DiffDriveRobot(), o, &kClock);
+  const PlannerOutput out = PlanSnapshot(planner, s);
+  EXPECT_TRUE(IsUsable(out.status)) << ToString(out.status);
+  const BandSet& b = planner.bands();
+  *bands = Describe(b);
+  for (int i = 0; i < std::min(b.num_poses(0), b.num_poses(1)); ++i) {
+    const double d = std::hypot(b.pose(1, i)[0] - b.pose(0, i)[0], b.pose(1, i)[1] - b.pose(0, i)[1]);
+    if (d <= 3.0) return b.pose(0, i)[1];
+  }
+  ADD_FAILURE() << "the bands never come within 3 m\n" << *bands;
+  return 0.0;
+}
+
+TEST(Behaviour, CorridorHeadOnRobotMovesRightBeforeThePersonIsWithinThreeMetres) {
+  std::string with_bands, without_bands;
+  const double with = LateralWhenThreeMetresApart(PlannerOptions{}.pass_right_m, &with_bands);
+  const double without = LateralWhenThreeMetresApart(0.0, &without_bands);
+  std::printf("lateral at 3 m: %.3f m with pass_right_m, %.3f m without\n", with, without);
+  EXPECT_LT(with, -0.1) << with_bands;
+}
+
 TEST(Behaviour, ConfinedCorridorRobotYieldsWithoutBackingUp) {
   // 1.6 m: too narrow to pass side by side at 0.6 m; the robot has to make room.
   Scene s = Corridor(1.6);

@@ -6,7 +6,9 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
+#include "planner/cooperative_terms.h"
 #include "tests/planner/planner_scenarios.h"
 
 namespace coopnav::planner {
@@ -43,6 +45,7 @@ TEST(PlannerOptions, ShippedConfigEqualsTheStructDefaults) {
   EXPECT_EQ(o.human_pair_relevance_m, d.human_pair_relevance_m);
   EXPECT_EQ(o.human_pair_hysteresis_m, d.human_pair_hysteresis_m);
   EXPECT_EQ(o.obstacle_crossing_radius_m, d.obstacle_crossing_radius_m);
+  EXPECT_EQ(o.pass_right_m, d.pass_right_m);
   EXPECT_EQ(o.max_tracked_humans, d.max_tracked_humans);
   EXPECT_EQ(o.prediction_horizon_s, d.prediction_horizon_s);
   EXPECT_EQ(o.prediction_samples, d.prediction_samples);
@@ -86,6 +89,7 @@ TEST(PlannerOptions, OutOfRangeAndUnknownKeysAreReportedWithTheirPath) {
       "  max_tracked_humans: 64\n"
       "  prediction_horizon_s: 5.0\n"
       "  prediction_samples: 10\n"
+      "  pass_right_m: 2.5\n"
       "  bogus: 1\n");
   OptionsReader section = root.Child("planner");
   ReadPlannerOptions(section);
@@ -93,6 +97,7 @@ TEST(PlannerOptions, OutOfRangeAndUnknownKeysAreReportedWithTheirPath) {
   EXPECT_NE(err.find("planner.effort: 'polite' is not one of"), std::string::npos) << err;
   EXPECT_NE(err.find("planner.effort_ratio"), std::string::npos) << err;
   EXPECT_NE(err.find("planner.bogus"), std::string::npos) << err;
+  EXPECT_NE(err.find("planner.pass_right_m"), std::string::npos) << err;  // [0, 2] m
   EXPECT_NE(err.find("planner.cycle"), std::string::npos) << err;  // missing section
 }
 
@@ -100,6 +105,19 @@ PlannerOptions TestOptions() {
   PlannerOptions o;
   o.cycle.budget = Duration::Max();
   return o;
+}
+
+TEST(CooperativeTerms, PolylineTangentNearIsTheNearestSegmentsDirection) {
+  const std::vector<Vec2> l{{0.0, 0.0}, {2.0, 0.0}, {2.0, 0.0}, {2.0, 3.0}};  // one repeat point
+  const Vec2 a = PolylineTangentNear(l, {0.5, -0.4});
+  EXPECT_DOUBLE_EQ(a.x, 1.0);
+  EXPECT_DOUBLE_EQ(a.y, 0.0);
+  const Vec2 b = PolylineTangentNear(l, {2.3, 1.0});
+  EXPECT_DOUBLE_EQ(b.x, 0.0);
+  EXPECT_DOUBLE_EQ(b.y, 1.0);
+  const Vec2 c = PolylineTangentNear(std::vector<Vec2>{{1.0, 1.0}}, {0.0, 0.0});
+  EXPECT_DOUBLE_EQ(c.x, 1.0);  // fewer than two points: +x
+  EXPECT_DOUBLE_EQ(c.y, 0.0);
 }
 
 TEST(CooperativePlanner, LocalGoalIsTheEndOfTheWindowOnTheGlobalPath) {
