@@ -294,7 +294,8 @@ planner:
   # rude 1/9). Without it the head-on encounter is laterally symmetric and the robot stopped in
   # the middle of the corridor until the safety term acted. Corridor seeds 1-20 (lockstep): 0
   # -> 0.45 m: moved aside at 3 m min 0.005 -> 0.385 m, backward max 0.57 -> 0.25 m, person's
-  # delay 12.6 -> 5.6 s, min surface 0.610 -> 0.622 m; door 16/20 both. [0, 2] m
+  # delay 12.6 -> 5.6 s, min surface 0.610 -> 0.615 m; door 16 -> 14 of 20 (path ratio <=
+  # 1.12), open area 16 -> 18 of 20. [0, 2] m
   pass_right_m: 0.45
   max_tracked_humans: 64        # input buffers sized for this many humans [1, 10000]
   # A human that comes without a predicted path gets a constant-velocity one:

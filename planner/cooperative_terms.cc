@@ -515,13 +515,16 @@ Vec2 CooperativeTerms::PassRightShift(const BandGraph& graph, Vec2 via, int pose
     const PlannerHuman& h = data_.humans[idx];
     const Vec2 v{h.velocity_in_map.vx, h.velocity_in_map.vy};
     if (v.Dot(tangent) > -kTowardsMps) continue;
-    // Head-on only: the predicted walk within ~25 degrees of straight against the path (as
-    // cycle.cc's IsHeadOn). A person crossing or turning has a side already (the door: through
-    // it and on to the robot's right; keeping right there cost 5 of 20 seeds).
+    // Head-on only: the predicted walk and the tracked velocity within ~25 degrees of straight
+    // against the path (as cycle.cc's IsHeadOn). A person crossing or turning has a side
+    // already (the door: through it and on to the robot's right; keeping right there, door
+    // seeds 1-20: 11 successes instead of 16; on the predicted walk alone 15 but a 1.26 path
+    // ratio; with the velocity too 14, path ratio <= 1.12).
     if (!h.predicted_path.empty()) {
       const Vec2 walk = h.predicted_path.back().position - h.pose_in_map.Position();
       if (walk.Dot(tangent) > -kCosHeadOn * walk.Norm()) continue;
     }
+    if (v.Dot(tangent) > -kCosHeadOn * v.Norm()) continue;
     const Vec2 at = PredictedPositionAt(h.pose_in_map.Position(), h.predicted_path, grid_times_[pose]);
     if (std::abs((at - via).Dot(right)) > kPassLaneHalfWidthM) continue;
     const double along = (at - via).Dot(tangent);

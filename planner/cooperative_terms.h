@@ -93,8 +93,8 @@ struct CooperativeTermsOptions {
   // clearance terms count the depth (human_obstacle_term.h). 0 = off.
   double obstacle_crossing_radius_m = 0.04;
   // Keep right: the robot's via-points move this far to the right of the local path at the
-  // poses where a person with a band walks head-on towards the robot (predicted walk within
-  // ~25 degrees of straight against the path) in its lane (within kPassLaneHalfWidthM of the
+  // poses where a person with a band walks head-on towards the robot (predicted walk and
+  // tracked velocity within ~25 degrees of straight against the path) in its lane (within kPassLaneHalfWidthM of the
   // via-point at that pose's time) and has not yet passed it by more
   // than 1 m (fading out by 2 m behind), times the robot's share of the avoidance under the
   // effort preset, h / (r + h) of the band scales (robot_takes_load with ratio 8: 8/9). The
