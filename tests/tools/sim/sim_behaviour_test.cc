@@ -3,10 +3,10 @@
 // (COOPNAV_SIM_SEEDS overrides for a quick look). Labelled `long`.
 //
 // Measured 2026-12-14 over seeds 1-20 (the default; `coopnav eval --seeds 5` agrees,
-// docs/simulator.md) with the shipped planner: the cooperative planner does NOT yet produce these
-// behaviours in closed loop, so each test is DISABLED_ with its numbers in the comment for the
-// planner owner to re-enable after tuning (run with --gtest_also_run_disabled_tests). The
-// assertions are the issue's, unweakened.
+// docs/simulator.md) with the shipped planner: a test whose behaviour the cooperative planner
+// does NOT yet produce in closed loop is DISABLED_ with its numbers in the comment for the
+// planner owner to re-enable after tuning (run with --gtest_also_run_disabled_tests); the
+// corridor test is enabled since 2026-12-17. The assertions are the issue's, unweakened.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -46,7 +46,12 @@ constexpr double kCruiseMps = 0.7;  // planner.cycle.cruise_speed_mps (= the PR2
 // and stop 5 cm short of the robot), seeds 1-20: success 20/20, 0 collisions, min surface 0.472 m
 // (mean 0.598), aside at 3 m min 0.005 m, passing speed max 0.70 m/s. Still DISABLED_: the
 // distance, the moving aside early and the passing speed.]
-TEST(Corridor, DISABLED_CooperativePassesAsInThePaper) {
+// Enabled 2026-12-17 (branch beh5: the behind-robot prediction kept while the person passes the
+// robot, keep-right via-points pass_right_m 0.45 for head-on people), seeds 1-20: success 20/20,
+// 0 collisions, min surface 0.615 m (mean 0.630), aside at 3 m min 0.385 m, passing speed max
+// 0.40 m/s, speed within 5 s after max-of-min 0.70 m/s; backward max 0.25 m, the person's delay
+// 5.6 s (was 12.6). 36-48 s.
+TEST(Corridor, CooperativePassesAsInThePaper) {
   int successes = 0;
   Stats min_d, aside, pass_speed, after_speed;
   for (int seed = 1; seed <= Seeds(); ++seed) {
@@ -106,6 +111,15 @@ TEST(Corridor, DISABLED_CooperativePassesAsInThePaper) {
 // and stop 5 cm short of the robot), seeds 1-20: success 0/20, no collision: every run a stand-off, the
 // person 5 cm in front of the robot until the time limit; backward up to 0.704 m; the person's
 // delay 29.52 s, the same as with reactive.]
+// [beh5 (prediction kept beside the robot, keep right), seeds 1-20: success 3/20 (1/20 in the
+// test run before the velocity condition), no collision, backward up to 0.44 m, the person's
+// delay 25.9 s vs 29.5 s reactive. Cause: 1.7 - 0.68 - 0.6 leaves 0.42 m, and the obstacle terms
+// keep 0.2 m to each wall, so the person cannot pass 5 cm clear of the robot; the 0.6 m social
+// distance then pushes the proposed human band 0.1-0.4 m into the wall (human_obstacle cost
+// 50-245 against safety's weight 200), the person refuses those proposals, walks its own line
+// and stops 5 cm in front of the robot, which stands ~0.2 m right of centre, not at its wall.
+// Not fixed by d_s 0.1 (6/20), human_obstacle weight 30 / 100 (10/20, backward 0.97 m / 4/20)
+// or human_obstacle.min_distance_m 0.05 (1/20).]
 TEST(ConfinedCorridor, DISABLED_CooperativeYieldsWithoutBackingUp) {
   int successes = 0;
   Stats backward, delay_coop, delay_reactive;
@@ -138,6 +152,8 @@ TEST(ConfinedCorridor, DISABLED_CooperativeYieldsWithoutBackingUp) {
 // [later on 2026-12-17 (obstacle side, approach guard; people who follow a proposal's timing
 // and stop 5 cm short of the robot), seeds 1-20: success 16/20, no collision, path ratio <= 1.028; the 4
 // failures are stand-offs at the door; reactive 20/20]
+// [beh5, seeds 1-20: success 14/20, no collision, path ratio <= 1.123; the prediction change
+// alone 16/20 (ratio <= 1.028); keeping right without the head-on condition 11/20]
 TEST(Door, DISABLED_RobotWaitsOutsideWhileThePersonPasses) {
   constexpr double kWallMinX = 2.9, kWallMaxX = 3.1, kDoorHalfWidth = 0.5;
   int successes = 0;
@@ -171,6 +187,7 @@ TEST(Door, DISABLED_RobotWaitsOutsideWhileThePersonPasses) {
 // [2026-12-17, seeds 1-10: success 5/10, 5 collisions]
 // [later on 2026-12-17 (obstacle side, approach guard; people who follow a proposal's timing
 // and stop 5 cm short of the robot), seeds 1-20: success 16/20, no collision, min surface 0.050 m]
+// [beh5, seeds 1-20: success 18/20, no collision, min surface 0.051 m]
 TEST(OpenArea, DISABLED_TwoPeopleIncludingRefusals) {
   int successes = 0, refusing_seeds = 0;
   Stats min_d;
@@ -196,6 +213,8 @@ TEST(OpenArea, DISABLED_TwoPeopleIncludingRefusals) {
 // [later on 2026-12-17 (obstacle side, approach guard; people who follow a proposal's timing
 // and stop 5 cm short of the robot), seeds 1-20: confined corridor 0 vs 0 (delay 29.52 vs 29.52 s);
 // door 16 vs 20 successes: reactive is still better.]
+// [beh5, seeds 1-20: confined corridor 3 vs 0 successes (delay 25.9 vs 29.5 s); door 14 vs 20:
+// reactive is still better at the door.]
 TEST(CooperativeVsReactive, DISABLED_BetterOnConfinedCorridorAndDoor) {
   for (const char* name : {"confined_corridor", "door"}) {
     int ok_c = 0, ok_r = 0;
