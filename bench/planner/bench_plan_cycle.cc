@@ -8,7 +8,7 @@
 //   BM_PlanSolve/h/e/d/s our LM on the fixed structure of P(h)'s first outer iteration, from
 //                        the initial bands, exactly 20 iterations (no early stop), initial
 //                        damping factor tau = 10^-e (4: the default), damping d = 0 identity,
-//                        1 Marquardt's diag(H), 2 hybrid; s the linear solver (-1: the
+//                        1 Marquardt's diag(H), 2 hybrid, 3 Jacobi-scaled (as Ceres); s the linear solver (-1: the
 //                        default, the envelope LDLT; else a LinearSolverType).
 //   BM_PlanCycleCeres/h  the same terms (wrapped as ceres::CostFunction), blocks, bounds and
 //                        start, solved by Ceres 2.1 LM with SPARSE_NORMAL_CHOLESKY, exactly 20
@@ -79,7 +79,7 @@ void BM_PlanCycle(benchmark::State& state) {
 }
 BENCHMARK(BM_PlanCycle)->DenseRange(0, 2)->Arg(4)->Arg(8)->Arg(16)->Arg(32)->Unit(benchmark::kMillisecond);
 
-// BM_PlanCycleVariant/h/d/k: BM_PlanCycle with damping d (0 identity, 1 diagonal, 2 hybrid) and
+// BM_PlanCycleVariant/h/d/k: BM_PlanCycle with damping d (0 identity, 1 diagonal, 2 hybrid, 3 Ceres's Jacobi-scaled) and
 // keep_damping k (0, 1): the damping choices measured in docs/planner_solver.md.
 void BM_PlanCycleVariant(benchmark::State& state) {
   PlannerOptions options = BenchOptions(static_cast<int>(state.range(0)));
@@ -88,7 +88,21 @@ void BM_PlanCycleVariant(benchmark::State& state) {
   PlanCycle(state, options);
 }
 BENCHMARK(BM_PlanCycleVariant)
-    ->ArgsProduct({{2, 4, 8, 16}, {0, 1, 2}, {0, 1}})
+    ->ArgsProduct({{2, 4, 8, 16}, {0, 1, 2, 3}, {0, 1}})
+    ->Unit(benchmark::kMillisecond);
+
+// BM_PlanCycleDamping/h/d/k/a/l: BM_PlanCycleVariant/h/d/k with min_gain_ratio 10^-3 (a = 1,
+// Ceres's min_relative_decrease) or 0 (a = 0, the default), at most l line-search trials.
+void BM_PlanCycleDamping(benchmark::State& state) {
+  PlannerOptions options = BenchOptions(static_cast<int>(state.range(0)));
+  options.cycle.solver.damping = static_cast<DampingType>(state.range(1));
+  options.cycle.solver.keep_damping = state.range(2) != 0;
+  options.cycle.solver.min_gain_ratio = state.range(3) != 0 ? 1e-3 : 0.0;
+  options.cycle.solver.line_search_steps = static_cast<int>(state.range(4));
+  PlanCycle(state, options);
+}
+BENCHMARK(BM_PlanCycleDamping)
+    ->ArgsProduct({{2, 4, 8, 16, 32}, {0, 1, 3}, {0, 1}, {0, 1}, {0, 4, 20}})
     ->Unit(benchmark::kMillisecond);
 
 // BM_PlanCycleSolver/h/s/o: BM_PlanCycle with linear solver s (LinearSolverType) and variable
@@ -228,6 +242,21 @@ SolverOptions FixedSolveOptions() {
 
 void PlanSolve(benchmark::State& state, FixedProblem& fp, const SolverOptions& options);
 
+// BM_PlanSolveGain/h/e/d/a/l: BM_PlanSolve/h/e/d/-1 with min_gain_ratio 10^-3 (a = 1) or 0,
+// and at most l line-search trials per step (0: none).
+void BM_PlanSolveGain(benchmark::State& state) {
+  FixedProblem fp(static_cast<int>(state.range(0)));
+  SolverOptions options = FixedSolveOptions();
+  options.initial_damping_factor = std::pow(10.0, -static_cast<double>(state.range(1)));
+  options.damping = static_cast<DampingType>(state.range(2));
+  options.min_gain_ratio = state.range(3) != 0 ? 1e-3 : 0.0;
+  options.line_search_steps = static_cast<int>(state.range(4));
+  PlanSolve(state, fp, options);
+}
+BENCHMARK(BM_PlanSolveGain)
+    ->ArgsProduct({{1, 2, 4, 8, 16, 32}, {4, 8}, {0, 1, 3}, {0, 1}, {0, 4, 20}})
+    ->Unit(benchmark::kMillisecond);
+
 void BM_PlanSolve(benchmark::State& state) {
   FixedProblem fp(static_cast<int>(state.range(0)));
   SolverOptions options = FixedSolveOptions();
@@ -270,6 +299,7 @@ void PlanSolve(benchmark::State& state, FixedProblem& fp, const SolverOptions& o
   }
   state.counters["lm_iterations"] = summary.iterations;
   state.counters["accepted_steps"] = summary.accepted_steps;
+  state.counters["line_search_trials"] = summary.line_search_trials;
   state.counters["final_cost"] = summary.final_cost;
   state.counters["initial_cost"] = summary.initial_cost;
   state.counters["ms_per_iteration"] = 1e3 * total / std::max(iterations, 1L);
@@ -391,7 +421,7 @@ void BM_PlanCycleCeres(benchmark::State& state) {
 }
 
 BENCHMARK(BM_PlanSolve)
-    ->ArgsProduct({{0, 1, 2, 4, 8, 16, 32}, {4, 8}, {0, 1, 2}, {-1}})
+    ->ArgsProduct({{0, 1, 2, 4, 8, 16, 32}, {4, 8}, {0, 1, 2, 3}, {-1}})
     ->ArgsProduct({{8, 16, 32}, {4}, {0}, {1, 2}})
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PlanCycleCeres)->DenseRange(0, 2)->Arg(4)->Arg(8)->Arg(16)->Arg(32)->Unit(benchmark::kMillisecond);

@@ -124,6 +124,7 @@ bool LevenbergMarquardt::Rebuild(const Problem& problem) {
   product_.assign(n, 0.0);
   damped_.assign(static_cast<size_t>(equations_->pattern().nnz()), 0.0);
   is_time_.assign(n, 0);
+  scale_.assign(n, 1.0);
   for (int b : free_blocks_) {
     if (problem.block(b).size == kTimeBlockSize) is_time_[equations_->offset(b)] = 1;
   }
@@ -137,12 +138,12 @@ void LevenbergMarquardt::Gather(const Problem& problem, double* x) const {
   }
 }
 
-void LevenbergMarquardt::ScatterStep(Problem& problem) const {
+void LevenbergMarquardt::ScatterStep(Problem& problem, double alpha) const {
   for (int b : free_blocks_) {
     const Problem::Block& block = problem.block(b);
     const int offset = equations_->offset(b);
     for (int k = 0; k < block.size; ++k) {
-      double v = x_[offset + k] + step_[offset + k];
+      double v = x_[offset + k] + alpha * step_[offset + k];
       if (block.size == kTimeBlockSize) v = std::max(v, block.min_value);
       block.values[k] = v;
     }
@@ -178,7 +179,34 @@ double LevenbergMarquardt::PredictedReduction() {
     hg += applied_[i] * g[i];
     hHh += applied_[i] * product_[i];
   }
+  last_step_gradient_ = hg;
   return -hg - 0.5 * hHh;
+}
+
+bool LevenbergMarquardt::LineSearch(Problem& problem, double cost, double slope,
+                                    double full_cost, double* new_cost, int* trials) const {
+  // phi(alpha) = cost(x + alpha h) (projected), phi(0) = cost, phi'(0) = slope < 0.
+  const double c1 = options_.line_search_sufficient_decrease;
+  double alpha = 1.0;
+  double alpha_cost = full_cost;
+  for (int trial = 0; trial < options_.line_search_steps; ++trial) {
+    // Minimiser of the quadratic through phi(0), phi'(0) and phi(alpha); phi(alpha) may be
+    // infinite (an unevaluable point): then the largest contraction.
+    double next = 1e-3 * alpha;
+    if (std::isfinite(alpha_cost)) {
+      const double curvature = alpha_cost - cost - slope * alpha;
+      if (curvature > 0.0) next = -slope * alpha * alpha / (2.0 * curvature);
+    }
+    alpha = std::clamp(next, 1e-3 * alpha, 0.6 * alpha);
+    ScatterStep(problem, alpha);
+    ++*trials;
+    if (!problem.EvaluateCost(&alpha_cost)) alpha_cost = std::numeric_limits<double>::infinity();
+    if (alpha_cost <= cost + c1 * alpha * slope) {
+      *new_cost = alpha_cost;
+      return true;
+    }
+  }
+  return false;
 }
 
 SolverSummary LevenbergMarquardt::Solve(Problem& problem, const Clock& clock, Duration budget) {
@@ -229,6 +257,14 @@ SolverSummary LevenbergMarquardt::Solve(Problem& problem, const Clock& clock, Du
         std::max(max_diagonal, equations_->hessian_values()[equations_->diagonal_index(i)]);
   }
   if (max_diagonal <= 0.0) max_diagonal = 1.0;
+  const bool jacobi_scaled = options_.damping == DampingType::kJacobiScaled;
+  if (jacobi_scaled) {
+    for (int i = 0; i < n; ++i) {
+      const double s = 1.0 + std::sqrt(std::max(
+                                 equations_->hessian_values()[equations_->diagonal_index(i)], 0.0));
+      scale_[i] = 1.0 / (s * s);
+    }
+  }
   if (diagonal_damping) {
     mu = options_.initial_damping_factor;
   } else {
@@ -277,6 +313,12 @@ SolverSummary LevenbergMarquardt::Solve(Problem& problem, const Clock& clock, Du
       std::copy(values, values + damped_.size(), damped_.begin());
       for (int i = 0; i < n; ++i) {
         const int k = equations_->diagonal_index(i);
+        if (jacobi_scaled) {
+          damped_[k] +=
+              mu * std::clamp(scale_[i] * values[k], options_.min_diagonal, options_.max_diagonal) /
+              scale_[i];
+          continue;
+        }
         const double d = hybrid_damping && is_time_[i] != 0 ? max_diagonal : values[k];
         damped_[k] += mu * std::clamp(d, options_.min_diagonal, options_.max_diagonal);
       }
@@ -315,9 +357,21 @@ SolverSummary LevenbergMarquardt::Solve(Problem& problem, const Clock& clock, Du
     // straight away into the second buffer set: kept if accepted, dropped otherwise.
     const double predicted = 2.0 * PredictedReduction();
     double new_cost = 0.0;
-    const bool evaluated = equations_->AssembleCandidate(problem, &new_cost);
+    bool evaluated = equations_->AssembleCandidate(problem, &new_cost);
+    if (options_.line_search_steps > 0 && predicted > 0.0) {
+      // Armijo on the full step; the slope of cost = 2F along the applied step is 2 g.h.
+      const double slope = 2.0 * last_step_gradient_;
+      const double full_cost = evaluated ? new_cost : std::numeric_limits<double>::infinity();
+      if (slope < 0.0 &&
+          !(full_cost <= cost + options_.line_search_sufficient_decrease * slope)) {
+        double short_cost = 0.0;
+        evaluated = LineSearch(problem, cost, slope, full_cost, &short_cost,
+                               &summary.line_search_trials) &&
+                    equations_->AssembleCandidate(problem, &new_cost);
+      }
+    }
     const double rho = evaluated && predicted > 0.0 ? (cost - new_cost) / predicted : -1.0;
-    if (!(rho > 0.0)) {
+    if (!(rho > options_.min_gain_ratio)) {
       Restore(problem);
       if (!reject()) return finish(SolverStatus::kNumericalFailure, ConvergenceReason::kNone);
       continue;

@@ -4,8 +4,14 @@
 // Marquardt's method", 1999; Madsen, Nielsen & Tingleff, "Methods for non-linear least squares
 // problems", 2004): on an accepted step mu *= max(1/3, 1 - (2 rho - 1)^3) and nu = 2; on a
 // rejected step mu *= nu, nu *= 2. A step is accepted when the gain ratio rho = actual /
-// predicted cost reduction is positive. D is the identity by default (mu0 = tau * max diag(H)),
-// or Marquardt's clamped diag(H) (mu0 = tau). Measured on the planning cycle: the identity
+// predicted cost reduction exceeds min_gain_ratio (0 by default: any reduction). D is the
+// identity by default (mu0 = tau * max diag(H)), Marquardt's clamped diag(H) (mu0 = tau), or
+// that diagonal in Ceres's Jacobi-scaled variables (kJacobiScaled). Optionally (off by
+// default, line_search_steps) a full step that fails Armijo's sufficient decrease is shortened
+// by a projected backtracking line search before it is judged, as Ceres 2.1 does on any
+// problem with bounds (ours: the intervals' lower bounds); the gain ratio is then the
+// shortened step's actual reduction over the full step's predicted one, so a shortened step
+// also raises mu. Measured on the planning cycle: the identity
 // damping, sized on the stiffest variable, keeps the shared intervals (low curvature) from
 // jumping, which the per-outer-iteration re-targeting of the via-points rewards; Marquardt's
 // scaling reaches lower costs on one long fixed solve but longer, costlier bands in the cycle
@@ -64,6 +70,14 @@ enum class DampingType : uint8_t {
   // shared intervals, whose low curvature lets a scale-free step stretch the whole band, stay
   // as stiff as under the identity damping. mu0 = tau.
   kHybrid = 2,
+  // Ceres 2.1's Levenberg-Marquardt scaling, reproduced: the columns of J are scaled by
+  // s_i = 1 / (1 + sqrt(diag(H_0)_ii)), computed once at the start of the solve (Ceres's
+  // jacobi_scaling), and the damping is mu * clamp(s_i^2 H_ii, min_diagonal, max_diagonal) in
+  // the scaled variables, i.e. D_ii = clamp(s_i^2 H_ii, ...) / s_i^2 in ours: Marquardt's
+  // diag(H), except that the floor remembers the start's curvature (a variable whose collision
+  // hinge was stiff at the start keeps a floor of min_diagonal (1 + sqrt(H0_ii))^2 once the
+  // hinge is inactive, where kDiagonal drops to min_diagonal). mu0 = tau.
+  kJacobiScaled = 3,
 };
 
 struct SolverOptions {
@@ -79,6 +93,22 @@ struct SolverOptions {
   double min_diagonal = 1e-6;            // kDiagonal: floor of D (keeps H + mu D definite)
   double max_diagonal = 1e32;
   double max_damping = 1e32;  // beyond this the problem is numerically hopeless
+  // A step is accepted when its gain ratio rho exceeds this (Ceres: min_relative_decrease
+  // 1e-3; 0 accepts any cost reduction).
+  double min_gain_ratio = 0.0;
+  // Projected backtracking line search on a step whose full length fails Armijo's sufficient
+  // decrease (cost(alpha) <= cost + 2 c1 alpha g.h, c1 = line_search_sufficient_decrease),
+  // as Ceres does on every bounds-constrained problem (ours has the lower bounds on dt): at
+  // most this many shorter trials (quadratic interpolation, alpha shrunk by [0.001, 0.6]
+  // per trial), each a cost-only evaluation; the gain ratio stays actual / predicted of the
+  // full step, so a shortened step also raises the damping. 0 = off: a failed step is
+  // rejected and costs a factorisation. Off by default: measured (docs/planner_solver.md,
+  // round 5) it lowers the fixed-problem cost at every h and the cycle's at most, but the
+  // stronger optimiser makes the robot drive on in the confined-corridor behaviour test
+  // (lower cost, less yielding), a terms question; with keep_damping every behaviour test
+  // passes.
+  int line_search_steps = 0;
+  double line_search_sufficient_decrease = 1e-4;
   // Start a Solve with min(mu0, the damping the previous Solve ended with): the outer loop's
   // next inner solve sees nearly the same problem. ResetDamping() forgets it. Off by default:
   // measured, it barely changes the cycle's cost (the identity mu0 is re-seeded from the
@@ -109,6 +139,7 @@ struct SolverSummary {
   ConvergenceReason reason = ConvergenceReason::kNone;
   int iterations = 0;  // attempted steps
   int accepted_steps = 0;
+  int line_search_trials = 0;  // cost-only evaluations of shortened steps
   double initial_cost = 0.0;  // sum of weight * ||r||^2
   double final_cost = 0.0;
   bool structure_rebuilt = false;  // this call recomputed pattern and symbolic factorisation
@@ -150,10 +181,14 @@ class LevenbergMarquardt {
   bool Rebuild(const Problem& problem);
   void Gather(const Problem& problem, double* x) const;
   // Writes x + h into the blocks (projected on the time blocks' lower bounds).
-  void ScatterStep(Problem& problem) const;
+  void ScatterStep(Problem& problem, double alpha = 1.0) const;
   void Restore(Problem& problem) const;
   // -(h.g) - h^T H h / 2 for the applied step: the model's cost reduction (in F = cost / 2).
   double PredictedReduction();
+  // Backtracks along step_ from a full step whose cost failed Armijo; on success the blocks
+  // hold the accepted point, *new_cost its cost (not yet linearised). Allocation free.
+  bool LineSearch(Problem& problem, double cost, double slope, double full_cost,
+                  double* new_cost, int* trials) const;
 
   SolverOptions options_;
   std::vector<StructureSlot> slots_;
@@ -169,7 +204,9 @@ class LevenbergMarquardt {
   std::vector<double> product_;   // H * applied
   std::vector<double> damped_;    // kDiagonal, kHybrid: H + mu D (values in H's pattern)
   std::vector<char> is_time_;     // per variable: belongs to a time block (kHybrid)
+  std::vector<double> scale_;     // kJacobiScaled: s_i^2 = 1 / (1 + sqrt(H0_ii))^2
   double carried_damping_ = 0.0;  // 0: none
+  double last_step_gradient_ = 0.0;  // h.g of the last PredictedReduction
 };
 
 }  // namespace coopnav::planner

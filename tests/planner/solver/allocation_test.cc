@@ -16,6 +16,7 @@
 namespace coopnav::planner {
 namespace {
 
+using testing::FragileTerm;
 using testing::PoseBetweenTerm;
 using testing::PosePriorTerm;
 using testing::ScalarPriorTerm;
@@ -90,6 +91,32 @@ TEST_P(AllocationTest, SteadyStateSolveDoesNotAllocate) {
   EXPECT_LT(second.final_cost, second.initial_cost);
   EXPECT_EQ(steady.news, 0) << ToString(GetParam());
   EXPECT_EQ(steady.mallocs, 0) << ToString(GetParam());
+}
+
+TEST(OptionalPathsAllocationTest, SteadyStateSolveWithLineSearchAndJacobiScalingDoesNotAllocate) {
+  // The optional paths: the line search's cost-only evaluations and the scaled damping. A
+  // term that cannot be evaluated below dt = 0.45 makes the full steps towards the dt prior
+  // (0.3) fail, so the search runs.
+  BandLike band;
+  FragileTerm fragile(0.45);
+  band.problem.AddTerm(&fragile, 1e-3, {0});
+  SolverOptions options;
+  options.max_iterations = 10;
+  options.line_search_steps = 4;
+  options.damping = DampingType::kJacobiScaled;
+  options.initial_damping_factor = 1e-8;
+  LevenbergMarquardt lm(options);
+  const SteadyClock clock;
+  lm.Solve(band.problem, clock, Duration::Max());
+  band.Reset();
+  SolverSummary second;
+  const Counts steady =
+      CountAllocations([&] { second = lm.Solve(band.problem, clock, Duration::Max()); });
+  EXPECT_FALSE(second.structure_rebuilt);
+  EXPECT_GT(second.line_search_trials, 0);
+  EXPECT_LT(second.final_cost, second.initial_cost);
+  EXPECT_EQ(steady.news, 0);
+  EXPECT_EQ(steady.mallocs, 0);
 }
 
 // Not CHOLMOD supernodal: its numeric factorisation allocates by design (a transposed copy

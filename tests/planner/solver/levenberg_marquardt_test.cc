@@ -572,5 +572,143 @@ TEST(LevenbergMarquardtTest, StepsIntoUnevaluableRegionAreRejectedNotFatal) {
   EXPECT_LT(summary.final_cost, summary.initial_cost);
 }
 
+TEST(LevenbergMarquardtTest, LineSearchShortensAStepIntoAnUnevaluableRegionInsteadOfRejectingIt) {
+  // The problem of StepsIntoUnevaluableRegionAreRejectedNotFatal: the first full steps land
+  // below FragileTerm's limit. With the line search they are shortened into the evaluable
+  // region and taken, so no factorisation is spent on a rejected step.
+  double x = 0.15;
+  Problem problem;
+  const auto ix = problem.AddTimeBlock(&x, {0, 0});
+  FragileTerm fragile(0.1);
+  ScalarPriorTerm prior(0.0, 3.0);
+  problem.AddTerm(&fragile, 0.001, {ix});
+  problem.AddTerm(&prior, 1.0, {ix});
+  SolverOptions options = Options(100);
+  options.line_search_steps = 10;
+  LevenbergMarquardt lm(options);
+  const SolverSummary summary = lm.Solve(problem, kClock, Duration::Max());
+  EXPECT_EQ(summary.status, SolverStatus::kConverged) << ToString(summary.status);
+  EXPECT_GE(x, 0.1);
+  EXPECT_GT(summary.line_search_trials, 0);
+  EXPECT_EQ(summary.iterations, summary.accepted_steps);  // nothing rejected
+  EXPECT_LT(summary.final_cost, summary.initial_cost);
+  // The minimum of 0.001 / x^2 + (3 x)^2, just above the limit: x^4 = 0.002 / 18.
+  EXPECT_NEAR(x, std::pow(0.002 / 18.0, 0.25), 1e-6);
+}
+
+TEST(LevenbergMarquardtTest, LineSearchKeepsTheRosenbrockSolution) {
+  double a = -1.2;
+  double b = 1.0;
+  Problem problem;
+  const auto ia = problem.AddTimeBlock(&a, {0, 0});
+  const auto ib = problem.AddTimeBlock(&b, {0, 1});
+  RosenbrockTerm term;
+  problem.AddTerm(&term, 1.0, {ia, ib});
+  SolverOptions options = Options(200);
+  options.line_search_steps = 4;
+  options.initial_damping_factor = 1e-8;  // large first steps: the valley's wall is hit
+  LevenbergMarquardt lm(options);
+  const SolverSummary summary = lm.Solve(problem, kClock, Duration::Max());
+  EXPECT_EQ(summary.status, SolverStatus::kConverged) << ToString(summary.status);
+  EXPECT_NEAR(a, 1.0, 1e-6);
+  EXPECT_NEAR(b, 1.0, 1e-6);
+  EXPECT_GT(summary.line_search_trials, 0);
+  EXPECT_LT(summary.final_cost, 1e-12);
+}
+
+TEST(LevenbergMarquardtTest, LineSearchTrialsAreBoundedAndAFailedSearchIsARejection) {
+  // Every point left of the start is unevaluable and the prior pulls left: no trial of the
+  // search can succeed, so each step costs at most line_search_steps trials and is rejected;
+  // the solve ends with the start values, not a failure.
+  double x = 0.1;
+  Problem problem;
+  const auto ix = problem.AddTimeBlock(&x, {0, 0});
+  FragileTerm fragile(0.1);
+  ScalarPriorTerm prior(-5.0, 1.0);
+  problem.AddTerm(&fragile, 1e-6, {ix});
+  problem.AddTerm(&prior, 1.0, {ix});
+  SolverOptions options = Options(6);
+  options.line_search_steps = 3;
+  LevenbergMarquardt lm(options);
+  const SolverSummary summary = lm.Solve(problem, kClock, Duration::Max());
+  EXPECT_NE(summary.status, SolverStatus::kNumericalFailure);
+  EXPECT_EQ(summary.accepted_steps, 0);
+  EXPECT_EQ(summary.line_search_trials, 3 * summary.iterations);
+  EXPECT_EQ(x, 0.1);
+}
+
+TEST(LevenbergMarquardtTest, MinGainRatioRejectsStepsThatTheDefaultAccepts) {
+  auto solve = [](double min_gain_ratio) {
+    double a = -1.2;
+    double b = 1.0;
+    Problem problem;
+    const auto ia = problem.AddTimeBlock(&a, {0, 0});
+    const auto ib = problem.AddTimeBlock(&b, {0, 1});
+    RosenbrockTerm term;
+    problem.AddTerm(&term, 1.0, {ia, ib});
+    SolverOptions options = Options(500);
+    options.min_gain_ratio = min_gain_ratio;
+    LevenbergMarquardt lm(options);
+    const SolverSummary summary = lm.Solve(problem, kClock, Duration::Max());
+    EXPECT_EQ(summary.status, SolverStatus::kConverged) << ToString(summary.status);
+    EXPECT_NEAR(a, 1.0, 1e-6);
+    EXPECT_NEAR(b, 1.0, 1e-6);
+    return summary.iterations - summary.accepted_steps;
+  };
+  EXPECT_GT(solve(0.9), solve(0.0));
+}
+
+TEST(LevenbergMarquardtTest, JacobiScaledDampingReachesTheSolutions) {
+  for (DampingType damping : {DampingType::kDiagonal, DampingType::kJacobiScaled}) {
+    double a = -1.2;
+    double b = 1.0;
+    Problem problem;
+    const auto ia = problem.AddTimeBlock(&a, {0, 0});
+    const auto ib = problem.AddTimeBlock(&b, {0, 1});
+    RosenbrockTerm term;
+    problem.AddTerm(&term, 1.0, {ia, ib});
+    SolverOptions options = Options(200);
+    options.damping = damping;
+    LevenbergMarquardt lm(options);
+    EXPECT_EQ(lm.Solve(problem, kClock, Duration::Max()).status, SolverStatus::kConverged);
+    EXPECT_NEAR(a, 1.0, 1e-6);
+    EXPECT_NEAR(b, 1.0, 1e-6);
+  }
+  LinearProblem lp = MakeLinearProblem(3, 30, 60);
+  const std::vector<double> expected = DenseSolution(lp);
+  Problem problem = BuildProblem(lp);
+  SolverOptions options = Options(50);
+  options.damping = DampingType::kJacobiScaled;
+  LevenbergMarquardt lm(options);
+  EXPECT_EQ(lm.Solve(problem, kClock, Duration::Max()).status, SolverStatus::kConverged);
+  int k = 0;
+  for (const auto& block : lp.values) {
+    for (double v : block) EXPECT_NEAR(v, expected[k++], 1e-7);
+  }
+}
+
+TEST(LevenbergMarquardtTest, JacobiScaledDampingFloorIsInTheScaledVariables) {
+  // r = 100 (x - 1): H = 10^4, s = 1 / (1 + 100). With min_diagonal 10 the floor binds in the
+  // scaled variables (s^2 H ~ 0.98 < 10): D = 10 (1 + 100)^2 = 102 010, where Marquardt's
+  // diag(H) uses max(H, 10) = 10^4. One step with mu = tau = 1 moves x by
+  // -H (x0 - 1) / (H + D): half of the Gauss-Newton step with diag(H), 8.9 % with the scaling.
+  auto one_step = [](DampingType damping) {
+    double x = 2.0;
+    Problem problem;
+    const auto ix = problem.AddTimeBlock(&x, {0, 0});
+    ScalarPriorTerm line(1.0, 100.0);
+    problem.AddTerm(&line, 1.0, {ix});
+    SolverOptions options = Options(1);
+    options.damping = damping;
+    options.initial_damping_factor = 1.0;
+    options.min_diagonal = 10.0;
+    LevenbergMarquardt lm(options);
+    lm.Solve(problem, kClock, Duration::Max());
+    return 2.0 - x;
+  };
+  EXPECT_NEAR(one_step(DampingType::kDiagonal), 0.5, 1e-12);
+  EXPECT_NEAR(one_step(DampingType::kJacobiScaled), 1e4 / (1e4 + 10.0 * 101.0 * 101.0), 1e-12);
+}
+
 }  // namespace
 }  // namespace coopnav::planner
