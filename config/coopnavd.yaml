@@ -330,6 +330,15 @@ planner:
       step_tolerance: 1.0e-9            # stop on |h| relative to |x| [0, 1]
       relative_cost_tolerance: 1.0e-9   # stop on the relative cost reduction [0, 1]
       initial_damping_factor: 1.0e-4    # tau in mu0 = tau max diag(H) [1e-12, 1e6]
+      # Start an inner solve at min(mu0, the last solve's damping) (reset on re-initialisation).
+      # Off: alone it made the confined-corridor plan back up (docs/planner_solver.md).
+      keep_damping: false
+      # Shorten a full step that fails Armijo's sufficient decrease by up to this many
+      # backtracking trials (cost-only evaluations) instead of rejecting it, as Ceres does on
+      # bounded problems. 0 = off. 4 lowers the optimiser's cost at every h; alone it makes the
+      # confined-corridor plan yield less, with keep_damping every behaviour test passes
+      # (docs/planner_solver.md, round 5). [0, 20]
+      line_search_steps: 0
       linear_solver: envelope_ldlt      # | eigen_simplicial_ldlt | cholmod_simplicial | cholmod_supernodal
       ordering: time_major              # | amd | agent_major | metis | nested_dissection | amd_intervals_last
       structure_cache_size: 4           # structures (pattern + symbolic factor) kept [1, 16]
