@@ -166,10 +166,11 @@ BENCHMARK(BM_PlanCycleWarm)->DenseRange(0, 2)->Arg(4)->Arg(8)->Arg(16)->Arg(32)-
 // P(h)'s problem as the first outer iteration of a fresh cycle sees it: bands initialised,
 // blocks as CyclePlanner::RebuildProblem adds them, every term of CooperativeTerms.
 struct FixedProblem {
-  explicit FixedProblem(int h)
+  explicit FixedProblem(int h) : FixedProblem(h, BenchOptions(h)) {}
+  FixedProblem(int h, const PlannerOptions& options)
       : scene(scenarios::StandardProblem(h)),
         input(scene.Input()),
-        planner(scenarios::DiffDriveRobot(), BenchOptions(h), &kClock),
+        planner(scenarios::DiffDriveRobot(), options, &kClock),
         bands(planner.options().cycle.max_humans_in_band + 1, planner.options().cycle.max_poses),
         initial(bands.max_agents(), bands.max_poses()) {
     planner.Plan(input);  // the local goal and path, the robot profile's options
@@ -268,6 +269,26 @@ void BM_PlanSolve(benchmark::State& state) {
   if (state.range(3) >= 0) options.linear_solver = static_cast<LinearSolverType>(state.range(3));
   PlanSolve(state, fp, options);
 }
+
+// BM_PlanSolvePairs/h/r/o: BM_PlanSolve/h/4/0/-1 with human_pair_relevance_m = r / 10 (r = 0:
+// only pairs whose bands already touch; 10, the default) and the ordering o (1 time-major,
+// 2 block AMD): what the human-human pairs cost the factorisation with each order (counters
+// human_pairs, l_nnz).
+void BM_PlanSolvePairs(benchmark::State& state) {
+  const int h = static_cast<int>(state.range(0));
+  PlannerOptions planner_options = BenchOptions(h);
+  planner_options.human_pair_relevance_m = static_cast<double>(state.range(1)) / 10.0;
+  FixedProblem fp(h, planner_options);
+  SolverOptions options = FixedSolveOptions();
+  options.ordering = static_cast<VariableOrdering>(state.range(2));
+  if (options.ordering != VariableOrdering::kTimeMajor) {
+    options.linear_solver = LinearSolverType::kEigenSimplicialLdlt;  // the envelope needs a band
+  }
+  PlanSolve(state, fp, options);
+}
+BENCHMARK(BM_PlanSolvePairs)
+    ->ArgsProduct({{8, 16, 32}, {0, 5, 10}, {1, 2}})
+    ->Unit(benchmark::kMillisecond);
 
 // BM_PlanSolveOrdering/h/o/s: BM_PlanSolve/h/4/0 with the variable ordering o
 // (VariableOrdering: 1 time-major, 2 block AMD, 3 METIS, 4 CHOLMOD nested dissection, 5 CAMD
