@@ -8,8 +8,8 @@
 //   BM_PlanSolve/h/e/d/s our LM on the fixed structure of P(h)'s first outer iteration, from
 //                        the initial bands, exactly 20 iterations (no early stop), initial
 //                        damping factor tau = 10^-e (4: the default), damping d = 0 identity,
-//                        1 Marquardt's diag(H), 2 hybrid, 3 Jacobi-scaled (as Ceres); s the linear solver (-1: the
-//                        default, the envelope LDLT; else a LinearSolverType).
+//                        1 Marquardt's diag(H), 2 hybrid, 3 Jacobi-scaled (as Ceres); s the linear
+//                        solver (-1: the default, the envelope LDLT; else a LinearSolverType).
 //   BM_PlanCycleCeres/h  the same terms (wrapped as ceres::CostFunction), blocks, bounds and
 //                        start, solved by Ceres 2.1 LM with SPARSE_NORMAL_CHOLESKY, exactly 20
 //                        iterations, one thread: the independent reference.
@@ -79,8 +79,9 @@ void BM_PlanCycle(benchmark::State& state) {
 }
 BENCHMARK(BM_PlanCycle)->DenseRange(0, 2)->Arg(4)->Arg(8)->Arg(16)->Arg(32)->Unit(benchmark::kMillisecond);
 
-// BM_PlanCycleVariant/h/d/k: BM_PlanCycle with damping d (0 identity, 1 diagonal, 2 hybrid, 3 Ceres's Jacobi-scaled) and
-// keep_damping k (0, 1): the damping choices measured in docs/planner_solver.md.
+// BM_PlanCycleVariant/h/d/k: BM_PlanCycle with damping d (0 identity, 1 diagonal, 2 hybrid, 3
+// Ceres's Jacobi-scaled) and keep_damping k (0, 1): the damping choices measured in
+// docs/planner_solver.md.
 void BM_PlanCycleVariant(benchmark::State& state) {
   PlannerOptions options = BenchOptions(static_cast<int>(state.range(0)));
   options.cycle.solver.damping = static_cast<DampingType>(state.range(1));

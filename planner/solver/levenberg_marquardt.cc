@@ -183,8 +183,8 @@ double LevenbergMarquardt::PredictedReduction() {
   return -hg - 0.5 * hHh;
 }
 
-bool LevenbergMarquardt::LineSearch(Problem& problem, double cost, double slope,
-                                    double full_cost, double* new_cost, int* trials) const {
+bool LevenbergMarquardt::LineSearch(Problem& problem, double cost, double slope, double full_cost,
+                                    double* new_cost, int* trials) const {
   // phi(alpha) = cost(x + alpha h) (projected), phi(0) = cost, phi'(0) = slope < 0.
   const double c1 = options_.line_search_sufficient_decrease;
   double alpha = 1.0;
@@ -362,12 +362,11 @@ SolverSummary LevenbergMarquardt::Solve(Problem& problem, const Clock& clock, Du
       // Armijo on the full step; the slope of cost = 2F along the applied step is 2 g.h.
       const double slope = 2.0 * last_step_gradient_;
       const double full_cost = evaluated ? new_cost : std::numeric_limits<double>::infinity();
-      if (slope < 0.0 &&
-          !(full_cost <= cost + options_.line_search_sufficient_decrease * slope)) {
+      if (slope < 0.0 && !(full_cost <= cost + options_.line_search_sufficient_decrease * slope)) {
         double short_cost = 0.0;
-        evaluated = LineSearch(problem, cost, slope, full_cost, &short_cost,
-                               &summary.line_search_trials) &&
-                    equations_->AssembleCandidate(problem, &new_cost);
+        evaluated =
+            LineSearch(problem, cost, slope, full_cost, &short_cost, &summary.line_search_trials) &&
+            equations_->AssembleCandidate(problem, &new_cost);
       }
     }
     const double rho = evaluated && predicted > 0.0 ? (cost - new_cost) / predicted : -1.0;

@@ -187,8 +187,8 @@ class LevenbergMarquardt {
   double PredictedReduction();
   // Backtracks along step_ from a full step whose cost failed Armijo; on success the blocks
   // hold the accepted point, *new_cost its cost (not yet linearised). Allocation free.
-  bool LineSearch(Problem& problem, double cost, double slope, double full_cost,
-                  double* new_cost, int* trials) const;
+  bool LineSearch(Problem& problem, double cost, double slope, double full_cost, double* new_cost,
+                  int* trials) const;
 
   SolverOptions options_;
   std::vector<StructureSlot> slots_;
