@@ -103,7 +103,7 @@ void BM_PlanCycleDamping(benchmark::State& state) {
   PlanCycle(state, options);
 }
 BENCHMARK(BM_PlanCycleDamping)
-    ->ArgsProduct({{2, 4, 8, 16, 32}, {0, 1, 3}, {0, 1}, {0, 1}, {0, 4, 20}})
+    ->ArgsProduct({{2, 4, 8, 16, 32}, {0, 1, 3}, {0, 1}, {0}, {0, 4}})
     ->Unit(benchmark::kMillisecond);
 
 // BM_PlanCycleSolver/h/s/o: BM_PlanCycle with linear solver s (LinearSolverType) and variable
@@ -256,7 +256,7 @@ void BM_PlanSolveGain(benchmark::State& state) {
   PlanSolve(state, fp, options);
 }
 BENCHMARK(BM_PlanSolveGain)
-    ->ArgsProduct({{1, 2, 4, 8, 16, 32}, {4, 8}, {0, 1, 3}, {0, 1}, {0, 4, 20}})
+    ->ArgsProduct({{1, 2, 4, 8, 16, 32}, {4, 8}, {0, 1, 3}, {0, 1}, {0, 4}})
     ->Unit(benchmark::kMillisecond);
 
 void BM_PlanSolve(benchmark::State& state) {
