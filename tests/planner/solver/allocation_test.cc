@@ -66,6 +66,21 @@ struct BandLike {
   }
 };
 
+// A warm-started next cycle: solves once (pattern and symbolic factorisation are built), resets
+// the values and solves again on the same structure, counting that second solve's allocations.
+struct WarmSolve {
+  SolverSummary summary;
+  Counts counts;
+};
+WarmSolve SolveTwiceCountingTheSecond(LevenbergMarquardt& lm, BandLike& band) {
+  const SteadyClock clock;
+  lm.Solve(band.problem, clock, Duration::Max());
+  band.Reset();
+  WarmSolve w;
+  w.counts = CountAllocations([&] { w.summary = lm.Solve(band.problem, clock, Duration::Max()); });
+  return w;
+}
+
 class AllocationTest : public ::testing::TestWithParam<LinearSolverType> {};
 
 TEST_P(AllocationTest, SteadyStateSolveDoesNotAllocate) {
@@ -106,12 +121,7 @@ TEST(OptionalPathsAllocationTest, SteadyStateSolveWithLineSearchAndJacobiScaling
   options.damping = DampingType::kJacobiScaled;
   options.initial_damping_factor = 1e-8;
   LevenbergMarquardt lm(options);
-  const SteadyClock clock;
-  lm.Solve(band.problem, clock, Duration::Max());
-  band.Reset();
-  SolverSummary second;
-  const Counts steady =
-      CountAllocations([&] { second = lm.Solve(band.problem, clock, Duration::Max()); });
+  const auto [second, steady] = SolveTwiceCountingTheSecond(lm, band);
   EXPECT_FALSE(second.structure_rebuilt);
   EXPECT_GT(second.line_search_trials, 0);
   EXPECT_LT(second.final_cost, second.initial_cost);
@@ -134,12 +144,7 @@ TEST(SupernodalAllocationTest, AllocatesEveryIterationAsDocumented) {
   options.max_iterations = 10;
   options.linear_solver = LinearSolverType::kCholmodSupernodal;
   LevenbergMarquardt lm(options);
-  const SteadyClock clock;
-  lm.Solve(band.problem, clock, Duration::Max());
-  band.Reset();
-  SolverSummary second;
-  const Counts steady =
-      CountAllocations([&] { second = lm.Solve(band.problem, clock, Duration::Max()); });
+  const auto [second, steady] = SolveTwiceCountingTheSecond(lm, band);
   EXPECT_FALSE(second.structure_rebuilt);
   EXPECT_GE(steady.mallocs, second.iterations);  // at least one per factorisation
 }

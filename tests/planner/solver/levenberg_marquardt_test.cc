@@ -551,20 +551,27 @@ TEST(LevenbergMarquardtTest, NanResidualIsANumericalFailure) {
   EXPECT_EQ(lm.Solve(problem, kClock, Duration::Max()).status, SolverStatus::kNumericalFailure);
 }
 
-TEST(LevenbergMarquardtTest, StepsIntoUnevaluableRegionAreRejectedNotFatal) {
-  // Minimising 1/x drives x up without bound; with a lower-bounded prior x -> 2 from 0.2.
-  // FragileTerm refuses x < 0.1, so a large first step to the left must be rejected and the
-  // solve continue. Starting near the limit with a prior at 0 (beyond the limit) forces such
-  // steps.
+// x starts at 0.15 next to FragileTerm's limit (it refuses x < 0.1, weight 0.001) with a prior
+// pulling it to 0, beyond the limit: full steps to the left land where the term cannot be
+// evaluated.
+struct NearTheLimit {
+  NearTheLimit() {
+    const auto ix = problem.AddTimeBlock(&x, {0, 0});
+    problem.AddTerm(&fragile, 0.001, {ix});
+    problem.AddTerm(&prior, 1.0, {ix});
+  }
   double x = 0.15;
   Problem problem;
-  const auto ix = problem.AddTimeBlock(&x, {0, 0});
-  FragileTerm fragile(0.1);
-  ScalarPriorTerm prior(0.0, 3.0);
-  problem.AddTerm(&fragile, 0.001, {ix});
-  problem.AddTerm(&prior, 1.0, {ix});
+  FragileTerm fragile{0.1};
+  ScalarPriorTerm prior{0.0, 3.0};
+};
+
+TEST(LevenbergMarquardtTest, StepsIntoUnevaluableRegionAreRejectedNotFatal) {
+  // Such a step must be rejected and the solve continue.
+  NearTheLimit p;
+  double& x = p.x;
   LevenbergMarquardt lm(Options(100));
-  const SolverSummary summary = lm.Solve(problem, kClock, Duration::Max());
+  const SolverSummary summary = lm.Solve(p.problem, kClock, Duration::Max());
   EXPECT_NE(summary.status, SolverStatus::kNumericalFailure);
   EXPECT_GE(x, 0.1);
   EXPECT_LT(summary.iterations, 100);
@@ -573,20 +580,14 @@ TEST(LevenbergMarquardtTest, StepsIntoUnevaluableRegionAreRejectedNotFatal) {
 }
 
 TEST(LevenbergMarquardtTest, LineSearchShortensAStepIntoAnUnevaluableRegionInsteadOfRejectingIt) {
-  // The problem of StepsIntoUnevaluableRegionAreRejectedNotFatal: the first full steps land
-  // below FragileTerm's limit. With the line search they are shortened into the evaluable
+  // With the line search the steps below FragileTerm's limit are shortened into the evaluable
   // region and taken, so no factorisation is spent on a rejected step.
-  double x = 0.15;
-  Problem problem;
-  const auto ix = problem.AddTimeBlock(&x, {0, 0});
-  FragileTerm fragile(0.1);
-  ScalarPriorTerm prior(0.0, 3.0);
-  problem.AddTerm(&fragile, 0.001, {ix});
-  problem.AddTerm(&prior, 1.0, {ix});
+  NearTheLimit p;
+  double& x = p.x;
   SolverOptions options = Options(100);
   options.line_search_steps = 10;
   LevenbergMarquardt lm(options);
-  const SolverSummary summary = lm.Solve(problem, kClock, Duration::Max());
+  const SolverSummary summary = lm.Solve(p.problem, kClock, Duration::Max());
   EXPECT_EQ(summary.status, SolverStatus::kConverged) << ToString(summary.status);
   EXPECT_GE(x, 0.1);
   EXPECT_GT(summary.line_search_trials, 0);
