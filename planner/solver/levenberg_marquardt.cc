@@ -184,7 +184,7 @@ double LevenbergMarquardt::PredictedReduction() {
 }
 
 bool LevenbergMarquardt::LineSearch(Problem& problem, double cost, double slope, double full_cost,
-                                    double* new_cost, int* trials) const {
+                                    int* trials) const {
   // phi(alpha) = cost(x + alpha h) (projected), phi(0) = cost, phi'(0) = slope < 0.
   const double c1 = options_.line_search_sufficient_decrease;
   double alpha = 1.0;
@@ -201,10 +201,7 @@ bool LevenbergMarquardt::LineSearch(Problem& problem, double cost, double slope,
     ScatterStep(problem, alpha);
     ++*trials;
     if (!problem.EvaluateCost(&alpha_cost)) alpha_cost = std::numeric_limits<double>::infinity();
-    if (alpha_cost <= cost + c1 * alpha * slope) {
-      *new_cost = alpha_cost;
-      return true;
-    }
+    if (alpha_cost <= cost + c1 * alpha * slope) return true;
   }
   return false;
 }
@@ -363,10 +360,9 @@ SolverSummary LevenbergMarquardt::Solve(Problem& problem, const Clock& clock, Du
       const double slope = 2.0 * last_step_gradient_;
       const double full_cost = evaluated ? new_cost : std::numeric_limits<double>::infinity();
       if (slope < 0.0 && !(full_cost <= cost + options_.line_search_sufficient_decrease * slope)) {
-        double short_cost = 0.0;
-        evaluated =
-            LineSearch(problem, cost, slope, full_cost, &short_cost, &summary.line_search_trials) &&
-            equations_->AssembleCandidate(problem, &new_cost);
+        // The shortened point is evaluated once more with its Jacobians (AssembleCandidate).
+        evaluated = LineSearch(problem, cost, slope, full_cost, &summary.line_search_trials) &&
+                    equations_->AssembleCandidate(problem, &new_cost);
       }
     }
     const double rho = evaluated && predicted > 0.0 ? (cost - new_cost) / predicted : -1.0;

@@ -186,9 +186,8 @@ class LevenbergMarquardt {
   // -(h.g) - h^T H h / 2 for the applied step: the model's cost reduction (in F = cost / 2).
   double PredictedReduction();
   // Backtracks along step_ from a full step whose cost failed Armijo; on success the blocks
-  // hold the accepted point, *new_cost its cost (not yet linearised). Allocation free.
-  bool LineSearch(Problem& problem, double cost, double slope, double full_cost, double* new_cost,
-                  int* trials) const;
+  // hold the accepted point (not yet linearised). Allocation free.
+  bool LineSearch(Problem& problem, double cost, double slope, double full_cost, int* trials) const;
 
   SolverOptions options_;
   std::vector<StructureSlot> slots_;

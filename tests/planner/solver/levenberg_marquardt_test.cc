@@ -34,14 +34,24 @@ SolverOptions Options(int max_iterations,
   return options;
 }
 
-TEST(LevenbergMarquardtTest, RosenbrockConvergesToOneOneFromClassicStart) {
+// Rosenbrock's function from the classic start (-1.2, 1), minimum at (1, 1).
+struct Rosenbrock {
+  Rosenbrock() {
+    const auto ia = problem.AddTimeBlock(&a, {0, 0});
+    const auto ib = problem.AddTimeBlock(&b, {0, 1});
+    problem.AddTerm(&term, 1.0, {ia, ib});
+  }
   double a = -1.2;
   double b = 1.0;
   Problem problem;
-  const auto ia = problem.AddTimeBlock(&a, {0, 0});
-  const auto ib = problem.AddTimeBlock(&b, {0, 1});
   RosenbrockTerm term;
-  problem.AddTerm(&term, 1.0, {ia, ib});
+};
+
+TEST(LevenbergMarquardtTest, RosenbrockConvergesToOneOneFromClassicStart) {
+  Rosenbrock r;
+  double& a = r.a;
+  double& b = r.b;
+  Problem& problem = r.problem;
   LevenbergMarquardt lm(Options(200));
   const SolverSummary summary = lm.Solve(problem, kClock, Duration::Max());
   EXPECT_EQ(summary.status, SolverStatus::kConverged) << ToString(summary.status);
@@ -408,13 +418,8 @@ TEST(LevenbergMarquardtTest, TimeBlockLowerBoundIsRespected) {
 }
 
 TEST(LevenbergMarquardtTest, TimeoutStopsWithTheBestAcceptedPoint) {
-  double a = -1.2;
-  double b = 1.0;
-  Problem problem;
-  const auto ia = problem.AddTimeBlock(&a, {0, 0});
-  const auto ib = problem.AddTimeBlock(&b, {0, 1});
-  RosenbrockTerm term;
-  problem.AddTerm(&term, 1.0, {ia, ib});
+  Rosenbrock r;
+  Problem& problem = r.problem;
   // Every clock read advances 1 ms; a 10 ms budget allows only a few steps.
   SteppingClock clock(Duration::FromMilliseconds(1.0));
   LevenbergMarquardt lm(Options(1000));
@@ -457,13 +462,8 @@ TEST(LevenbergMarquardtTest, AllBlocksFixedIsConvergedAndTouchesNothing) {
 }
 
 TEST(LevenbergMarquardtTest, MaxIterationsIsReportedAndBoundsTheWork) {
-  double a = -1.2;
-  double b = 1.0;
-  Problem problem;
-  const auto ia = problem.AddTimeBlock(&a, {0, 0});
-  const auto ib = problem.AddTimeBlock(&b, {0, 1});
-  RosenbrockTerm term;
-  problem.AddTerm(&term, 1.0, {ia, ib});
+  Rosenbrock r;
+  Problem& problem = r.problem;
   LevenbergMarquardt lm(Options(3));
   const SolverSummary summary = lm.Solve(problem, kClock, Duration::Max());
   EXPECT_EQ(summary.status, SolverStatus::kMaxIterations);
@@ -598,13 +598,10 @@ TEST(LevenbergMarquardtTest, LineSearchShortensAStepIntoAnUnevaluableRegionInste
 }
 
 TEST(LevenbergMarquardtTest, LineSearchKeepsTheRosenbrockSolution) {
-  double a = -1.2;
-  double b = 1.0;
-  Problem problem;
-  const auto ia = problem.AddTimeBlock(&a, {0, 0});
-  const auto ib = problem.AddTimeBlock(&b, {0, 1});
-  RosenbrockTerm term;
-  problem.AddTerm(&term, 1.0, {ia, ib});
+  Rosenbrock r;
+  double& a = r.a;
+  double& b = r.b;
+  Problem& problem = r.problem;
   SolverOptions options = Options(200);
   options.line_search_steps = 4;
   options.initial_damping_factor = 1e-8;  // large first steps: the valley's wall is hit
@@ -640,13 +637,10 @@ TEST(LevenbergMarquardtTest, LineSearchTrialsAreBoundedAndAFailedSearchIsAReject
 
 TEST(LevenbergMarquardtTest, MinGainRatioRejectsStepsThatTheDefaultAccepts) {
   auto solve = [](double min_gain_ratio) {
-    double a = -1.2;
-    double b = 1.0;
-    Problem problem;
-    const auto ia = problem.AddTimeBlock(&a, {0, 0});
-    const auto ib = problem.AddTimeBlock(&b, {0, 1});
-    RosenbrockTerm term;
-    problem.AddTerm(&term, 1.0, {ia, ib});
+    Rosenbrock r;
+    double& a = r.a;
+    double& b = r.b;
+    Problem& problem = r.problem;
     SolverOptions options = Options(500);
     options.min_gain_ratio = min_gain_ratio;
     LevenbergMarquardt lm(options);
@@ -661,13 +655,10 @@ TEST(LevenbergMarquardtTest, MinGainRatioRejectsStepsThatTheDefaultAccepts) {
 
 TEST(LevenbergMarquardtTest, JacobiScaledDampingReachesTheSolutions) {
   for (DampingType damping : {DampingType::kDiagonal, DampingType::kJacobiScaled}) {
-    double a = -1.2;
-    double b = 1.0;
-    Problem problem;
-    const auto ia = problem.AddTimeBlock(&a, {0, 0});
-    const auto ib = problem.AddTimeBlock(&b, {0, 1});
-    RosenbrockTerm term;
-    problem.AddTerm(&term, 1.0, {ia, ib});
+    Rosenbrock r;
+    double& a = r.a;
+    double& b = r.b;
+    Problem& problem = r.problem;
     SolverOptions options = Options(200);
     options.damping = damping;
     LevenbergMarquardt lm(options);
