@@ -289,6 +289,12 @@ planner:
   # cost cubic in the number of humans, docs/planner_solver.md). [0, 100] m
   human_pair_relevance_m: 1.0
   human_pair_hysteresis_m: 0.5  # a pair with terms keeps them up to relevance + this [0, 10] m
+  # How the human-human terms' curvature enters the solver's linear system: full (exact
+  # Gauss-Newton) | within_person (their cross-person blocks left out: no two people's bands
+  # are coupled in the factor, which with cycle.solver.ordering people_first grows linearly
+  # in the number of people instead of cubically; cost and gradient stay exact, the step is a
+  # block-Jacobi approximation for the pairs; docs/planner_solver.md).
+  human_pair_curvature: within_person
   # Obstacles are points on surfaces (the local map's cell centres, 5 cm apart). A band segment
   # that passes within this distance of one has gone through that surface: the poses beyond it
   # count as behind it, where the clearance terms grow with the depth instead of pushing them on
@@ -359,7 +365,10 @@ planner:
       # (docs/planner_solver.md, round 5). [0, 20]
       line_search_steps: 0
       linear_solver: envelope_ldlt      # | eigen_simplicial_ldlt | cholmod_simplicial | cholmod_supernodal
-      ordering: time_major              # | amd | agent_major | metis | nested_dissection | amd_intervals_last
+      # auto: time_major or people_first, whichever gives the envelope less work (estimated at
+      # each structure change) | time_major | people_first | amd | agent_major | metis |
+      # nested_dissection | amd_intervals_last
+      ordering: auto
       structure_cache_size: 4           # structures (pattern + symbolic factor) kept [1, 16]
 
   # The optimiser's cost terms (planner/terms, docs/planner_terms.md). Every term has `enabled`

@@ -181,6 +181,7 @@ struct FixedProblem {
     to.moving_obstacles_per_pose = o.moving_obstacles_per_pose;
     to.human_pair_relevance_m = o.human_pair_relevance_m;
     to.human_pair_hysteresis_m = o.human_pair_hysteresis_m;
+    to.human_pair_full_curvature = o.human_pair_full_curvature;
     to.human_band_scale = o.effort_ratio;  // robot_takes_load
     terms = std::make_unique<CooperativeTerms>(o.terms, to, bands.max_agents(), bands.max_poses());
     local_path.assign(planner.local_path().begin(), planner.local_path().end());
@@ -330,6 +331,8 @@ void PlanSolve(benchmark::State& state, FixedProblem& fp, const SolverOptions& o
   state.counters["h_nnz"] = lm.normal_equations().pattern().nnz();
   state.counters["human_pairs"] = fp.terms->num_human_pairs();
   state.counters["l_nnz"] = lm.linear_solver().factor_nonzeros();
+  state.counters["people_first"] =
+      lm.normal_equations().resolved_ordering() == VariableOrdering::kPeopleFirst ? 1.0 : 0.0;
 }
 
 // A term of ours as a ceres::CostFunction. Ceres does not accept the same parameter block twice
@@ -446,6 +449,66 @@ BENCHMARK(BM_PlanSolve)
     ->ArgsProduct({{0, 1, 2, 4, 8, 16, 32}, {4, 8}, {0, 1, 2, 3}, {-1}})
     ->ArgsProduct({{8, 16, 32}, {4}, {0}, {1, 2}})
     ->Unit(benchmark::kMillisecond);
+// The linear-system variants of BM_PlanCycleCurvature / BM_PlanSolveCurvature (mode m):
+//   0 the default (human-human curvature full, time-major, envelope LDLT)
+//   1 human-human curvature within each person, people-first order, envelope LDLT
+//   2 ... people-first order, CHOLMOD supernodal
+//   3 ... block AMD, CHOLMOD simplicial
+//   4 ... block AMD, Eigen's simplicial LDLT
+//   5 full curvature, people-first order, envelope LDLT (the order alone)
+//   7 human-human curvature within each person, the order chosen by estimated envelope work
+//     (time-major or people-first), envelope LDLT
+void ApplyCurvatureMode(int mode, PlannerOptions* planner, SolverOptions* solver) {
+  if (mode == 0) return;
+  planner->human_pair_full_curvature = mode == 5;
+  switch (mode) {
+    case 7:
+      solver->ordering = VariableOrdering::kAuto;
+      solver->linear_solver = LinearSolverType::kEnvelopeLdlt;
+      break;
+    case 1:
+    case 5:
+      solver->ordering = VariableOrdering::kPeopleFirst;
+      solver->linear_solver = LinearSolverType::kEnvelopeLdlt;
+      break;
+    case 2:
+      solver->ordering = VariableOrdering::kPeopleFirst;
+      solver->linear_solver = LinearSolverType::kCholmodSupernodal;
+      break;
+    case 3:
+      solver->ordering = VariableOrdering::kAmd;
+      solver->linear_solver = LinearSolverType::kCholmodSimplicial;
+      break;
+    default:
+      solver->ordering = VariableOrdering::kAmd;
+      solver->linear_solver = LinearSolverType::kEigenSimplicialLdlt;
+      break;
+  }
+}
+
+// BM_PlanCycleCurvature/h/m: BM_PlanCycle/h with the linear-system variant m (above).
+void BM_PlanCycleCurvature(benchmark::State& state) {
+  PlannerOptions options = BenchOptions(static_cast<int>(state.range(0)));
+  ApplyCurvatureMode(static_cast<int>(state.range(1)), &options, &options.cycle.solver);
+  PlanCycle(state, options);
+}
+BENCHMARK(BM_PlanCycleCurvature)
+    ->ArgsProduct({{2, 8, 16, 32}, {0, 1, 2, 3, 4, 5, 7}})
+    ->Unit(benchmark::kMillisecond);
+
+// BM_PlanSolveCurvature/h/m: BM_PlanSolve/h/4/0/-1 (20 fixed iterations) with the variant m.
+void BM_PlanSolveCurvature(benchmark::State& state) {
+  const int h = static_cast<int>(state.range(0));
+  PlannerOptions planner_options = BenchOptions(h);
+  SolverOptions options = FixedSolveOptions();
+  ApplyCurvatureMode(static_cast<int>(state.range(1)), &planner_options, &options);
+  FixedProblem fp(h, planner_options);
+  PlanSolve(state, fp, options);
+}
+BENCHMARK(BM_PlanSolveCurvature)
+    ->ArgsProduct({{2, 8, 16, 32}, {0, 1, 2, 3, 4, 5, 7}})
+    ->Unit(benchmark::kMillisecond);
+
 BENCHMARK(BM_PlanCycleCeres)->DenseRange(0, 2)->Arg(4)->Arg(8)->Arg(16)->Arg(32)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -24,8 +24,15 @@ const char* ToString(SolverStatus status) {
 
 namespace {
 
+// A term's residual dimension, block count and curvature kind in one int.
+int TermShape(const Problem& problem, Problem::TermId t) {
+  const Problem::TermEntry& entry = problem.term(t);
+  return entry.term->residual_dim() * 64 + entry.num_blocks +
+         (entry.curvature == Problem::Curvature::kFull ? 0 : 1 << 20);
+}
+
 // The structure as a flat list: everything NormalEquations::Build and the symbolic analysis
-// depend on (block sizes, fixed flags and keys in block order; each term's residual dimension
+// depend on (block sizes, fixed flags and keys in block order; each term's shape (TermShape)
 // and block ids in term order; the ordering). Values, weights, bounds and the term objects
 // themselves are read at assembly time and may differ.
 void WriteSignature(const Problem& problem, VariableOrdering ordering, std::vector<int>* out) {
@@ -41,7 +48,7 @@ void WriteSignature(const Problem& problem, VariableOrdering ordering, std::vect
   }
   for (Problem::TermId t = 0; t < problem.num_terms(); ++t) {
     const auto ids = problem.term_blocks(t);
-    out->push_back(problem.term(t).term->residual_dim() * 64 + static_cast<int>(ids.size()));
+    out->push_back(TermShape(problem, t));
     out->insert(out->end(), ids.begin(), ids.end());
   }
 }
@@ -64,7 +71,7 @@ bool SignatureMatches(const std::vector<int>& signature, const Problem& problem,
   }
   for (Problem::TermId t = 0; t < problem.num_terms(); ++t) {
     const auto ids = problem.term_blocks(t);
-    if (!next(problem.term(t).term->residual_dim() * 64 + static_cast<int>(ids.size()))) {
+    if (!next(TermShape(problem, t))) {
       return false;
     }
     for (int id : ids) {

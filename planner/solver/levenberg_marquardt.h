@@ -119,8 +119,11 @@ struct SolverOptions {
   // and 4): our envelope LDL^T on the time-major order, x1.4-1.6 faster than Eigen's
   // simplicial LDL^T on block AMD (its best order) from 8 humans up in round 3 and x1.5-1.9
   // faster again since (four rows per pass, intervals after their slice), allocation free.
+  // The order: time-major or people-first, whichever gives the envelope less work (kAuto; with
+  // the human-human curvature within each person people-first wins from ~12 people on,
+  // docs/planner_solver.md, round 6).
   LinearSolverType linear_solver = LinearSolverType::kEnvelopeLdlt;
-  VariableOrdering ordering = VariableOrdering::kTimeMajor;
+  VariableOrdering ordering = VariableOrdering::kAuto;
   // Off only for the benchmark: redo the symbolic analysis before every factorisation.
   bool reuse_symbolic_factorisation = true;
   bool use_cholmod_amd = false;  // see MakeLinearSolver

@@ -25,22 +25,50 @@ const char* ToString(VariableOrdering ordering) {
       return "nested_dissection";
     case VariableOrdering::kAmdIntervalsLast:
       return "amd_intervals_last";
+    case VariableOrdering::kPeopleFirst:
+      return "people_first";
+    case VariableOrdering::kAuto:
+      return "auto";
   }
   return "unknown";
 }
 
 namespace {
 
-// Free blocks in agent-major order; also the input order for AMD (its tie-breaking follows
-// the input order, so a deterministic, structured start gives reproducible fill).
-std::vector<int> SortedFreeBlocks(const Problem& problem, bool time_major) {
+// Whether term t's curvature couples its blocks i and j in H (Problem::Curvature).
+bool Couples(const Problem& problem, Problem::TermId t, Problem::BlockId i, Problem::BlockId j) {
+  return problem.term(t).curvature == Problem::Curvature::kFull ||
+         problem.block(i).key.agent == problem.block(j).key.agent;
+}
+
+// Free blocks in agent-major, time-major or people-first order; agent-major is also the input
+// order for AMD (its tie-breaking follows the input order, so a deterministic, structured start
+// gives reproducible fill).
+std::vector<int> SortedFreeBlocks(const Problem& problem, VariableOrdering ordering) {
   std::vector<int> free_blocks;
   for (int b = 0; b < problem.num_blocks(); ++b) {
     if (!problem.block(b).fixed) free_blocks.push_back(b);
   }
+  const bool time_major = ordering == VariableOrdering::kTimeMajor;
+  const bool people_first = ordering == VariableOrdering::kPeopleFirst;
   std::stable_sort(free_blocks.begin(), free_blocks.end(), [&](int a, int b) {
     const BlockKey& ka = problem.block(a).key;
     const BlockKey& kb = problem.block(b).key;
+    if (people_first) {
+      // Every human band (agent >= 1) in agent-major order, then the robot's poses (agent 0)
+      // and the shared intervals (agent < 0) interleaved in time. The robot's band and the
+      // intervals are what every band is coupled to; eliminated last they are the arrowhead's
+      // one dense corner, and each human band adds fill only there.
+      const bool human_a = ka.agent >= 1;
+      const bool human_b = kb.agent >= 1;
+      if (human_a != human_b) return human_a;
+      if (human_a) {
+        if (ka.agent != kb.agent) return ka.agent < kb.agent;
+        return ka.time < kb.time;
+      }
+      if (ka.time != kb.time) return ka.time < kb.time;
+      return ka.agent > kb.agent;  // the robot's pose before the interval that starts there
+    }
     if (time_major) {
       if (ka.time != kb.time) return ka.time < kb.time;
       // A shared block (agent < 0: the interval dt_t) after the poses at t_t. The interval
@@ -59,6 +87,47 @@ std::vector<int> SortedFreeBlocks(const Problem& problem, bool time_major) {
   return free_blocks;
 }
 
+// Multiply-adds of the envelope LDL^T (linear_solver.cc) on the free blocks in this order:
+// sum over rows i and envelope columns j of the dot product's length j - max(first_i, first_j),
+// with first_x the offset of the earliest block coupled to x's block (the envelope solver's
+// first(i) is the same, as a block's own diagonal block is dense). Per row and envelope block
+// the sum is an arithmetic series, so the estimate costs a pass over the block envelope.
+double EnvelopeWork(const Problem& problem, const std::vector<int>& order) {
+  const int nb = static_cast<int>(order.size());
+  std::vector<int> position(static_cast<size_t>(problem.num_blocks()), -1);
+  for (int p = 0; p < nb; ++p) position[order[p]] = p;
+  std::vector<int> first(static_cast<size_t>(nb));  // earliest coupled block position
+  std::iota(first.begin(), first.end(), 0);
+  for (Problem::TermId t = 0; t < problem.num_terms(); ++t) {
+    const auto ids = problem.term_blocks(t);
+    for (size_t i = 0; i < ids.size(); ++i) {
+      const int pi = position[ids[i]];
+      if (pi < 0) continue;
+      for (size_t j = 0; j < ids.size(); ++j) {
+        const int pj = position[ids[j]];
+        if (pj < 0 || pj >= pi || !Couples(problem, t, ids[i], ids[j])) continue;
+        first[pi] = std::min(first[pi], pj);
+      }
+    }
+  }
+  std::vector<double> offset(static_cast<size_t>(nb) + 1, 0.0);
+  for (int p = 0; p < nb; ++p) offset[p + 1] = offset[p] + problem.block(order[p]).size;
+  double work = 0.0;
+  for (int p = 0; p < nb; ++p) {
+    const double f = offset[first[p]];
+    for (double i = offset[p]; i < offset[p + 1]; i += 1.0) {
+      for (int q = first[p]; q <= p; ++q) {
+        const double a = offset[q];
+        const double b = std::min(offset[q + 1], i);
+        if (b <= a) continue;
+        const double g = std::max(f, offset[first[q]]);
+        work += (b - a) * (a + b - 1.0) / 2.0 - (b - a) * g;
+      }
+    }
+  }
+  return work;
+}
+
 // A fill-reducing ordering of the block graph (AMD, CAMD, METIS or CHOLMOD's nested
 // dissection). Returns the blocks in elimination order; falls back to the input order if the
 // ordering fails (it only fails on invalid input or when out of memory, both bugs here).
@@ -74,7 +143,7 @@ std::vector<int> BlockGraphOrder(const Problem& problem, const std::vector<int>&
       if (pi < 0) continue;
       for (size_t j = 0; j < ids.size(); ++j) {
         const int pj = position_of_block[ids[j]];
-        if (pj < 0 || pi == pj) continue;
+        if (pj < 0 || pi == pj || !Couples(problem, t, ids[i], ids[j])) continue;
         adjacency[pi].push_back(pj);
       }
     }
@@ -142,12 +211,23 @@ std::vector<int> BlockGraphOrder(const Problem& problem, const std::vector<int>&
 
 void NormalEquations::Build(const Problem& problem, VariableOrdering ordering) {
   const int num_blocks = problem.num_blocks();
-  std::vector<int> order = SortedFreeBlocks(problem, ordering == VariableOrdering::kTimeMajor);
+  VariableOrdering resolved = ordering;
+  if (ordering == VariableOrdering::kAuto) {
+    const double time_major =
+        EnvelopeWork(problem, SortedFreeBlocks(problem, VariableOrdering::kTimeMajor));
+    const double people_first =
+        EnvelopeWork(problem, SortedFreeBlocks(problem, VariableOrdering::kPeopleFirst));
+    resolved = people_first < time_major ? VariableOrdering::kPeopleFirst
+                                         : VariableOrdering::kTimeMajor;
+  }
+  resolved_ordering_ = resolved;
+  std::vector<int> order = SortedFreeBlocks(problem, resolved);
   std::vector<int>& position = position_;
   position.assign(num_blocks, -1);
   for (size_t p = 0; p < order.size(); ++p) position[order[p]] = static_cast<int>(p);
-  if (ordering != VariableOrdering::kAgentMajor && ordering != VariableOrdering::kTimeMajor) {
-    order = BlockGraphOrder(problem, order, position, ordering);
+  if (resolved != VariableOrdering::kAgentMajor && resolved != VariableOrdering::kTimeMajor &&
+      resolved != VariableOrdering::kPeopleFirst) {
+    order = BlockGraphOrder(problem, order, position, resolved);
     for (size_t p = 0; p < order.size(); ++p) position[order[p]] = static_cast<int>(p);
   }
   const int nfree = static_cast<int>(order.size());
@@ -172,7 +252,7 @@ void NormalEquations::Build(const Problem& problem, VariableOrdering ordering) {
         for (size_t j = 0; j < ids.size(); ++j) {
           const int pi = position[ids[i]];
           const int pj = position[ids[j]];
-          if (pi >= 0 && pj >= 0 && pi < pj) fn(pi, pj);
+          if (pi >= 0 && pj >= 0 && pi < pj && Couples(problem, t, ids[i], ids[j])) fn(pi, pj);
         }
       }
     }
@@ -242,6 +322,7 @@ void NormalEquations::Build(const Problem& problem, VariableOrdering ordering) {
       for (size_t j = 0; j < ids.size(); ++j) {
         const int pj = position[ids[j]];
         if (pj < 0 || pi > pj) continue;  // (row, column) with row position <= column position
+        if (!Couples(problem, t, ids[i], ids[j])) continue;  // left out of H
         const auto first = rows_.begin() + rows_start_[pj];
         const auto last = rows_.begin() + rows_start_[pj + 1];
         const auto it = std::lower_bound(first, last, pi);

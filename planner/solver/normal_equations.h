@@ -26,6 +26,17 @@ enum class VariableOrdering : uint8_t {
   kNestedDissection = 4,  // CHOLMOD's NESDIS: METIS bisectors, then constrained CCOLAMD
   kAmdIntervalsLast = 5,  // CAMD with the time blocks constrained last (a Schur complement
                           // on the shared intervals, the variables that couple every band)
+  // Every human band (agent-major, each in time order), then the robot's poses and the shared
+  // intervals interleaved in time: an arrowhead whose head is the robot's band. With the
+  // human-human terms' cross-agent curvature left out (Problem::Curvature::kWithinAgent) no
+  // two human bands share an entry of H, and the factor grows linearly in the number of
+  // people; with them coupled it fills like agent-major.
+  kPeopleFirst = 6,
+  // Whichever of time-major and people-first gives the envelope LDL^T less work, estimated
+  // from the block pattern at each structure change (EnvelopeWork): time-major while the
+  // robot's band is the larger part of the problem, people-first once the people's bands
+  // dominate and no two of them are coupled.
+  kAuto = 7,
 };
 const char* ToString(VariableOrdering ordering);
 
@@ -51,6 +62,8 @@ class NormalEquations {
   // structure cache), so a problem rebuilt block for block and term for term keeps its pattern.
   void Rebind(const Problem& problem) { built_version_ = problem.structure_version(); }
   VariableOrdering ordering() const { return ordering_; }
+  // The order actually used (kAuto resolved).
+  VariableOrdering resolved_ordering() const { return resolved_ordering_; }
 
   // Evaluates every term with Jacobians at the current values and fills H, g and the cost
   // sum w ||r||^2. Returns false if a term could not be evaluated or produced a non-finite
@@ -86,6 +99,7 @@ class NormalEquations {
 
   uint64_t built_version_ = 0;
   VariableOrdering ordering_ = VariableOrdering::kAgentMajor;
+  VariableOrdering resolved_ordering_ = VariableOrdering::kAgentMajor;
   int n_ = 0;
   std::vector<int> block_offset_;
   std::vector<int> col_ptr_;

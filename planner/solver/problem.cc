@@ -28,7 +28,8 @@ void Problem::SetFixed(BlockId block, bool fixed) {
   }
 }
 
-Problem::TermId Problem::AddTerm(const Term* term, double weight, std::span<const BlockId> blocks) {
+Problem::TermId Problem::AddTerm(const Term* term, double weight, std::span<const BlockId> blocks,
+                                 Curvature curvature) {
   assert(term != nullptr);
   assert(weight >= 0.0 && std::isfinite(weight));
   assert(static_cast<int>(blocks.size()) == term->num_blocks());
@@ -40,7 +41,7 @@ Problem::TermId Problem::AddTerm(const Term* term, double weight, std::span<cons
   }
   const int first = static_cast<int>(term_blocks_.size());
   term_blocks_.insert(term_blocks_.end(), blocks.begin(), blocks.end());
-  terms_.push_back(TermEntry{term, weight, first, static_cast<int>(blocks.size())});
+  terms_.push_back(TermEntry{term, weight, first, static_cast<int>(blocks.size()), curvature});
   if (term->residual_dim() > max_residual_dim_) {
     max_residual_dim_ = term->residual_dim();
     residual_scratch_.resize(max_residual_dim_);

@@ -48,10 +48,28 @@ class Problem {
   void SetFixed(BlockId block, bool fixed);
   bool IsFixed(BlockId block) const { return blocks_[block].fixed; }
 
+  // How a term's curvature enters the Gauss-Newton matrix H = sum J^T W J.
+  enum class Curvature : uint8_t {
+    kFull = 0,
+    // Only the blocks J_a^T W J_b of blocks a, b of the same agent (BlockKey::agent): the
+    // cross-agent blocks are left out of H, so the term couples no two agents in the linear
+    // system (its pattern and its fill). The gradient and the cost stay exact, so the
+    // optimiser's fixed points do not change; the model is a block-diagonal (Jacobi)
+    // approximation of the term's curvature. For a term J = [A B] over two agents,
+    // 2 diag(A^T A, B^T B) - J^T J = [A -B]^T [A -B] >= 0: the kept part is at least half the
+    // true curvature in every direction, so a step is at most twice as long as the exact
+    // model's along the coupled direction, and the gain-ratio test (against the same H)
+    // handles the rest. What it is for: the human-human terms, the only terms coupling two
+    // human bands, which make the factor cubic in the number of people (planner_solver.md).
+    kWithinAgent = 1,
+  };
   // Adds weight * ||term(blocks)||^2 to the cost. The blocks' sizes must match the term's.
-  TermId AddTerm(const Term* term, double weight, std::span<const BlockId> blocks);
-  TermId AddTerm(const Term* term, double weight, std::initializer_list<BlockId> blocks) {
-    return AddTerm(term, weight, std::span<const BlockId>(blocks.begin(), blocks.size()));
+  TermId AddTerm(const Term* term, double weight, std::span<const BlockId> blocks,
+                 Curvature curvature = Curvature::kFull);
+  TermId AddTerm(const Term* term, double weight, std::initializer_list<BlockId> blocks,
+                 Curvature curvature = Curvature::kFull) {
+    return AddTerm(term, weight, std::span<const BlockId>(blocks.begin(), blocks.size()),
+                   curvature);
   }
   // Changes a weight without changing the structure. weight >= 0; 0 disables the term's cost
   // but keeps its place in the pattern (cheap to re-enable).
@@ -87,6 +105,7 @@ class Problem {
     double weight = 1.0;
     int first_block = 0;  // index into term_blocks()
     int num_blocks = 0;
+    Curvature curvature = Curvature::kFull;
   };
   const Block& block(BlockId b) const { return blocks_[b]; }
   const TermEntry& term(TermId t) const { return terms_[t]; }

@@ -130,7 +130,7 @@ LinearProblem MakeLinearProblem(unsigned seed, int num_blocks, int num_terms) {
   return lp;
 }
 
-Problem BuildProblem(LinearProblem& lp) {
+Problem BuildProblem(LinearProblem& lp, Problem::Curvature curvature = Problem::Curvature::kFull) {
   Problem problem;
   for (size_t b = 0; b < lp.values.size(); ++b) {
     const BlockKey key{static_cast<int>(b % 3), static_cast<int>(b / 3)};
@@ -141,7 +141,8 @@ Problem BuildProblem(LinearProblem& lp) {
     }
   }
   for (size_t t = 0; t < lp.terms.size(); ++t) {
-    problem.AddTerm(&lp.terms[t], lp.weights[t], std::span<const int>(lp.term_blocks[t]));
+    problem.AddTerm(&lp.terms[t], lp.weights[t], std::span<const int>(lp.term_blocks[t]),
+                    curvature);
   }
   return problem;
 }
@@ -233,7 +234,53 @@ INSTANTIATE_TEST_SUITE_P(
                                          VariableOrdering::kTimeMajor, VariableOrdering::kAmd,
                                          VariableOrdering::kMetis,
                                          VariableOrdering::kNestedDissection,
-                                         VariableOrdering::kAmdIntervalsLast)));
+                                         VariableOrdering::kAmdIntervalsLast,
+                                         VariableOrdering::kPeopleFirst,
+                                         VariableOrdering::kAuto)));
+
+// Curvature kept within each agent (Problem::Curvature::kWithinAgent) changes the steps, not
+// the minimum: every term of the random problem couples blocks of different agents (BlockKey
+// agent = block % 3), and the solve still reaches the dense exact solution, in more iterations
+// than with the full curvature.
+TEST(LevenbergMarquardtTest, WithinAgentCurvatureReachesTheSameMinimum) {
+  for (VariableOrdering ordering :
+       {VariableOrdering::kTimeMajor, VariableOrdering::kPeopleFirst, VariableOrdering::kAuto}) {
+    for (unsigned seed = 1; seed <= 5; ++seed) {
+      LinearProblem lp = MakeLinearProblem(seed, 30, 60);
+      const std::vector<double> expected = DenseSolution(lp);
+      LinearProblem full_lp = MakeLinearProblem(seed, 30, 60);
+      Problem full = BuildProblem(full_lp);
+      Problem within = BuildProblem(lp, Problem::Curvature::kWithinAgent);
+      // Stopped on the gradient only: the approximate curvature converges linearly, and a
+      // cost-change stop would end it early. 1e-7: much smaller, and the cost reductions left
+      // (~|g|^2) are below the cost's rounding, so steps are rejected until mu overflows.
+      SolverOptions options = Options(1000, LinearSolverType::kEnvelopeLdlt, ordering);
+      options.relative_cost_tolerance = 0.0;
+      options.step_tolerance = 0.0;
+      options.gradient_tolerance = 1e-7;
+      LevenbergMarquardt full_lm(options);
+      LevenbergMarquardt within_lm(options);
+      const SolverSummary full_summary = full_lm.Solve(full, kClock, Duration::Max());
+      const SolverSummary within_summary = within_lm.Solve(within, kClock, Duration::Max());
+      EXPECT_EQ(within_summary.status, SolverStatus::kConverged)
+          << ToString(within_summary.status);
+      EXPECT_NEAR(within_summary.final_cost, full_summary.final_cost,
+                  1e-12 * full_summary.final_cost);
+      EXPECT_EQ(within_summary.reason, ConvergenceReason::kGradient);
+      EXPECT_GT(within_summary.iterations, full_summary.iterations) << "seed " << seed;
+      // Fewer entries in H: the cross-agent blocks are gone.
+      EXPECT_LT(within_lm.normal_equations().pattern().nnz(),
+                full_lm.normal_equations().pattern().nnz());
+      int k = 0;
+      for (size_t b = 0; b < lp.values.size(); ++b) {
+        for (double v : lp.values[b]) {
+          EXPECT_NEAR(v, expected[k], 1e-6) << "seed " << seed << " block " << b;
+          ++k;
+        }
+      }
+    }
+  }
+}
 
 TEST(LevenbergMarquardtTest, CholmodOwnAmdAgreesWithEigen) {
   LinearProblem lp_eigen = MakeLinearProblem(7, 40, 90);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <deque>
 #include <random>
 #include <vector>
 
@@ -133,7 +134,171 @@ TEST_P(NormalEquationsTest, MatchesDenseJacobianProducts) {
 
 INSTANTIATE_TEST_SUITE_P(Orderings, NormalEquationsTest,
                          ::testing::Values(VariableOrdering::kAgentMajor,
-                                           VariableOrdering::kTimeMajor, VariableOrdering::kAmd));
+                                           VariableOrdering::kTimeMajor, VariableOrdering::kAmd,
+                                           VariableOrdering::kPeopleFirst,
+                                           VariableOrdering::kAuto));
+
+// A term whose curvature is kept within each agent: H has exactly the full H's same-agent
+// blocks and no cross-agent block of that term (not even in the pattern); cost and gradient are
+// the full ones. Blocks: a (agent 1, t1), b (agent 2, t1), c (agent 1, t2).
+TEST(NormalEquationsCurvatureTest, WithinAgentLeavesOutOnlyTheCrossAgentBlocks) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<std::vector<double>> a(3, std::vector<double>(2 * 3));
+  for (auto& m : a) {
+    for (double& v : m) v = u(rng);
+  }
+  const LinearTerm triple({3, 3, 3}, a, {0.3, -0.2});
+  const LinearTerm prior({3}, {{1, 0, 0, 0, 1, 0}}, {0.1, 0.4});
+  std::array<std::array<double, 3>, 3> values = {{{0.1, 0.2, 0.3}, {-0.4, 0.5, 0.0}, {1, 2, 3}}};
+  auto build = [&](Problem& problem, Problem::Curvature curvature) {
+    const int pa = problem.AddPoseBlock(values[0].data(), {1, 1});
+    const int pb = problem.AddPoseBlock(values[1].data(), {2, 1});
+    const int pc = problem.AddPoseBlock(values[2].data(), {1, 2});
+    problem.AddTerm(&triple, 2.0, {pa, pb, pc}, curvature);
+    problem.AddTerm(&prior, 1.0, {pb});
+  };
+  Problem full_problem;
+  Problem within_problem;
+  build(full_problem, Problem::Curvature::kFull);
+  build(within_problem, Problem::Curvature::kWithinAgent);
+  for (VariableOrdering ordering : {VariableOrdering::kAgentMajor, VariableOrdering::kPeopleFirst}) {
+    NormalEquations full;
+    NormalEquations within;
+    full.Build(full_problem, ordering);
+    within.Build(within_problem, ordering);
+    double full_cost = 0.0;
+    double within_cost = 0.0;
+    ASSERT_TRUE(full.Assemble(full_problem, &full_cost));
+    ASSERT_TRUE(within.Assemble(within_problem, &within_cost));
+    EXPECT_EQ(within_cost, full_cost);
+    auto dense = [](const NormalEquations& eq) {
+      const SymmetricPattern p = eq.pattern();
+      std::vector<std::vector<double>> h(p.n, std::vector<double>(p.n, 0.0));
+      std::vector<std::vector<bool>> present(p.n, std::vector<bool>(p.n, false));
+      for (int c = 0; c < p.n; ++c) {
+        for (int k = p.col_ptr[c]; k < p.col_ptr[c + 1]; ++k) {
+          h[p.row_idx[k]][c] = h[c][p.row_idx[k]] = eq.hessian_values()[k];
+          present[p.row_idx[k]][c] = present[c][p.row_idx[k]] = true;
+        }
+      }
+      return std::pair{h, present};
+    };
+    const auto [h_full, present_full] = dense(full);
+    const auto [h_within, present_within] = dense(within);
+    // Same layout in both (the blocks and the order are the same).
+    for (int block = 0; block < 3; ++block) ASSERT_EQ(within.offset(block), full.offset(block));
+    const int agent_of_block[] = {1, 2, 1};
+    for (int i = 0; i < 9; ++i) {
+      EXPECT_EQ(within.gradient()[i], full.gradient()[i]);
+    }
+    for (int bi = 0; bi < 3; ++bi) {
+      for (int bj = 0; bj < 3; ++bj) {
+        const bool same_agent = agent_of_block[bi] == agent_of_block[bj];
+        for (int r = 0; r < 3; ++r) {
+          for (int c = 0; c < 3; ++c) {
+            const int i = full.offset(bi) + r;
+            const int j = full.offset(bj) + c;
+            EXPECT_TRUE(present_full[i][j]);
+            EXPECT_EQ(present_within[i][j], same_agent) << bi << " " << bj;
+            if (same_agent) {
+              EXPECT_NEAR(h_within[i][j], h_full[i][j], 1e-15);
+            }
+          }
+        }
+      }
+    }
+  }
+}
+
+// Band-shaped problems: agent 0 (the robot) and h people with `poses` poses each, shared
+// intervals, chain terms along each band (poses t, t+1, t+2 and intervals t, t+1), a social
+// term robot t - person t and a pair term between every two people at every time.
+struct BandProblem {
+  std::vector<std::array<double, 3>> poses;
+  std::vector<double> intervals;
+  std::deque<LinearTerm> terms;  // stable addresses
+  Problem problem;
+};
+void BuildBandProblem(BandProblem& b, int people, int poses, Problem::Curvature pair_curvature) {
+  const int agents = people + 1;
+  b.poses.assign(static_cast<size_t>(agents) * poses, {0.0, 0.0, 0.0});
+  b.intervals.assign(poses - 1, 0.3);
+  std::vector<int> pose(static_cast<size_t>(agents) * poses);
+  std::vector<int> dt(poses - 1);
+  for (int t = 0; t + 1 < poses; ++t) dt[t] = b.problem.AddTimeBlock(&b.intervals[t], {-1, t});
+  for (int a = 0; a < agents; ++a) {
+    for (int t = 0; t < poses; ++t) {
+      pose[a * poses + t] = b.problem.AddPoseBlock(b.poses[a * poses + t].data(), {a, t});
+    }
+  }
+  auto term = [](std::vector<int> sizes) {
+    std::vector<std::vector<double>> a;
+    for (int s : sizes) a.emplace_back(s, 1.0);
+    return LinearTerm(sizes, a, {0.0});
+  };
+  for (int a = 0; a < agents; ++a) {
+    for (int t = 0; t + 2 < poses; ++t) {
+      b.terms.push_back(term({3, 3, 3, 1, 1}));
+      b.problem.AddTerm(&b.terms.back(), 1.0,
+                        {pose[a * poses + t], pose[a * poses + t + 1], pose[a * poses + t + 2],
+                         dt[t], dt[t + 1]});
+    }
+  }
+  for (int k = 1; k < agents; ++k) {
+    for (int t = 0; t < poses; ++t) {
+      b.terms.push_back(term({3, 3}));
+      b.problem.AddTerm(&b.terms.back(), 1.0, {pose[t], pose[k * poses + t]});
+      for (int l = k + 1; l < agents; ++l) {
+        b.terms.push_back(term({3, 3}));
+        b.problem.AddTerm(&b.terms.back(), 1.0, {pose[k * poses + t], pose[l * poses + t]},
+                          pair_curvature);
+      }
+    }
+  }
+}
+
+TEST(NormalEquationsOrderingTest, PeopleFirstPutsTheRobotAndTheIntervalsLast) {
+  BandProblem b;
+  BuildBandProblem(b, 2, 3, Problem::Curvature::kWithinAgent);
+  NormalEquations eq;
+  eq.Build(b.problem, VariableOrdering::kPeopleFirst);
+  // Blocks: dt0, dt1 (0, 1), robot t0..t2 (2..4), person 1 (5..7), person 2 (8..10).
+  EXPECT_EQ(eq.offset(5), 0);
+  EXPECT_EQ(eq.offset(6), 3);
+  EXPECT_EQ(eq.offset(8), 9);
+  EXPECT_EQ(eq.offset(2), 18);  // robot t0
+  EXPECT_EQ(eq.offset(0), 21);  // dt0 after the robot's pose at t0
+  EXPECT_EQ(eq.offset(3), 22);
+  EXPECT_EQ(eq.offset(1), 25);
+  EXPECT_EQ(eq.offset(4), 26);
+  EXPECT_EQ(eq.num_variables(), 29);
+}
+
+// kAuto takes time-major for the robot's band with a person or two, and people-first for a
+// crowd whose pairs are kept within each person; with the pairs' full curvature the people are
+// coupled to each other and people-first would be the worse order for any crowd.
+TEST(NormalEquationsOrderingTest, AutoChoosesByTheEnvelopeWork) {
+  struct Case {
+    int people;
+    Problem::Curvature curvature;
+    VariableOrdering expected;
+  };
+  for (const Case& c : {Case{1, Problem::Curvature::kWithinAgent, VariableOrdering::kTimeMajor},
+                        Case{2, Problem::Curvature::kWithinAgent, VariableOrdering::kTimeMajor},
+                        Case{16, Problem::Curvature::kWithinAgent, VariableOrdering::kPeopleFirst},
+                        Case{32, Problem::Curvature::kWithinAgent, VariableOrdering::kPeopleFirst},
+                        Case{16, Problem::Curvature::kFull, VariableOrdering::kTimeMajor},
+                        Case{32, Problem::Curvature::kFull, VariableOrdering::kTimeMajor}}) {
+    BandProblem b;
+    BuildBandProblem(b, c.people, 21, c.curvature);
+    NormalEquations eq;
+    eq.Build(b.problem, VariableOrdering::kAuto);
+    EXPECT_EQ(eq.resolved_ordering(), c.expected) << c.people << " people";
+    EXPECT_EQ(eq.ordering(), VariableOrdering::kAuto);
+    EXPECT_TRUE(eq.IsBuiltFor(b.problem, VariableOrdering::kAuto));
+  }
+}
 
 TEST(NormalEquationsOrderingTest, TimeMajorInterleavesAgentsAgentMajorDoesNot) {
   // Two agents x 3 time steps of pose blocks, no terms needed for the layout.
