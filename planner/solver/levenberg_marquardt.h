@@ -11,7 +11,10 @@
 // by a projected backtracking line search before it is judged, as Ceres 2.1 does on any
 // problem with bounds (ours: the intervals' lower bounds); the gain ratio is then the
 // shortened step's actual reduction over the full step's predicted one, so a shortened step
-// also raises mu. Measured on the planning cycle: the identity
+// also raises mu (as Ceres: its model cost change is the full step's). Judging it against the
+// shortened step's own model reduction instead was measured: the damping then stays low, the
+// next full step overshoots again, and the near-the-limit test problem needs > 100 iterations
+// instead of converging. Measured on the planning cycle: the identity
 // damping, sized on the stiffest variable, keeps the shared intervals (low curvature) from
 // jumping, which the per-outer-iteration re-targeting of the via-points rewards; Marquardt's
 // scaling reaches lower costs on one long fixed solve but longer, costlier bands in the cycle
