@@ -333,6 +333,8 @@ void PlanSolve(benchmark::State& state, FixedProblem& fp, const SolverOptions& o
   state.counters["l_nnz"] = lm.linear_solver().factor_nonzeros();
   state.counters["people_first"] =
       lm.normal_equations().resolved_ordering() == VariableOrdering::kPeopleFirst ? 1.0 : 0.0;
+  state.counters["work_time_major"] = lm.normal_equations().time_major_work();
+  state.counters["work_people_first"] = lm.normal_equations().people_first_work();
 }
 
 // A term of ours as a ceres::CostFunction. Ceres does not accept the same parameter block twice

@@ -212,13 +212,15 @@ std::vector<int> BlockGraphOrder(const Problem& problem, const std::vector<int>&
 void NormalEquations::Build(const Problem& problem, VariableOrdering ordering) {
   const int num_blocks = problem.num_blocks();
   VariableOrdering resolved = ordering;
+  time_major_work_ = 0.0;
+  people_first_work_ = 0.0;
   if (ordering == VariableOrdering::kAuto) {
-    const double time_major =
+    time_major_work_ =
         EnvelopeWork(problem, SortedFreeBlocks(problem, VariableOrdering::kTimeMajor));
-    const double people_first =
+    people_first_work_ =
         EnvelopeWork(problem, SortedFreeBlocks(problem, VariableOrdering::kPeopleFirst));
-    resolved = people_first < time_major ? VariableOrdering::kPeopleFirst
-                                         : VariableOrdering::kTimeMajor;
+    resolved = people_first_work_ < time_major_work_ ? VariableOrdering::kPeopleFirst
+                                                     : VariableOrdering::kTimeMajor;
   }
   resolved_ordering_ = resolved;
   std::vector<int> order = SortedFreeBlocks(problem, resolved);

@@ -62,8 +62,11 @@ class NormalEquations {
   // structure cache), so a problem rebuilt block for block and term for term keeps its pattern.
   void Rebind(const Problem& problem) { built_version_ = problem.structure_version(); }
   VariableOrdering ordering() const { return ordering_; }
-  // The order actually used (kAuto resolved).
+  // The order actually used (kAuto resolved), and for kAuto the two estimates it compared
+  // (multiply-adds of the envelope factorisation; 0 for the other orderings).
   VariableOrdering resolved_ordering() const { return resolved_ordering_; }
+  double time_major_work() const { return time_major_work_; }
+  double people_first_work() const { return people_first_work_; }
 
   // Evaluates every term with Jacobians at the current values and fills H, g and the cost
   // sum w ||r||^2. Returns false if a term could not be evaluated or produced a non-finite
@@ -100,6 +103,8 @@ class NormalEquations {
   uint64_t built_version_ = 0;
   VariableOrdering ordering_ = VariableOrdering::kAgentMajor;
   VariableOrdering resolved_ordering_ = VariableOrdering::kAgentMajor;
+  double time_major_work_ = 0.0;
+  double people_first_work_ = 0.0;
   int n_ = 0;
   std::vector<int> block_offset_;
   std::vector<int> col_ptr_;
