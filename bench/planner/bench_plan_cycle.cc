@@ -452,18 +452,21 @@ BENCHMARK(BM_PlanSolve)
     ->ArgsProduct({{8, 16, 32}, {4}, {0}, {1, 2}})
     ->Unit(benchmark::kMillisecond);
 // The linear-system variants of BM_PlanCycleCurvature / BM_PlanSolveCurvature (mode m):
-//   0 the default (human-human curvature full, time-major, envelope LDLT)
+//   0 the default before 2026-12-17 (human-human curvature full, time-major, envelope LDLT)
 //   1 human-human curvature within each person, people-first order, envelope LDLT
 //   2 ... people-first order, CHOLMOD supernodal
 //   3 ... block AMD, CHOLMOD simplicial
 //   4 ... block AMD, Eigen's simplicial LDLT
 //   5 full curvature, people-first order, envelope LDLT (the order alone)
 //   7 human-human curvature within each person, the order chosen by estimated envelope work
-//     (time-major or people-first), envelope LDLT
+//     (time-major or people-first), envelope LDLT: the shipped default
 void ApplyCurvatureMode(int mode, PlannerOptions* planner, SolverOptions* solver) {
-  if (mode == 0) return;
-  planner->human_pair_full_curvature = mode == 5;
+  planner->human_pair_full_curvature = mode == 0 || mode == 5;
   switch (mode) {
+    case 0:
+      solver->ordering = VariableOrdering::kTimeMajor;
+      solver->linear_solver = LinearSolverType::kEnvelopeLdlt;
+      break;
     case 7:
       solver->ordering = VariableOrdering::kAuto;
       solver->linear_solver = LinearSolverType::kEnvelopeLdlt;
