@@ -458,37 +458,27 @@ BENCHMARK(BM_PlanSolve)
 //   3 ... block AMD, CHOLMOD simplicial
 //   4 ... block AMD, Eigen's simplicial LDLT
 //   5 full curvature, people-first order, envelope LDLT (the order alone)
-//   7 human-human curvature within each person, the order chosen by estimated envelope work
+//   6 human-human curvature within each person, the order chosen by estimated envelope work
 //     (time-major or people-first), envelope LDLT: the shipped default
 void ApplyCurvatureMode(int mode, PlannerOptions* planner, SolverOptions* solver) {
-  planner->human_pair_full_curvature = mode == 0 || mode == 5;
-  switch (mode) {
-    case 0:
-      solver->ordering = VariableOrdering::kTimeMajor;
-      solver->linear_solver = LinearSolverType::kEnvelopeLdlt;
-      break;
-    case 7:
-      solver->ordering = VariableOrdering::kAuto;
-      solver->linear_solver = LinearSolverType::kEnvelopeLdlt;
-      break;
-    case 1:
-    case 5:
-      solver->ordering = VariableOrdering::kPeopleFirst;
-      solver->linear_solver = LinearSolverType::kEnvelopeLdlt;
-      break;
-    case 2:
-      solver->ordering = VariableOrdering::kPeopleFirst;
-      solver->linear_solver = LinearSolverType::kCholmodSupernodal;
-      break;
-    case 3:
-      solver->ordering = VariableOrdering::kAmd;
-      solver->linear_solver = LinearSolverType::kCholmodSimplicial;
-      break;
-    default:
-      solver->ordering = VariableOrdering::kAmd;
-      solver->linear_solver = LinearSolverType::kEigenSimplicialLdlt;
-      break;
-  }
+  struct Variant {
+    bool full_curvature;
+    VariableOrdering ordering;
+    LinearSolverType linear_solver;
+  };
+  static constexpr Variant kVariants[] = {
+      {true, VariableOrdering::kTimeMajor, LinearSolverType::kEnvelopeLdlt},
+      {false, VariableOrdering::kPeopleFirst, LinearSolverType::kEnvelopeLdlt},
+      {false, VariableOrdering::kPeopleFirst, LinearSolverType::kCholmodSupernodal},
+      {false, VariableOrdering::kAmd, LinearSolverType::kCholmodSimplicial},
+      {false, VariableOrdering::kAmd, LinearSolverType::kEigenSimplicialLdlt},
+      {true, VariableOrdering::kPeopleFirst, LinearSolverType::kEnvelopeLdlt},
+      {false, VariableOrdering::kAuto, LinearSolverType::kEnvelopeLdlt},
+  };
+  const Variant& v = kVariants[mode];
+  planner->human_pair_full_curvature = v.full_curvature;
+  solver->ordering = v.ordering;
+  solver->linear_solver = v.linear_solver;
 }
 
 // BM_PlanCycleCurvature/h/m: BM_PlanCycle/h with the linear-system variant m (above).
@@ -498,7 +488,7 @@ void BM_PlanCycleCurvature(benchmark::State& state) {
   PlanCycle(state, options);
 }
 BENCHMARK(BM_PlanCycleCurvature)
-    ->ArgsProduct({{2, 8, 16, 32}, {0, 1, 2, 3, 4, 5, 7}})
+    ->ArgsProduct({{2, 8, 16, 32}, {0, 1, 2, 3, 4, 5, 6}})
     ->Unit(benchmark::kMillisecond);
 
 // BM_PlanSolveCurvature/h/m: BM_PlanSolve/h/4/0/-1 (20 fixed iterations) with the variant m.
@@ -511,7 +501,7 @@ void BM_PlanSolveCurvature(benchmark::State& state) {
   PlanSolve(state, fp, options);
 }
 BENCHMARK(BM_PlanSolveCurvature)
-    ->ArgsProduct({{2, 8, 16, 32}, {0, 1, 2, 3, 4, 5, 7}})
+    ->ArgsProduct({{2, 8, 16, 32}, {0, 1, 2, 3, 4, 5, 6}})
     ->Unit(benchmark::kMillisecond);
 
 BENCHMARK(BM_PlanCycleCeres)->DenseRange(0, 2)->Arg(4)->Arg(8)->Arg(16)->Arg(32)->Unit(benchmark::kMillisecond);

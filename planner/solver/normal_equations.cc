@@ -41,6 +41,24 @@ bool Couples(const Problem& problem, Problem::TermId t, Problem::BlockId i, Prob
          problem.block(i).key.agent == problem.block(j).key.agent;
 }
 
+// Calls fn(pi, pj) for every ordered pair of distinct free blocks that share a term and whose
+// curvature couples them (Couples), pi and pj their positions (position[block] < 0: fixed).
+template <typename Fn>
+void ForEachCoupledPair(const Problem& problem, const std::vector<int>& position, Fn&& fn) {
+  for (Problem::TermId t = 0; t < problem.num_terms(); ++t) {
+    const auto ids = problem.term_blocks(t);
+    for (size_t i = 0; i < ids.size(); ++i) {
+      const int pi = position[ids[i]];
+      if (pi < 0) continue;
+      for (size_t j = 0; j < ids.size(); ++j) {
+        const int pj = position[ids[j]];
+        if (pj < 0 || pi == pj || !Couples(problem, t, ids[i], ids[j])) continue;
+        fn(pi, pj);
+      }
+    }
+  }
+}
+
 // Free blocks in agent-major, time-major or people-first order; agent-major is also the input
 // order for AMD (its tie-breaking follows the input order, so a deterministic, structured start
 // gives reproducible fill).
@@ -98,18 +116,8 @@ double EnvelopeWork(const Problem& problem, const std::vector<int>& order) {
   for (int p = 0; p < nb; ++p) position[order[p]] = p;
   std::vector<int> first(static_cast<size_t>(nb));  // earliest coupled block position
   std::iota(first.begin(), first.end(), 0);
-  for (Problem::TermId t = 0; t < problem.num_terms(); ++t) {
-    const auto ids = problem.term_blocks(t);
-    for (size_t i = 0; i < ids.size(); ++i) {
-      const int pi = position[ids[i]];
-      if (pi < 0) continue;
-      for (size_t j = 0; j < ids.size(); ++j) {
-        const int pj = position[ids[j]];
-        if (pj < 0 || pj >= pi || !Couples(problem, t, ids[i], ids[j])) continue;
-        first[pi] = std::min(first[pi], pj);
-      }
-    }
-  }
+  ForEachCoupledPair(problem, position,
+                     [&](int pi, int pj) { first[pi] = std::min(first[pi], pj); });
   std::vector<double> offset(static_cast<size_t>(nb) + 1, 0.0);
   for (int p = 0; p < nb; ++p) offset[p + 1] = offset[p] + problem.block(order[p]).size;
   double work = 0.0;
@@ -136,18 +144,8 @@ std::vector<int> BlockGraphOrder(const Problem& problem, const std::vector<int>&
                                  VariableOrdering ordering) {
   const int nb = static_cast<int>(blocks.size());
   std::vector<std::vector<int>> adjacency(nb);
-  for (Problem::TermId t = 0; t < problem.num_terms(); ++t) {
-    const auto ids = problem.term_blocks(t);
-    for (size_t i = 0; i < ids.size(); ++i) {
-      const int pi = position_of_block[ids[i]];
-      if (pi < 0) continue;
-      for (size_t j = 0; j < ids.size(); ++j) {
-        const int pj = position_of_block[ids[j]];
-        if (pj < 0 || pi == pj || !Couples(problem, t, ids[i], ids[j])) continue;
-        adjacency[pi].push_back(pj);
-      }
-    }
-  }
+  ForEachCoupledPair(problem, position_of_block,
+                     [&](int pi, int pj) { adjacency[pi].push_back(pj); });
   std::vector<int> ap(nb + 1, 0);
   std::vector<int> ai;
   for (int p = 0; p < nb; ++p) {
@@ -248,16 +246,9 @@ void NormalEquations::Build(const Problem& problem, VariableOrdering ordering) {
   // Calls fn(row position, column position) for every pair of free blocks sharing a term, the
   // row block earlier in the order.
   auto for_each_coupling = [&](auto&& fn) {
-    for (Problem::TermId t = 0; t < problem.num_terms(); ++t) {
-      const auto ids = problem.term_blocks(t);
-      for (size_t i = 0; i < ids.size(); ++i) {
-        for (size_t j = 0; j < ids.size(); ++j) {
-          const int pi = position[ids[i]];
-          const int pj = position[ids[j]];
-          if (pi >= 0 && pj >= 0 && pi < pj && Couples(problem, t, ids[i], ids[j])) fn(pi, pj);
-        }
-      }
-    }
+    ForEachCoupledPair(problem, position, [&](int pi, int pj) {
+      if (pi < pj) fn(pi, pj);
+    });
   };
   rows_start_.assign(nfree + 1, 0);
   for (int p = 0; p < nfree; ++p) rows_start_[p + 1] = 1;  // the diagonal block
