@@ -111,6 +111,7 @@ class CooperativePlanner {
   const PlannerOptions& options() const { return options_; }  // with the robot's limits applied
   const BandSet& bands() const { return cycle_->bands(); }
   const Problem& problem() const { return cycle_->problem(); }
+  const LevenbergMarquardt& solver() const { return cycle_->solver(); }
   // Track id of human band agent (1..humans_in_band).
   uint64_t human_id(int agent) const { return terms_->band_human_id(agent); }
   // The local goal and path of the last cycle.

@@ -189,6 +189,7 @@ class CyclePlanner {
 
   const BandSet& bands() const { return bands_; }
   const Problem& problem() const { return problem_; }
+  const LevenbergMarquardt& solver() const { return solver_; }
 
  private:
   int SelectHumans(const CycleInput& input,
