@@ -72,7 +72,7 @@ double RobotFootprint::SignedDistance(const double* pose, Vec2 point, double* d_
   const double dx = point.x - pose[0];
   const double dy = point.y - pose[1];
   if (is_circle()) {
-    const double n = std::hypot(dx, dy);
+    const double n = std::sqrt(dx * dx + dy * dy);
     double gx = 0.0;
     double gy = 0.0;
     if (n > 1e-12) {

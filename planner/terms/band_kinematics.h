@@ -70,7 +70,7 @@ inline RateGradient LateralSpeed(const double* p1, const double* p2, double dt) 
 inline RateGradient EuclideanSpeed(const double* p1, const double* p2, double dt) {
   const double dx = p2[0] - p1[0];
   const double dy = p2[1] - p1[1];
-  const double n = std::hypot(dx, dy);
+  const double n = std::sqrt(dx * dx + dy * dy);
   RateGradient g;
   g.value = n / dt;
   if (n > 1e-12) {

@@ -25,7 +25,7 @@ bool HumanHumanSafetyTerm::Evaluate(const double* const* parameters, double* res
   }
   const double dx = pk[0] - pl[0];
   const double dy = pk[1] - pl[1];
-  const double n = std::hypot(dx, dy);
+  const double n = std::sqrt(dx * dx + dy * dy);
   double k = 0.0;
   residuals[0] = PenaltyBelow(n - radius_k_m_ - radius_l_m_, min_distance_m_, epsilon_, &k);
   if (n > 1e-12) {

@@ -24,7 +24,7 @@ bool HumanObstacleTerm::Evaluate(const double* const* parameters, double* residu
   }
   const double dx = pose[0] - obstacle_.x;
   const double dy = pose[1] - obstacle_.y;
-  const double n = std::hypot(dx, dy);
+  const double n = std::sqrt(dx * dx + dy * dy);
   double k = 0.0;
   const double sign = behind_ ? -1.0 : 1.0;
   residuals[0] =

@@ -27,7 +27,7 @@ bool RobotObstacleTerm::Evaluate(const double* const* parameters, double* residu
   if (behind_) {
     const double dx = pose[0] - obstacle_.x;
     const double dy = pose[1] - obstacle_.y;
-    const double n = std::hypot(dx, dy);
+    const double n = std::sqrt(dx * dx + dy * dy);
     d -= 2.0 * n;
     if (n > 1e-12) {
       d_pose[0] -= 2.0 * dx / n;
