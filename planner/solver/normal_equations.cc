@@ -123,7 +123,8 @@ double EnvelopeWork(const Problem& problem, const std::vector<int>& order) {
   double work = 0.0;
   for (int p = 0; p < nb; ++p) {
     const double f = offset[first[p]];
-    for (double i = offset[p]; i < offset[p + 1]; i += 1.0) {
+    for (int k = 0; k < problem.block(order[p]).size; ++k) {
+      const double i = offset[p] + k;  // the row
       for (int q = first[p]; q <= p; ++q) {
         const double a = offset[q];
         const double b = std::min(offset[q + 1], i);
