@@ -89,15 +89,24 @@ int BandSet::PosesWithin(double horizon_s) const {
   return std::clamp(m, std::min(2, num_poses_), num_poses_);
 }
 
-void BandSet::SetHumanHeadings(int agent, int from) {
-  // Headings along the motion; a standing human keeps the previous heading.
+void BandSet::AlignHumanHeadings(int agent, int from, bool walking_steps) {
   for (int i = std::max(from, 1); i < agent_poses_[agent]; ++i) {
     const double* prev = pose(agent, i - 1);
     double* cur = pose(agent, i);
     const double dx = cur[0] - prev[0];
     const double dy = cur[1] - prev[1];
-    cur[2] = (dx * dx + dy * dy > 1e-8) ? std::atan2(dy, dx) : prev[2];
+    const double step_m = kHumanStandingSpeedMps * std::max(dts_[i - 1], 0.0);
+    if (dx * dx + dy * dy <= std::max(step_m * step_m, 1e-8)) {
+      cur[2] = prev[2];
+    } else if (walking_steps) {
+      cur[2] = std::atan2(dy, dx);
+    }
   }
+}
+
+void BandSet::HoldStandingHumanHeadings(int agent) {
+  assert(agent >= 1 && agent < num_agents_);
+  AlignHumanHeadings(agent, 1, false);
 }
 
 void BandSet::InitializeHuman(int agent, const Pose2D& measured,
@@ -110,7 +119,7 @@ void BandSet::InitializeHuman(int agent, const Pose2D& measured,
     SetPose(agent, i, {p.x, p.y, measured.theta});
     t += dts_[i];
   }
-  SetHumanHeadings(agent, 1);
+  AlignHumanHeadings(agent, 1, true);
 }
 
 bool BandSet::ExtendHuman(int agent, std::span<const PredictedSample> path, double horizon_s) {
@@ -127,7 +136,7 @@ bool BandSet::ExtendHuman(int agent, std::span<const PredictedSample> path, doub
     t += dts_[i];
   }
   agent_poses_[agent] = target;
-  SetHumanHeadings(agent, have);
+  AlignHumanHeadings(agent, have, true);
   return true;
 }
 

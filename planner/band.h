@@ -34,6 +34,11 @@ struct PredictedSample {
   Vec2 position;
 };
 
+// Below this speed between two poses a human band's step counts as standing: its heading is
+// the previous pose's (InitializeHuman, ExtendHuman, HoldStandingHumanHeadings). The
+// tracker's jitter of a standing person is ~0.01-0.03 m/s.
+inline constexpr double kHumanStandingSpeedMps = 0.1;
+
 class BandSet {
  public:
   BandSet(int max_agents, int max_poses);
@@ -75,6 +80,14 @@ class BandSet {
   // Warm start of a human band: appends poses from the prediction (times relative to now) at
   // the grid times up to horizon_s, after the poses it still has. Returns true if it grew.
   bool ExtendHuman(int agent, std::span<const PredictedSample> path, double horizon_s);
+  // Warm start of a human band: every standing step (slower than kHumanStandingSpeedMps) takes
+  // the previous pose's heading, so a standing person's band has the measured heading
+  // throughout; walking steps keep the optimiser's headings. A standing step's heading means
+  // nothing (it pointed along the prediction's millimetre jitter, or is left from the walk
+  // before), but it is seen by the human angular limits, whose hinges are flat inside the
+  // limits: the optimiser never straightens such a twist, it stretches the shared intervals,
+  // the robot's pace (circle crossing: four standing people held the PR2 at 0.2-0.3 m/s).
+  void HoldStandingHumanHeadings(int agent);
   // Shifts the interior poses of `agent`'s band to the right of its chord (first -> last pose)
   // by offset_m * sin(pi s), s = 0..1 along the band (0 at both ends): a passing-side
   // convention for a fresh band, so that re-initialisations all start in the same homotopy.
@@ -107,7 +120,10 @@ class BandSet {
   void InsertPose(int after);  // a pose between `after` and `after + 1` in every band
   // Poses of the grid with t_i <= horizon_s (at least 2, at most num_poses_).
   int PosesWithin(double horizon_s) const;
-  void SetHumanHeadings(int agent, int from);
+  // Headings of human band `agent` from pose `from` on: along the step from the previous pose,
+  // or the previous pose's heading where that step is standing (kHumanStandingSpeedMps); with
+  // walking_steps false only the standing steps are set.
+  void AlignHumanHeadings(int agent, int from, bool walking_steps);
   void RemovePose(int i);  // pose i from every band (0 < i < num_poses - 1)
 
   int max_agents_;

@@ -256,6 +256,9 @@ CycleResult CyclePlanner::Plan(const CycleInput& input) {
       if (bands_.ExtendHuman(agent, human.predicted_path, options_.human_horizon_s)) {
         structure_dirty_ = true;
       }
+      // A standing step's heading from the last cycle (the walk before, or jitter) would hold
+      // the shared intervals through the human angular limits (band.h).
+      bands_.HoldStandingHumanHeadings(agent);
     }
   }
 

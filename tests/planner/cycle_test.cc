@@ -425,6 +425,39 @@ TEST(CyclePlannerTest, CommandDoesNotDecayWhenNoSolverIterationsAreLeft) {
   }
 }
 
+// A human heading is seen only by the human angular limits, whose hinges are flat inside the
+// limits: a twist in a band's headings is never straightened, it stretches the shared intervals
+// (circle crossing, rrt_star seeds 1-5: standing people held the PR2 at 0.2-0.3 m/s until the
+// time-out in 4 of 5). A standing person's band keeps the measured heading, whatever the
+// millimetre jitter of the prediction, and the warm start takes each cycle's measured heading
+// instead of the last cycle's twist.
+TEST(CyclePlannerTest, StandingHumanBandKeepsTheMeasuredHeading) {
+  StandInProvider provider;
+  provider.human_speed_mps = 0.0;  // standing: the stand-in keeps the band where it is
+  CyclePlanner planner(Options(), &provider, &kClock);
+  std::vector<PredictedSample> jitter;  // the tracker's noise of a standing person, 2-3 mm
+  for (int s = 1; s <= 10; ++s) {
+    const Vec2 at{2.0 + (s % 2 == 1 ? 0.003 : -0.002), 1.0 + (s % 3 == 0 ? 0.002 : -0.003)};
+    jitter.push_back({0.5 * s, at});
+  }
+  std::vector<HumanInput> humans{{7, {2.0, 1.0, 0.5}, jitter}};
+  CycleInput input = StraightInput();
+  input.humans = humans;
+  ASSERT_EQ(planner.Plan(input).status, CycleStatus::kOk);
+  const BandSet& bands = planner.bands();
+  ASSERT_EQ(bands.num_agents(), 2);
+  ASSERT_GE(bands.num_poses(1), 3);
+  for (int i = 0; i < bands.num_poses(1); ++i) EXPECT_NEAR(bands.pose(1, i)[2], 0.5, 1e-9) << i;
+
+  // 0.1 s later the person has turned on the spot; the band is warm-started, not initialised.
+  humans[0].pose_in_map.theta = 1.2;
+  input.stamp = input.stamp + Duration::FromSeconds(0.1);
+  const CycleResult second = planner.Plan(input);
+  ASSERT_EQ(second.status, CycleStatus::kOk);
+  EXPECT_FALSE(second.reinitialized);
+  for (int i = 0; i < bands.num_poses(1); ++i) EXPECT_NEAR(bands.pose(1, i)[2], 1.2, 1e-9) << i;
+}
+
 TEST(CyclePlannerTest, InfeasibleStartSendsZero) {
   StandInProvider provider;
   provider.feasible = false;

@@ -51,6 +51,9 @@ constexpr double kCruiseMps = 0.7;  // planner.cycle.cruise_speed_mps (= the PR2
 // 0 collisions, min surface 0.615 m (mean 0.630), aside at 3 m min 0.385 m, passing speed max
 // 0.40 m/s, speed within 5 s after max-of-min 0.70 m/s; backward max 0.25 m, the person's delay
 // 5.6 s (was 12.6). 36-48 s.
+// Standing steps of human bands hold their heading (BandSet::HoldStandingHumanHeadings, the
+// circle crossing fix), seeds 1-20: success 20/20, min surface 0.615 m (mean 0.629), aside at
+// 3 m min 0.385 m, passing speed max 0.42 m/s, speed within 5 s after max-of-min 0.70 m/s. 28 s.
 TEST(Corridor, CooperativePassesAsInThePaper) {
   int successes = 0;
   Stats min_d, aside, pass_speed, after_speed;
@@ -94,6 +97,36 @@ TEST(Corridor, CooperativePassesAsInThePaper) {
       "passing speed max %.2f m/s, speed after max-of-min %.2f m/s\n",
       successes, Seeds(), min_d.Min(), min_d.Mean(), aside.Min(), pass_speed.Max(),
       after_speed.Min());
+  EXPECT_EQ(successes, Seeds());
+}
+
+// circle_crossing.yaml (CrowdNav's circle crossing, 5 people on a 4 m circle): success, no
+// collision. The people end standing on the circle, beside and ahead of the robot; their bands
+// share the robot's time intervals, and a twist in a standing band's headings (kept by the warm
+// start, or set along the prediction's millimetre jitter) held the robot at 0.2-0.3 m/s until
+// the time-out (BandSet::HoldStandingHumanHeadings). 2026-12-17, shipped config (PRM*), seeds
+// 1-20: before 7/20 (13 time-outs, no collision; min surface 0.166 m); with standing steps
+// holding their heading 20/20, no collision, min surface 0.170 m (mean 0.389), time to goal
+// 18.3-24.0 s (mean 20.6; seed 11 24.0 s of the 25 s limit, backward 0.95 m there), backward
+// <= 0.75 m elsewhere. Re-deriving the walking steps' headings too was faster here (<= 22.8 s)
+// but made the robot drive towards the door at 0.13 m/s while the person was in it (replay
+// sim_door). RRT* (docs/evaluation.md) seeds 1-5: 1/5 -> 5/5. 45 s.
+TEST(CircleCrossing, CooperativeReachesTheGoal) {
+  int successes = 0;
+  Stats min_d, time_to_goal;
+  for (int seed = 1; seed <= Seeds(); ++seed) {
+    const RunResult r = testing::Run("circle_crossing", PlannerKind::kCooperative, seed);
+    ASSERT_FALSE(r.log.samples.empty());
+    const bool success = testing::Success(r);
+    successes += success ? 1 : 0;
+    EXPECT_TRUE(success) << "seed " << seed;
+    EXPECT_FALSE(r.stats.collision) << "seed " << seed;
+    min_d.Add(testing::MinSurface(r.log));
+    if (success) time_to_goal.Add(r.log.samples[testing::Arrival(r.log)].time_s);
+  }
+  std::printf(
+      "circle crossing: success %d/%d, min surface %.3f m (mean %.3f), time to goal max %.2f s\n",
+      successes, Seeds(), min_d.Min(), min_d.Mean(), time_to_goal.Max());
   EXPECT_EQ(successes, Seeds());
 }
 
