@@ -153,6 +153,16 @@ TEST(CircleCrossing, CooperativeReachesTheGoal) {
 // and stops 5 cm in front of the robot, which stands ~0.2 m right of centre, not at its wall.
 // Not fixed by d_s 0.1 (6/20), human_obstacle weight 30 / 100 (10/20, backward 0.97 m / 4/20)
 // or human_obstacle.min_distance_m 0.05 (1/20).]
+// [beh6 (standing people's headings held), seeds 1-20: success 3/20, no collision, backward up
+// to 0.419 m, the person's delay 25.89 s vs 29.52 s reactive. The robot's own wall clearance is
+// the binding constraint as well: it stops at ~0.25 m from its wall (robot_obstacle d_o 0.2 +
+// eps), its left edge at y >= 0.06; the simulated person refuses a proposal whose centre comes
+// within 0.45 m of the far wall (y > 0.40) and stops 5 cm short of the robot, so 0.40 - 0.30 -
+// 0.06 = 0.04 < 0.05 leaves no proposal it can take, whatever d_s. Capping d_s alone by the free
+// width (to 0.05 m where the pair is lateral): 2/10 (seeds 1-10, backward 0.90 m).
+// robot_obstacle.min_distance_m 0.05 everywhere: 13/20 (backward 0.60 m, delay 18.95 s). The
+// robot's clearance cut only at poses with a person beside it in a passage too narrow for
+// both clearances: 4-6/10 (seeds 1-10, backward 0.25-1.0 m). None shipped.]
 TEST(ConfinedCorridor, DISABLED_CooperativeYieldsWithoutBackingUp) {
   int successes = 0;
   Stats backward, delay_coop, delay_reactive;
