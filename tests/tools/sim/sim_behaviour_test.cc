@@ -197,6 +197,9 @@ TEST(ConfinedCorridor, DISABLED_CooperativeYieldsWithoutBackingUp) {
 // failures are stand-offs at the door; reactive 20/20]
 // [beh5, seeds 1-20: success 14/20, no collision, path ratio <= 1.123; the prediction change
 // alone 16/20 (ratio <= 1.028); keeping right without the head-on condition 11/20]
+// [beh6 (standing people's headings held), seeds 1-20: success 13/20 (before 14/20; seeds 3 and
+// 20 now arrive, 6, 7 and 9 time out), no collision, path ratio <= 1.098. Open area 18/20 (12
+// seeds with a refusing person), min surface 0.051 m, as before.]
 TEST(Door, DISABLED_RobotWaitsOutsideWhileThePersonPasses) {
   constexpr double kWallMinX = 2.9, kWallMaxX = 3.1, kDoorHalfWidth = 0.5;
   int successes = 0;
