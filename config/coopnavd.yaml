@@ -293,8 +293,10 @@ planner:
   # Gauss-Newton) | within_person (their cross-person blocks left out: no two people's bands
   # are coupled in the factor, which with cycle.solver.ordering people_first grows linearly
   # in the number of people instead of cubically; cost and gradient stay exact, the step is a
-  # block-Jacobi approximation for the pairs; docs/planner_solver.md).
-  human_pair_curvature: within_person
+  # block-Jacobi approximation for the pairs) | auto (within_person where the solver's order is
+  # people_first or a fill-reducing one, full on time_major, where leaving the blocks out buys
+  # nothing; docs/planner_solver.md, round 6).
+  human_pair_curvature: auto
   # Obstacles are points on surfaces (the local map's cell centres, 5 cm apart). A band segment
   # that passes within this distance of one has gone through that surface: the poses beyond it
   # count as behind it, where the clearance terms grow with the depth instead of pushing them on

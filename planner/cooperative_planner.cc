@@ -142,8 +142,10 @@ PlannerOptions ReadPlannerOptions(OptionsReader& r) {
   o.moving_obstacles_per_pose = static_cast<int>(r.GetInt("moving_obstacles_per_pose", 0, 8));
   o.human_pair_relevance_m = r.GetDouble("human_pair_relevance_m", 0.0, 100.0);
   o.human_pair_hysteresis_m = r.GetDouble("human_pair_hysteresis_m", 0.0, 10.0);
-  o.human_pair_full_curvature =
-      r.GetEnum<bool>("human_pair_curvature", {{"full", true}, {"within_person", false}});
+  o.human_pair_curvature = r.GetEnum<Problem::Curvature>(
+      "human_pair_curvature", {{"auto", Problem::Curvature::kWithinAgentWhenSeparated},
+                               {"full", Problem::Curvature::kFull},
+                               {"within_person", Problem::Curvature::kWithinAgent}});
   o.obstacle_crossing_radius_m = r.GetDouble("obstacle_crossing_radius_m", 0.0, 1.0);
   o.pass_right_m = r.GetDouble("pass_right_m", 0.0, 2.0);
   o.max_tracked_humans = static_cast<int>(r.GetInt("max_tracked_humans", 1, 10000));
@@ -184,7 +186,7 @@ CooperativePlanner::CooperativePlanner(const RobotProfile& robot, const PlannerO
   terms_options.moving_obstacles_per_pose = options_.moving_obstacles_per_pose;
   terms_options.human_pair_relevance_m = options_.human_pair_relevance_m;
   terms_options.human_pair_hysteresis_m = options_.human_pair_hysteresis_m;
-  terms_options.human_pair_full_curvature = options_.human_pair_full_curvature;
+  terms_options.human_pair_curvature = options_.human_pair_curvature;
   terms_options.obstacle_crossing_radius_m = options_.obstacle_crossing_radius_m;
   terms_options.pass_right_m = options_.pass_right_m;
   const auto [robot_scale, human_scale] = BandScales(options_.effort, options_.effort_ratio);

@@ -58,7 +58,8 @@ struct PlannerOptions {
   // (kept up to + hysteresis); see CooperativeTermsOptions.
   double human_pair_relevance_m = 1.0;
   double human_pair_hysteresis_m = 0.5;
-  bool human_pair_full_curvature = false;    // see CooperativeTermsOptions
+  Problem::Curvature human_pair_curvature =  // see CooperativeTermsOptions
+      Problem::Curvature::kWithinAgentWhenSeparated;
   double obstacle_crossing_radius_m = 0.04;  // see CooperativeTermsOptions
   double pass_right_m = 0.45;                // see CooperativeTermsOptions
   int max_tracked_humans = 64;        // buffers sized for this many input humans

@@ -223,12 +223,9 @@ void CooperativeTerms::AddTerms(const BandGraph& graph, Problem& problem) {
         auto* term = Make<HumanHumanSafetyTerm>(terms_.human_radius_m, terms_.human_radius_m,
                                                 hh.min_distance_m, terms_.penalty_epsilon);
         pair_slots_.push_back({term, k, l});
-        const Problem::Curvature curvature = options_.human_pair_full_curvature
-                                                 ? Problem::Curvature::kFull
-                                                 : Problem::Curvature::kWithinAgent;
         for (int i = 1; i < n; ++i) {
           problem.AddTerm(term, hh.weight, {graph.pose_block(k, i), graph.pose_block(l, i)},
-                          curvature);
+                          options_.human_pair_curvature);
         }
       }
     }

@@ -87,11 +87,14 @@ struct CooperativeTermsOptions {
   // asks for a rebuild (NeedsRebuild) before the next inner solve.
   double human_pair_relevance_m = 1.0;
   double human_pair_hysteresis_m = 0.5;
-  // false: the human-human terms enter the solver's Gauss-Newton matrix without their
-  // cross-agent blocks (Problem::Curvature::kWithinAgent): no two human bands are coupled in
-  // the linear system, and with the people-first ordering the factor grows linearly in the
-  // number of people instead of cubically. The cost and gradient are unchanged.
-  bool human_pair_full_curvature = true;
+  // How the human-human terms' curvature enters the solver's Gauss-Newton matrix
+  // (Problem::Curvature): kWithinAgent leaves their cross-person blocks out, so no two human
+  // bands are coupled in the linear system and on the people-first order the factor grows
+  // linearly in the number of people instead of cubically; kWithinAgentWhenSeparated does so
+  // only where the solver's order is people-first (or a fill-reducing block order), and keeps
+  // the exact curvature on the time-major order, where it costs nothing. The cost and gradient
+  // are exact in every case.
+  Problem::Curvature human_pair_curvature = Problem::Curvature::kFull;
   // Obstacle points lie on surfaces (a wall is a row of cells). A band segment passing within
   // this distance of a point has crossed the surface: from there on the band's poses are behind
   // it (until a segment crosses back, or the pose is clear of every obstacle) and their

@@ -181,7 +181,7 @@ struct FixedProblem {
     to.moving_obstacles_per_pose = o.moving_obstacles_per_pose;
     to.human_pair_relevance_m = o.human_pair_relevance_m;
     to.human_pair_hysteresis_m = o.human_pair_hysteresis_m;
-    to.human_pair_full_curvature = o.human_pair_full_curvature;
+    to.human_pair_curvature = o.human_pair_curvature;
     to.human_band_scale = o.effort_ratio;  // robot_takes_load
     terms = std::make_unique<CooperativeTerms>(o.terms, to, bands.max_agents(), bands.max_poses());
     local_path.assign(planner.local_path().begin(), planner.local_path().end());
@@ -458,25 +458,27 @@ BENCHMARK(BM_PlanSolve)
 //   3 ... block AMD, CHOLMOD simplicial
 //   4 ... block AMD, Eigen's simplicial LDLT
 //   5 full curvature, people-first order, envelope LDLT (the order alone)
-//   6 human-human curvature within each person, the order chosen by estimated envelope work
-//     (time-major or people-first), envelope LDLT: the shipped default
+//   6 the order chosen by estimated envelope work (time-major or people-first), the
+//     human-human curvature within each person where the order is people-first (exact on
+//     time-major), envelope LDLT: the shipped default
 void ApplyCurvatureMode(int mode, PlannerOptions* planner, SolverOptions* solver) {
+  using C = Problem::Curvature;
   struct Variant {
-    bool full_curvature;
+    C curvature;
     VariableOrdering ordering;
     LinearSolverType linear_solver;
   };
   static constexpr Variant kVariants[] = {
-      {true, VariableOrdering::kTimeMajor, LinearSolverType::kEnvelopeLdlt},
-      {false, VariableOrdering::kPeopleFirst, LinearSolverType::kEnvelopeLdlt},
-      {false, VariableOrdering::kPeopleFirst, LinearSolverType::kCholmodSupernodal},
-      {false, VariableOrdering::kAmd, LinearSolverType::kCholmodSimplicial},
-      {false, VariableOrdering::kAmd, LinearSolverType::kEigenSimplicialLdlt},
-      {true, VariableOrdering::kPeopleFirst, LinearSolverType::kEnvelopeLdlt},
-      {false, VariableOrdering::kAuto, LinearSolverType::kEnvelopeLdlt},
+      {C::kFull, VariableOrdering::kTimeMajor, LinearSolverType::kEnvelopeLdlt},
+      {C::kWithinAgent, VariableOrdering::kPeopleFirst, LinearSolverType::kEnvelopeLdlt},
+      {C::kWithinAgent, VariableOrdering::kPeopleFirst, LinearSolverType::kCholmodSupernodal},
+      {C::kWithinAgent, VariableOrdering::kAmd, LinearSolverType::kCholmodSimplicial},
+      {C::kWithinAgent, VariableOrdering::kAmd, LinearSolverType::kEigenSimplicialLdlt},
+      {C::kFull, VariableOrdering::kPeopleFirst, LinearSolverType::kEnvelopeLdlt},
+      {C::kWithinAgentWhenSeparated, VariableOrdering::kAuto, LinearSolverType::kEnvelopeLdlt},
   };
   const Variant& v = kVariants[mode];
-  planner->human_pair_full_curvature = v.full_curvature;
+  planner->human_pair_curvature = v.curvature;
   solver->ordering = v.ordering;
   solver->linear_solver = v.linear_solver;
 }

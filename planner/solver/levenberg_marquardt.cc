@@ -28,7 +28,7 @@ namespace {
 int TermShape(const Problem& problem, Problem::TermId t) {
   const Problem::TermEntry& entry = problem.term(t);
   return entry.term->residual_dim() * 64 + entry.num_blocks +
-         (entry.curvature == Problem::Curvature::kFull ? 0 : 1 << 20);
+         (static_cast<int>(entry.curvature) << 20);
 }
 
 // The structure as a flat list: everything NormalEquations::Build and the symbolic analysis

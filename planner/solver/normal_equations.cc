@@ -35,16 +35,29 @@ const char* ToString(VariableOrdering ordering) {
 
 namespace {
 
-// Whether term t's curvature couples its blocks i and j in H (Problem::Curvature).
-bool Couples(const Problem& problem, Problem::TermId t, Problem::BlockId i, Problem::BlockId j) {
-  return problem.term(t).curvature == Problem::Curvature::kFull ||
-         problem.block(i).key.agent == problem.block(j).key.agent;
+// Whether the order keeps the agents apart, so that kWithinAgentWhenSeparated terms leave
+// their cross-agent blocks out (Problem::Curvature).
+bool SeparatesAgents(VariableOrdering ordering) {
+  return ordering != VariableOrdering::kTimeMajor && ordering != VariableOrdering::kAgentMajor;
+}
+
+// Whether term t's curvature couples its blocks i and j in H on this (resolved) order.
+bool Couples(const Problem& problem, Problem::TermId t, Problem::BlockId i, Problem::BlockId j,
+             VariableOrdering ordering) {
+  const Problem::Curvature curvature = problem.term(t).curvature;
+  if (curvature == Problem::Curvature::kFull ||
+      (curvature == Problem::Curvature::kWithinAgentWhenSeparated && !SeparatesAgents(ordering))) {
+    return true;
+  }
+  return problem.block(i).key.agent == problem.block(j).key.agent;
 }
 
 // Calls fn(pi, pj) for every ordered pair of distinct free blocks that share a term and whose
-// curvature couples them (Couples), pi and pj their positions (position[block] < 0: fixed).
+// curvature couples them on `ordering` (Couples), pi and pj their positions (position[block]
+// < 0: fixed).
 template <typename Fn>
-void ForEachCoupledPair(const Problem& problem, const std::vector<int>& position, Fn&& fn) {
+void ForEachCoupledPair(const Problem& problem, const std::vector<int>& position,
+                        VariableOrdering ordering, Fn&& fn) {
   for (Problem::TermId t = 0; t < problem.num_terms(); ++t) {
     const auto ids = problem.term_blocks(t);
     for (size_t i = 0; i < ids.size(); ++i) {
@@ -52,7 +65,7 @@ void ForEachCoupledPair(const Problem& problem, const std::vector<int>& position
       if (pi < 0) continue;
       for (size_t j = 0; j < ids.size(); ++j) {
         const int pj = position[ids[j]];
-        if (pj < 0 || pi == pj || !Couples(problem, t, ids[i], ids[j])) continue;
+        if (pj < 0 || pi == pj || !Couples(problem, t, ids[i], ids[j], ordering)) continue;
         fn(pi, pj);
       }
     }
@@ -110,13 +123,14 @@ std::vector<int> SortedFreeBlocks(const Problem& problem, VariableOrdering order
 // with first_x the offset of the earliest block coupled to x's block (the envelope solver's
 // first(i) is the same, as a block's own diagonal block is dense). Per row and envelope block
 // the sum is an arithmetic series, so the estimate costs a pass over the block envelope.
-double EnvelopeWork(const Problem& problem, const std::vector<int>& order) {
+double EnvelopeWork(const Problem& problem, const std::vector<int>& order,
+                    VariableOrdering ordering) {
   const int nb = static_cast<int>(order.size());
   std::vector<int> position(static_cast<size_t>(problem.num_blocks()), -1);
   for (int p = 0; p < nb; ++p) position[order[p]] = p;
   std::vector<int> first(static_cast<size_t>(nb));  // earliest coupled block position
   std::iota(first.begin(), first.end(), 0);
-  ForEachCoupledPair(problem, position,
+  ForEachCoupledPair(problem, position, ordering,
                      [&](int pi, int pj) { first[pi] = std::min(first[pi], pj); });
   std::vector<double> offset(static_cast<size_t>(nb) + 1, 0.0);
   for (int p = 0; p < nb; ++p) offset[p + 1] = offset[p] + problem.block(order[p]).size;
@@ -145,7 +159,7 @@ std::vector<int> BlockGraphOrder(const Problem& problem, const std::vector<int>&
                                  VariableOrdering ordering) {
   const int nb = static_cast<int>(blocks.size());
   std::vector<std::vector<int>> adjacency(nb);
-  ForEachCoupledPair(problem, position_of_block,
+  ForEachCoupledPair(problem, position_of_block, ordering,
                      [&](int pi, int pj) { adjacency[pi].push_back(pj); });
   std::vector<int> ap(nb + 1, 0);
   std::vector<int> ai;
@@ -214,10 +228,11 @@ void NormalEquations::Build(const Problem& problem, VariableOrdering ordering) {
   time_major_work_ = 0.0;
   people_first_work_ = 0.0;
   if (ordering == VariableOrdering::kAuto) {
-    time_major_work_ =
-        EnvelopeWork(problem, SortedFreeBlocks(problem, VariableOrdering::kTimeMajor));
+    time_major_work_ = EnvelopeWork(problem, SortedFreeBlocks(problem, VariableOrdering::kTimeMajor),
+                                    VariableOrdering::kTimeMajor);
     people_first_work_ =
-        EnvelopeWork(problem, SortedFreeBlocks(problem, VariableOrdering::kPeopleFirst));
+        EnvelopeWork(problem, SortedFreeBlocks(problem, VariableOrdering::kPeopleFirst),
+                     VariableOrdering::kPeopleFirst);
     resolved = people_first_work_ < time_major_work_ ? VariableOrdering::kPeopleFirst
                                                      : VariableOrdering::kTimeMajor;
   }
@@ -247,7 +262,7 @@ void NormalEquations::Build(const Problem& problem, VariableOrdering ordering) {
   // Calls fn(row position, column position) for every pair of free blocks sharing a term, the
   // row block earlier in the order.
   auto for_each_coupling = [&](auto&& fn) {
-    ForEachCoupledPair(problem, position, [&](int pi, int pj) {
+    ForEachCoupledPair(problem, position, resolved, [&](int pi, int pj) {
       if (pi < pj) fn(pi, pj);
     });
   };
@@ -316,7 +331,7 @@ void NormalEquations::Build(const Problem& problem, VariableOrdering ordering) {
       for (size_t j = 0; j < ids.size(); ++j) {
         const int pj = position[ids[j]];
         if (pj < 0 || pi > pj) continue;  // (row, column) with row position <= column position
-        if (!Couples(problem, t, ids[i], ids[j])) continue;  // left out of H
+        if (!Couples(problem, t, ids[i], ids[j], resolved)) continue;  // left out of H
         const auto first = rows_.begin() + rows_start_[pj];
         const auto last = rows_.begin() + rows_start_[pj + 1];
         const auto it = std::lower_bound(first, last, pi);

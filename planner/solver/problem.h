@@ -62,6 +62,11 @@ class Problem {
     // handles the rest. What it is for: the human-human terms, the only terms coupling two
     // human bands, which make the factor cubic in the number of people (planner_solver.md).
     kWithinAgent = 1,
+    // kWithinAgent where the variable order keeps the agents apart (people-first, and the
+    // fill-reducing block orders), where leaving the cross-agent blocks out is what makes the
+    // factor small; kFull on the time- and agent-major orders, whose envelope holds those
+    // blocks anyway (the approximation would buy nothing there).
+    kWithinAgentWhenSeparated = 2,
   };
   // Adds weight * ||term(blocks)||^2 to the cost. The blocks' sizes must match the term's.
   TermId AddTerm(const Term* term, double weight, std::span<const BlockId> blocks,

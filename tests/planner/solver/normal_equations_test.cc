@@ -275,6 +275,31 @@ TEST(NormalEquationsOrderingTest, PeopleFirstPutsTheRobotAndTheIntervalsLast) {
   EXPECT_EQ(eq.num_variables(), 29);
 }
 
+// kWithinAgentWhenSeparated: the pair terms keep their full curvature where auto chooses
+// time-major (a few people: H has the cross-person blocks) and leave it out where it chooses
+// people-first (a crowd: H is exactly the within-person one).
+TEST(NormalEquationsCurvatureTest, WhenSeparatedIsExactOnTimeMajorAndWithinPersonOnPeopleFirst) {
+  for (int people : {2, 16}) {
+    BandProblem when_separated, full, within;
+    BuildBandProblem(when_separated, people, 21, Problem::Curvature::kWithinAgentWhenSeparated);
+    BuildBandProblem(full, people, 21, Problem::Curvature::kFull);
+    BuildBandProblem(within, people, 21, Problem::Curvature::kWithinAgent);
+    NormalEquations eq, eq_full, eq_within;
+    eq.Build(when_separated.problem, VariableOrdering::kAuto);
+    eq_full.Build(full.problem, eq.resolved_ordering());
+    eq_within.Build(within.problem, eq.resolved_ordering());
+    if (people == 2) {
+      EXPECT_EQ(eq.resolved_ordering(), VariableOrdering::kTimeMajor);
+      EXPECT_EQ(eq.pattern().nnz(), eq_full.pattern().nnz());
+      EXPECT_GT(eq.pattern().nnz(), eq_within.pattern().nnz());
+    } else {
+      EXPECT_EQ(eq.resolved_ordering(), VariableOrdering::kPeopleFirst);
+      EXPECT_EQ(eq.pattern().nnz(), eq_within.pattern().nnz());
+      EXPECT_LT(eq.pattern().nnz(), eq_full.pattern().nnz());
+    }
+  }
+}
+
 // kAuto takes time-major for the robot's band with a person or two, and people-first for a
 // crowd whose pairs are kept within each person; with the pairs' full curvature the people are
 // coupled to each other and people-first would be the worse order for any crowd.
