@@ -227,17 +227,19 @@ void NormalEquations::Build(const Problem& problem, VariableOrdering ordering) {
   VariableOrdering resolved = ordering;
   time_major_work_ = 0.0;
   people_first_work_ = 0.0;
+  std::vector<int> order;
   if (ordering == VariableOrdering::kAuto) {
-    time_major_work_ = EnvelopeWork(problem, SortedFreeBlocks(problem, VariableOrdering::kTimeMajor),
-                                    VariableOrdering::kTimeMajor);
-    people_first_work_ =
-        EnvelopeWork(problem, SortedFreeBlocks(problem, VariableOrdering::kPeopleFirst),
-                     VariableOrdering::kPeopleFirst);
-    resolved = people_first_work_ < time_major_work_ ? VariableOrdering::kPeopleFirst
-                                                     : VariableOrdering::kTimeMajor;
+    std::vector<int> time_major = SortedFreeBlocks(problem, VariableOrdering::kTimeMajor);
+    std::vector<int> people_first = SortedFreeBlocks(problem, VariableOrdering::kPeopleFirst);
+    time_major_work_ = EnvelopeWork(problem, time_major, VariableOrdering::kTimeMajor);
+    people_first_work_ = EnvelopeWork(problem, people_first, VariableOrdering::kPeopleFirst);
+    const bool take_people_first = people_first_work_ < time_major_work_;
+    resolved = take_people_first ? VariableOrdering::kPeopleFirst : VariableOrdering::kTimeMajor;
+    order = std::move(take_people_first ? people_first : time_major);
+  } else {
+    order = SortedFreeBlocks(problem, resolved);
   }
   resolved_ordering_ = resolved;
-  std::vector<int> order = SortedFreeBlocks(problem, resolved);
   std::vector<int>& position = position_;
   position.assign(num_blocks, -1);
   for (size_t p = 0; p < order.size(); ++p) position[order[p]] = static_cast<int>(p);

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <string>
 
 #include "planner/cooperative_planner.h"
@@ -38,6 +39,15 @@ PlannerOutput PlanSnapshot(CooperativePlanner& planner, Scene& scene, int cycles
   const PlannerInput input = scene.Input();
   for (int k = 0; k < cycles; ++k) out = planner.Plan(input);
   return out;
+}
+
+// A planner with these options after PlanSnapshot (a usable status expected), kept for the
+// caller to read its bands.
+std::unique_ptr<CooperativePlanner> PlanUsableSnapshot(const PlannerOptions& options, Scene& scene) {
+  auto planner = std::make_unique<CooperativePlanner>(scenarios::DiffDriveRobot(), options, &kClock);
+  const PlannerOutput out = PlanSnapshot(*planner, scene);
+  EXPECT_TRUE(IsUsable(out.status)) << ToString(out.status);
+  return planner;
 }
 
 // The bands as text, printed when a test fails.
@@ -105,10 +115,8 @@ double LateralWhenThreeMetresApart(double pass_right_m, std::string* bands) {
   s.robot_velocity = {0.7, 0.0, 0.0};
   PlannerOptions o = TestOptions();
   o.pass_right_m = pass_right_m;
-  CooperativePlanner planner(scenarios::DiffDriveRobot(), o, &kClock);
-  const PlannerOutput out = PlanSnapshot(planner, s);
-  EXPECT_TRUE(IsUsable(out.status)) << ToString(out.status);
-  const BandSet& b = planner.bands();
+  const auto planner = PlanUsableSnapshot(o, s);
+  const BandSet& b = planner->bands();
   *bands = Describe(b);
   for (int i = 0; i < std::min(b.num_poses(0), b.num_poses(1)); ++i) {
     const double d = std::hypot(b.pose(1, i)[0] - b.pose(0, i)[0], b.pose(1, i)[1] - b.pose(0, i)[1]);
@@ -198,10 +206,8 @@ Deviations OpenSpaceHeadOn(EffortPreset preset) {
   s.walkers.push_back(Walker{1, {5.0, 0.05}, {-1.0, 0.0}, kHumanRadius});
   PlannerOptions o = TestOptions();
   o.effort = preset;
-  CooperativePlanner planner(scenarios::DiffDriveRobot(), o, &kClock);
-  const PlannerOutput out = PlanSnapshot(planner, s);
-  EXPECT_TRUE(IsUsable(out.status)) << ToString(out.status);
-  const BandSet& b = planner.bands();
+  const auto planner = PlanUsableSnapshot(o, s);
+  const BandSet& b = planner->bands();
   return {scenarios::MaxDeviation(b, 0, 0.0), scenarios::MaxDeviation(b, 1, 0.05)};
 }
 
