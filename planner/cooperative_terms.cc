@@ -52,7 +52,8 @@ Vec2 PredictedPositionAt(Vec2 measured, std::span<const PredictedSample> path, d
     const double t_before = path.size() >= 2 ? path[path.size() - 2].t_s : 0.0;
     const double span = path.back().t_s - t_before;
     if (span <= 1e-9) return path.back().position;
-    return path.back().position + ((t_s - path.back().t_s) / span) * (path.back().position - before);
+    return path.back().position +
+           ((t_s - path.back().t_s) / span) * (path.back().position - before);
   }
   size_t k = 1;
   while (k < path.size() && path[k].t_s < t_s) ++k;
@@ -106,14 +107,15 @@ CooperativeTerms::CooperativeTerms(const TermsOptions& terms,
       options_(options),
       max_agents_(max_agents),
       max_poses_(max_poses),
-      footprint_(std::make_unique<social::RobotFootprint>(MakeRobotFootprint(terms.robot_footprint))) {
+      footprint_(
+          std::make_unique<social::RobotFootprint>(MakeRobotFootprint(terms.robot_footprint))) {
   assert(options.obstacles_per_pose >= 0 && options.moving_obstacles_per_pose >= 0);
   const double eps = terms_.penalty_epsilon;
   const auto& rv = terms_.robot_velocity;
   const auto& ra = terms_.robot_acceleration;
   if (terms_.robot_model == RobotDriveModel::kHolonomic) {
-    robot_velocity_ = Make<RobotHolonomicVelocityTerm>(rv.max_forward_mps, rv.max_backward_mps,
-                                                       rv.max_lateral_mps, rv.max_angular_radps, eps);
+    robot_velocity_ = Make<RobotHolonomicVelocityTerm>(
+        rv.max_forward_mps, rv.max_backward_mps, rv.max_lateral_mps, rv.max_angular_radps, eps);
     robot_acceleration_ =
         Make<RobotHolonomicAccelerationTerm>(ra.max_linear_mps2, ra.max_angular_radps2, eps);
     holonomic_start_ = Make<RobotHolonomicBoundaryAccelerationTerm>(
@@ -126,7 +128,8 @@ CooperativeTerms::CooperativeTerms(const TermsOptions& terms,
   } else {
     robot_velocity_ =
         Make<RobotVelocityTerm>(rv.max_forward_mps, rv.max_backward_mps, rv.max_angular_radps, eps);
-    robot_acceleration_ = Make<RobotAccelerationTerm>(ra.max_linear_mps2, ra.max_angular_radps2, eps);
+    robot_acceleration_ =
+        Make<RobotAccelerationTerm>(ra.max_linear_mps2, ra.max_angular_radps2, eps);
     robot_start_ = Make<RobotStartAccelerationTerm>(ra.max_linear_mps2, ra.max_angular_radps2, eps);
     robot_goal_ = Make<RobotGoalAccelerationTerm>(ra.max_linear_mps2, ra.max_angular_radps2, eps);
     kinematics_ = Make<KinematicsTerm>();
@@ -138,13 +141,12 @@ CooperativeTerms::CooperativeTerms(const TermsOptions& terms,
   robot_time_ = Make<TimeOptimalTerm>("robot_time_optimal");
   human_velocity_ = Make<HumanVelocityTerm>(terms_.human_velocity.max_speed_mps,
                                             terms_.human_velocity.max_angular_radps, eps);
-  human_acceleration_ =
-      Make<HumanAccelerationTerm>(terms_.human_acceleration.max_linear_mps2,
-                                  terms_.human_acceleration.max_angular_radps2, eps);
+  human_acceleration_ = Make<HumanAccelerationTerm>(
+      terms_.human_acceleration.max_linear_mps2, terms_.human_acceleration.max_angular_radps2, eps);
   directional_ = Make<DirectionalTerm>(terms_.directional.threshold_per_s, eps);
   relative_velocity_ = Make<RelativeVelocityTerm>(terms_.relative_velocity.threshold, eps);
-  visibility_ = Make<VisibilityTerm>(terms_.visibility.field_of_view_rad,
-                                     terms_.visibility.range_m, eps);
+  visibility_ =
+      Make<VisibilityTerm>(terms_.visibility.field_of_view_rad, terms_.visibility.range_m, eps);
   // The shared terms above went to owned_ through Make; keep them for the object's life.
   shared_ = std::move(owned_);
 
@@ -156,9 +158,8 @@ CooperativeTerms::CooperativeTerms(const TermsOptions& terms,
   nearest_distance_.assign(k, 0.0);
   behind_.assign(static_cast<size_t>(max_agents_) * max_poses_, 0);
   pose_nearest_count_.assign(static_cast<size_t>(max_agents_) * max_poses_, 0);
-  pose_nearest_.assign(static_cast<size_t>(max_agents_) * max_poses_ *
-                           std::max(options_.obstacles_per_pose, 1),
-                       -1);
+  pose_nearest_.assign(
+      static_cast<size_t>(max_agents_) * max_poses_ * std::max(options_.obstacles_per_pose, 1), -1);
   human_slots_.reserve(max_agents_);
   pair_active_.assign(static_cast<size_t>(max_agents_) * max_agents_, 0);
 }
@@ -268,12 +269,14 @@ void CooperativeTerms::AddRobotTerms(const BandGraph& graph, Problem& problem) {
       const Problem::BlockId b[] = {p, q, t};
       AddScaled(problem, robot_velocity_, o.robot_velocity.weight, true, b);
     }
-    if (!holonomic && o.kinematics.enabled) problem.AddTerm(kinematics_, o.kinematics.weight, {p, q});
+    if (!holonomic && o.kinematics.enabled)
+      problem.AddTerm(kinematics_, o.kinematics.weight, {p, q});
     if (o.forward_drive.enabled) problem.AddTerm(forward_drive_, o.forward_drive.weight, {p, q});
     if (holonomic && o.heading_alignment.enabled) {
       problem.AddTerm(heading_alignment_, o.heading_alignment.weight, {p, q});
     }
-    if (o.robot_time_optimal.enabled) problem.AddTerm(robot_time_, o.robot_time_optimal.weight, {t});
+    if (o.robot_time_optimal.enabled)
+      problem.AddTerm(robot_time_, o.robot_time_optimal.weight, {t});
   }
   if (o.robot_acceleration.enabled && n >= 2) {
     const double w = o.robot_acceleration.weight;
@@ -318,9 +321,9 @@ void CooperativeTerms::AddRobotTerms(const BandGraph& graph, Problem& problem) {
         double* values = &moving_values_[(static_cast<size_t>(i) * m + s) * 3];
         const Problem::BlockId crowd = problem.AddPoseBlock(values, {max_agents_ + s, i});
         problem.SetFixed(crowd, true);
-        auto* term = Make<HumanRobotSafetyTerm>(footprint_.get(), o.human_radius_m,
-                                                o.human_robot_safety.min_distance_m,
-                                                o.penalty_epsilon);
+        auto* term =
+            Make<HumanRobotSafetyTerm>(footprint_.get(), o.human_radius_m,
+                                       o.human_robot_safety.min_distance_m, o.penalty_epsilon);
         const Problem::TermId id = problem.AddTerm(term, 0.0, {p, crowd});
         moving_slots_.push_back({id, i, term, values});
       }
@@ -343,7 +346,8 @@ void CooperativeTerms::AddHumanTerms(const BandGraph& graph, Problem& problem, i
   for (int i = 0; i + 1 < n; ++i) {
     const Problem::BlockId b[] = {graph.pose_block(agent, i), graph.pose_block(agent, i + 1),
                                   graph.dt_block(i)};
-    if (o.human_velocity.enabled) AddScaled(problem, human_velocity_, o.human_velocity.weight, false, b);
+    if (o.human_velocity.enabled)
+      AddScaled(problem, human_velocity_, o.human_velocity.weight, false, b);
     if (o.human_nominal_speed.enabled) {
       AddScaled(problem, slot.nominal, o.human_nominal_speed.weight, false, b);
     }
@@ -393,8 +397,8 @@ void CooperativeTerms::AddSocialTerms(const BandGraph& graph, Problem& problem, 
   }
   if (o.time_to_collision.enabled) {
     const auto& t = o.time_to_collision;
-    slot.ttc = Make<TtcTerm>(footprint_->circumscribed_radius_m(), o.human_radius_m,
-                             t.threshold_s, t.alpha, t.graze_band, eps);
+    slot.ttc = Make<TtcTerm>(footprint_->circumscribed_radius_m(), o.human_radius_m, t.threshold_s,
+                             t.alpha, t.graze_band, eps);
   }
   // Robot pose i and human pose i are at the same time t_i (one shared grid, band.h). The
   // six-block terms read the shared interval dt_i for both agents.
@@ -404,8 +408,10 @@ void CooperativeTerms::AddSocialTerms(const BandGraph& graph, Problem& problem, 
     const Problem::BlockId h0 = graph.pose_block(agent, i);
     const Problem::BlockId h1 = graph.pose_block(agent, i + 1);
     const Problem::BlockId t = graph.dt_block(i);
-    if (slot.ttc != nullptr) problem.AddTerm(slot.ttc, o.time_to_collision.weight, {r0, r1, t, h0, h1, t});
-    if (o.directional.enabled) problem.AddTerm(directional_, o.directional.weight, {r0, r1, t, h0, h1, t});
+    if (slot.ttc != nullptr)
+      problem.AddTerm(slot.ttc, o.time_to_collision.weight, {r0, r1, t, h0, h1, t});
+    if (o.directional.enabled)
+      problem.AddTerm(directional_, o.directional.weight, {r0, r1, t, h0, h1, t});
     if (o.relative_velocity.enabled) {
       problem.AddTerm(relative_velocity_, o.relative_velocity.weight, {r0, r1, t, h0, h1, t});
     }
@@ -451,9 +457,8 @@ void CooperativeTerms::Update(const CycleInput& /*input*/, const BandGraph& grap
       // configured nominal, which is also the pace of a person just starting), 0 when standing.
       const double tracked = std::hypot(v.vx, v.vy);
       const double nominal = terms_.human_nominal_speed.nominal_speed_mps;
-      slot.nominal->set_nominal_speed(human->is_static || tracked < kStandingSpeedMps
-                                          ? 0.0
-                                          : std::min(tracked, nominal));
+      slot.nominal->set_nominal_speed(
+          human->is_static || tracked < kStandingSpeedMps ? 0.0 : std::min(tracked, nominal));
     }
   }
   for (const PairSlot& pair : pair_slots_) {
@@ -468,7 +473,8 @@ void CooperativeTerms::Update(const CycleInput& /*input*/, const BandGraph& grap
   if (robot_start_ != nullptr) robot_start_->set_start_velocity(v0.vx, v0.omega);
   if (robot_goal_ != nullptr) robot_goal_->set_goal_velocity(data_.goal_speed_mps, 0.0);
   if (holonomic_start_ != nullptr) holonomic_start_->set_reference_velocity(v0);
-  if (holonomic_goal_ != nullptr) holonomic_goal_->set_reference_velocity({data_.goal_speed_mps, 0.0, 0.0});
+  if (holonomic_goal_ != nullptr)
+    holonomic_goal_->set_reference_velocity({data_.goal_speed_mps, 0.0, 0.0});
 
   // Via-points: the robot's on the local path nearest to each pose (moved right while a person
   // walks towards it, pass_right_m); a human's on its predicted path at the pose's time (it
@@ -486,7 +492,8 @@ void CooperativeTerms::Update(const CycleInput& /*input*/, const BandGraph& grap
       const int idx = human_slots_[via.agent - 1].input_index;
       if (idx >= 0) {
         const PlannerHuman& h = data_.humans[idx];
-        target = PredictedPositionAt(h.pose_in_map.Position(), h.predicted_path, grid_times_[via.pose]);
+        target =
+            PredictedPositionAt(h.pose_in_map.Position(), h.predicted_path, grid_times_[via.pose]);
       }
     }
     via.term->set_via_point(target);
@@ -526,10 +533,12 @@ Vec2 CooperativeTerms::PassRightShift(const BandGraph& graph, Vec2 via, int pose
       if (walk.Dot(tangent) > -kCosHeadOn * walk.Norm()) continue;
     }
     if (v.Dot(tangent) > -kCosHeadOn * v.Norm()) continue;
-    const Vec2 at = PredictedPositionAt(h.pose_in_map.Position(), h.predicted_path, grid_times_[pose]);
+    const Vec2 at =
+        PredictedPositionAt(h.pose_in_map.Position(), h.predicted_path, grid_times_[pose]);
     if (std::abs((at - via).Dot(right)) > kPassLaneHalfWidthM) continue;
     const double along = (at - via).Dot(tangent);
-    f = std::max(f, std::clamp((along - kPassNoneFromM) / (kPassFullUntilM - kPassNoneFromM), 0.0, 1.0));
+    f = std::max(
+        f, std::clamp((along - kPassNoneFromM) / (kPassFullUntilM - kPassNoneFromM), 0.0, 1.0));
   }
   return f * right;
 }
@@ -567,10 +576,10 @@ void CooperativeTerms::FindNearestObstacles(const BandSet& bands) {
   const std::span<const Vec2> obstacles = data_.obstacles_in_map;
   // Beyond this from every point a pose is clear of them all (its clearance terms are zero on
   // the free side), wherever it came from.
-  const double zone = std::max({terms_.robot_footprint.radius_m, terms_.human_radius_m, 0.5}) +
-                      std::max(terms_.robot_obstacle.min_distance_m,
-                               terms_.human_obstacle.min_distance_m) +
-                      terms_.penalty_epsilon;
+  const double zone =
+      std::max({terms_.robot_footprint.radius_m, terms_.human_radius_m, 0.5}) +
+      std::max(terms_.robot_obstacle.min_distance_m, terms_.human_obstacle.min_distance_m) +
+      terms_.penalty_epsilon;
   for (int a = 0; a < bands.num_agents(); ++a) {
     const size_t base = static_cast<size_t>(a) * max_poses_;
     const int n = bands.num_poses(a);
@@ -648,8 +657,8 @@ void CooperativeTerms::UpdateMovingObstacles(const BandGraph& graph) {
       const MovingSlot& slot = moving_slots_[g + s];
       if (s < count) {
         const PlannerHuman& human = data_.humans[nearest_index_[s]];
-        const Vec2 at = PredictedPositionAt(human.pose_in_map.Position(), human.predicted_path,
-                                            grid_times_[i]);
+        const Vec2 at =
+            PredictedPositionAt(human.pose_in_map.Position(), human.predicted_path, grid_times_[i]);
         slot.values[0] = at.x;
         slot.values[1] = at.y;
         slot.values[2] = human.pose_in_map.theta;
@@ -663,7 +672,17 @@ void CooperativeTerms::UpdateMovingObstacles(const BandGraph& graph) {
 }
 
 bool CooperativeTerms::IsFeasible(const BandSet& bands, int poses) const {
+  // A person in contact with the robot now (their disc overlapping its footprint, not their
+  // centre inside it) does not make every plan infeasible: a zero command then keeps the
+  // contact for as long as they stand there, and a person who waits for the robot to make room
+  // never moves (open area, seed 2: infeasible from 10 s to the 40 s limit, the person 5 cm from
+  // the robot's circle, inside its square's corner). The rule is the approach guard's: a plan
+  // is infeasible where it brings the robot closer to a person than they are now, or than the
+  // standing robot would be to their prediction at that time, and the two overlap. A centre
+  // inside the footprint is infeasible whatever the plan: a collision or a tracking fault that
+  // no motion of the robot undoes on its own.
   const int n = std::min(poses, bands.num_poses());
+  const double* stopped = bands.pose(0, 0);
   double t = 0.0;
   for (int i = 0; i < n; ++i) {
     const double* rp = bands.pose(0, i);
@@ -674,13 +693,20 @@ bool CooperativeTerms::IsFeasible(const BandSet& bands, int poses) const {
     for (int a = 1; a < bands.num_agents(); ++a) {
       if (i >= bands.num_poses(a)) continue;  // past this human band's horizon
       const double* hp = bands.pose(a, i);
-      const int idx = a - 1 < static_cast<int>(human_slots_.size()) ? human_slots_[a - 1].input_index : -1;
+      const int idx =
+          a - 1 < static_cast<int>(human_slots_.size()) ? human_slots_[a - 1].input_index : -1;
       const double radius = idx >= 0 ? data_.humans[idx].radius_m : terms_.human_radius_m;
-      if (footprint_->SignedDistance(rp, {hp[0], hp[1]}, nullptr, nullptr) < radius) return false;
+      const double d = footprint_->SignedDistance(rp, {hp[0], hp[1]}, nullptr, nullptr);
+      if (d >= radius) continue;
+      const double* h0 = bands.pose(a, 0);
+      const double now = footprint_->SignedDistance(stopped, {h0[0], h0[1]}, nullptr, nullptr);
+      if (now < 0.0 || d < now) return false;
     }
     for (const PlannerHuman& human : data_.humans) {
       const Vec2 at = PredictedPositionAt(human.pose_in_map.Position(), human.predicted_path, t);
-      if (footprint_->SignedDistance(rp, at, nullptr, nullptr) < human.radius_m) return false;
+      const double d = footprint_->SignedDistance(rp, at, nullptr, nullptr);
+      if (d >= human.radius_m) continue;
+      if (d < 0.0 || d < footprint_->SignedDistance(stopped, at, nullptr, nullptr)) return false;
     }
     if (i + 1 < bands.num_poses()) t += bands.dt_value(i);
   }

@@ -101,7 +101,7 @@ TEST(PlannerOptions, OutOfRangeAndUnknownKeysAreReportedWithTheirPath) {
   EXPECT_NE(err.find("planner.effort_ratio"), std::string::npos) << err;
   EXPECT_NE(err.find("planner.bogus"), std::string::npos) << err;
   EXPECT_NE(err.find("planner.pass_right_m"), std::string::npos) << err;  // [0, 2] m
-  EXPECT_NE(err.find("planner.cycle"), std::string::npos) << err;  // missing section
+  EXPECT_NE(err.find("planner.cycle"), std::string::npos) << err;         // missing section
 }
 
 PlannerOptions TestOptions() {
@@ -238,6 +238,36 @@ TEST(CooperativePlanner, ObstacleInsideTheFootprintIsInfeasibleWithZeroCommand) 
   s.obstacles.push_back({0.1, 0.0});
   CooperativePlanner planner(scenarios::DiffDriveRobot(), TestOptions(), &kClock);
   const PlannerOutput out = planner.Plan(s.Input());
+  EXPECT_EQ(out.status, CycleStatus::kInfeasible);
+  EXPECT_EQ(out.command_in_base, Twist2D{});
+}
+
+// A person standing in contact with the robot (their disc overlaps its footprint by 6 cm, their
+// centre is outside it): the plan is usable and takes the robot no closer to them. Before, the
+// feasibility check failed on the overlap itself whatever the plan, the command was zero every
+// cycle and a person waiting for the robot to make room stood there for good (open area seed
+// 2: a 30 s stand-off until the time limit).
+TEST(CooperativePlanner, PersonInContactDoesNotFreezeTheRobot) {
+  Scene s;
+  Walker w;
+  w.position = {0.45, 0.2};  // 0.492 m from the centre: 0.058 m inside robot + person radii
+  w.velocity = {0.0, 0.0};
+  s.walkers.push_back(w);
+  CooperativePlanner planner(scenarios::DiffDriveRobot(), TestOptions(), &kClock);
+  for (int cycle = 0; cycle < 3; ++cycle) {
+    const PlannerOutput out = planner.Plan(s.Input(Time::FromSeconds(100.0 + 0.1 * cycle)));
+    ASSERT_TRUE(IsUsable(out.status)) << ToString(out.status) << ", cycle " << cycle;
+    const BandSet& b = planner.bands();
+    const double now = std::hypot(b.pose(0, 0)[0] - w.position.x, b.pose(0, 0)[1] - w.position.y);
+    for (int i = 1; i < std::min(3, b.num_poses()); ++i) {
+      const double d = std::hypot(b.pose(0, i)[0] - w.position.x, b.pose(0, i)[1] - w.position.y);
+      EXPECT_GE(d, now - 1e-9) << "pose " << i << ", cycle " << cycle;
+    }
+  }
+  // The same person with their centre inside the footprint: infeasible, zero command.
+  s.walkers[0].position = {0.2, 0.0};
+  CooperativePlanner inside(scenarios::DiffDriveRobot(), TestOptions(), &kClock);
+  const PlannerOutput out = inside.Plan(s.Input());
   EXPECT_EQ(out.status, CycleStatus::kInfeasible);
   EXPECT_EQ(out.command_in_base, Twist2D{});
 }
