@@ -311,7 +311,11 @@ planner:
   # the middle of the corridor until the safety term acted. Corridor seeds 1-20 (lockstep): 0
   # -> 0.45 m: moved aside at 3 m min 0.005 -> 0.385 m, backward max 0.57 -> 0.25 m, person's
   # delay 12.6 -> 5.6 s, min surface 0.610 -> 0.615 m; door 16 -> 14 of 20 (path ratio <=
-  # 1.12), open area 16 -> 18 of 20. [0, 2] m
+  # 1.12), open area 16 -> 18 of 20. With people to the right of the path (two side by side
+  # straddling it, or one who took the robot's side) the shift is from the right-most one's
+  # line, and a robot band threading the gap of such a pair starts bulged right of it; when
+  # passing left of them all is 0.5 m shorter there is no shift. Open area seeds 1-20: mean min
+  # surface 0.36 -> 0.41 m, people's mean delay 5.4 -> 3.6 s. [0, 2] m
   pass_right_m: 0.45
   max_tracked_humans: 64        # input buffers sized for this many humans [1, 10000]
   # A human that comes without a predicted path gets a constant-velocity one:

@@ -10,9 +10,12 @@ namespace coopnav::planner {
 
 const char* ToString(EffortPreset preset) {
   switch (preset) {
-    case EffortPreset::kRobotTakesLoad: return "robot_takes_load";
-    case EffortPreset::kEqual: return "equal";
-    case EffortPreset::kRude: return "rude";
+    case EffortPreset::kRobotTakesLoad:
+      return "robot_takes_load";
+    case EffortPreset::kEqual:
+      return "equal";
+    case EffortPreset::kRude:
+      return "rude";
   }
   return "unknown";
 }
@@ -22,9 +25,12 @@ namespace {
 // (robot band scale, human band scale) for a preset.
 std::pair<double, double> BandScales(EffortPreset preset, double ratio) {
   switch (preset) {
-    case EffortPreset::kRobotTakesLoad: return {1.0, ratio};
-    case EffortPreset::kEqual: return {1.0, 1.0};
-    case EffortPreset::kRude: return {ratio, 1.0};
+    case EffortPreset::kRobotTakesLoad:
+      return {1.0, ratio};
+    case EffortPreset::kEqual:
+      return {1.0, 1.0};
+    case EffortPreset::kRude:
+      return {ratio, 1.0};
   }
   return {1.0, 1.0};
 }
@@ -192,6 +198,10 @@ CooperativePlanner::CooperativePlanner(const RobotProfile& robot, const PlannerO
   const auto [robot_scale, human_scale] = BandScales(options_.effort, options_.effort_ratio);
   terms_options.robot_band_scale = robot_scale;
   terms_options.human_band_scale = human_scale;
+  c.robot_radius_m = robot_.footprint.radius_m;
+  c.group_pass_right_m = robot_scale + human_scale > 0.0
+                             ? options_.pass_right_m * human_scale / (robot_scale + human_scale)
+                             : 0.0;
   terms_ = std::make_unique<CooperativeTerms>(options_.terms, terms_options,
                                               c.max_humans_in_band + 1, c.max_poses);
   cycle_ = std::make_unique<CyclePlanner>(c, terms_.get(), clock_);
@@ -322,8 +332,7 @@ PlannerOutput CooperativePlanner::Plan(const PlannerInput& input) {
 
     CooperativeCycleData data;
     data.robot_velocity_in_base = input.robot_velocity_in_base;
-    const bool final_goal =
-        (local_goal_.Position() - input.goal_in_map.Position()).Norm() < 1e-6;
+    const bool final_goal = (local_goal_.Position() - input.goal_in_map.Position()).Norm() < 1e-6;
     data.goal_speed_mps = final_goal ? 0.0 : options_.cycle.cruise_speed_mps;
     data.local_path_in_map = local_path_;
     data.obstacles_in_map = input.obstacles_in_map;
@@ -365,8 +374,8 @@ void CooperativePlanner::FillPlanMessage(const Header& header, CooperativePlanMs
     p.pose = bands.pose2d(0, i);
     p.time_from_start = Duration::FromSeconds(t);
     if (i + 1 < n) {
-      p.velocity = PairVelocityInBase(bands.pose(0, i), bands.pose(0, i + 1), bands.dt_value(i),
-                                      holonomic);
+      p.velocity =
+          PairVelocityInBase(bands.pose(0, i), bands.pose(0, i + 1), bands.dt_value(i), holonomic);
       t += bands.dt_value(i);
     } else {
       p.velocity = Twist2D{};  // the band's end (the local goal)

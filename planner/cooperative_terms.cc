@@ -487,7 +487,7 @@ void CooperativeTerms::Update(const CycleInput& /*input*/, const BandGraph& grap
     Vec2 target{p[0], p[1]};
     if (via.agent == 0) {
       target = NearestPointOnPolyline(data_.local_path_in_map, target);
-      if (pass_right > 0.0) target = target + pass_right * PassRightShift(graph, target, via.pose);
+      if (pass_right > 0.0) target = target + PassRightShift(graph, target, via.pose, pass_right);
     } else {
       const int idx = human_slots_[via.agent - 1].input_index;
       if (idx >= 0) {
@@ -507,7 +507,8 @@ void CooperativeTerms::Update(const CycleInput& /*input*/, const BandGraph& grap
   UpdateMovingObstacles(graph);
 }
 
-Vec2 CooperativeTerms::PassRightShift(const BandGraph& graph, Vec2 via, int pose) const {
+Vec2 CooperativeTerms::PassRightShift(const BandGraph& graph, Vec2 via, int pose,
+                                      double pass_right_m) const {
   // Full shift until the person is kPassFullUntilM behind the via-point, none from
   // kPassNoneFromM behind: the robot keeps right through the pass and returns after it.
   constexpr double kPassFullUntilM = -1.0;
@@ -516,7 +517,9 @@ Vec2 CooperativeTerms::PassRightShift(const BandGraph& graph, Vec2 via, int pose
   constexpr double kCosHeadOn = 0.9;
   const Vec2 tangent = PolylineTangentNear(data_.local_path_in_map, via);
   const Vec2 right{tangent.y, -tangent.x};
-  double f = 0.0;
+  const double reach = terms_.robot_footprint.radius_m;
+  double fade = 0.0;  // the nearest-to-pass person's (1 until they are by)
+  double right_most = -kPassLaneHalfWidthM, left_most = kPassLaneHalfWidthM;
   for (int a = 1; a < graph.num_agents(); ++a) {
     const int idx = human_slots_[a - 1].input_index;
     if (idx < 0) continue;
@@ -535,12 +538,30 @@ Vec2 CooperativeTerms::PassRightShift(const BandGraph& graph, Vec2 via, int pose
     if (v.Dot(tangent) > -kCosHeadOn * v.Norm()) continue;
     const Vec2 at =
         PredictedPositionAt(h.pose_in_map.Position(), h.predicted_path, grid_times_[pose]);
-    if (std::abs((at - via).Dot(right)) > kPassLaneHalfWidthM) continue;
+    const double lateral = (at - via).Dot(right);  // to the right of the path; < 0: left
+    if (std::abs(lateral) > kPassLaneHalfWidthM) continue;
     const double along = (at - via).Dot(tangent);
-    f = std::max(
-        f, std::clamp((along - kPassNoneFromM) / (kPassFullUntilM - kPassNoneFromM), 0.0, 1.0));
+    const double f =
+        std::clamp((along - kPassNoneFromM) / (kPassFullUntilM - kPassNoneFromM), 0.0, 1.0);
+    if (f <= 0.0) continue;
+    fade = std::max(fade, f);
+    right_most = std::max(right_most, lateral);
+    left_most = std::min(left_most, lateral);
   }
-  return f * right;
+  if (fade <= 0.0) return {};
+  // Right of them all or left of them all: the side the robot gets past with the shorter move
+  // aside, the right unless the left is shorter by more than kKeepRightBiasM. People already to
+  // the right of the path (the refusing person of the open area who took the robot's side, or
+  // two side by side straddling the path) are passed on the right of their line, not of the
+  // path; people well to the right are passed on the left, with no shift at all (the safety
+  // terms move the robot). Before, every such person moved the robot 0.4 m right of the path:
+  // into the lane of the right-hand one of a pair, who was then asked to step round it.
+  const double clearance = reach + kNominalHumanRadiusM + kPassMarginM;
+  const double move_right = std::max(0.0, right_most + clearance);
+  const double move_left = std::max(0.0, clearance - left_most);
+  if (move_right > move_left + kKeepRightBiasM) return {};
+  const double shift = fade * (pass_right_m + std::max(0.0, right_most));
+  return shift * right;
 }
 
 void CooperativeTerms::UpdateObstacles(const BandSet& bands) {

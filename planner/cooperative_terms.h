@@ -69,10 +69,6 @@ struct PlannerHuman {
   std::span<const PredictedSample> predicted_path;  // times after the cycle's stamp
 };
 
-// Half width of the robot's lane for pass_right_m: a person predicted farther to the side of a
-// robot via-point at that pose's time is not walking towards the robot.
-inline constexpr double kPassLaneHalfWidthM = 1.5;
-
 struct CooperativeTermsOptions {
   int obstacles_per_pose = 3;         // nearest obstacle points per band pose
   int moving_obstacles_per_pose = 2;  // nearest humans without a band per robot pose
@@ -102,19 +98,22 @@ struct CooperativeTermsOptions {
   double obstacle_crossing_radius_m = 0.04;
   // Keep right: the robot's via-points move this far to the right of the local path at the
   // poses where a person with a band walks head-on towards the robot (predicted walk and
-  // tracked velocity within ~25 degrees of straight against the path) in its lane (within kPassLaneHalfWidthM of the
-  // via-point at that pose's time) and has not yet passed it by more
+  // tracked velocity within ~25 degrees of straight against the path) in its lane (within
+  // kPassLaneHalfWidthM of the via-point at that pose's time) and has not yet passed it by more
   // than 1 m (fading out by 2 m behind), times the robot's share of the avoidance under the
   // effort preset, h / (r + h) of the band scales (robot_takes_load with ratio 8: 8/9). The
   // head-on encounter is otherwise laterally symmetric: the robot had no reason to move aside
-  // before the safety term acted, at the encounter itself, and stopped in the middle. 0 = off.
+  // before the safety term acted, at the encounter itself, and stopped in the middle. With a
+  // person (or several) to the right of the path, the shift is from the right-most one's line;
+  // when passing left of them all is shorter by more than kKeepRightBiasM (cycle.h), there is
+  // no shift (PassRightShift). 0 = off.
   double pass_right_m = 0.45;
 };
 
 // Data for one cycle, valid from SetCycleData until the cycle's Plan returns.
 struct CooperativeCycleData {
   Twist2D robot_velocity_in_base;
-  double goal_speed_mps = 0.0;             // wanted speed at the band's last pose
+  double goal_speed_mps = 0.0;              // wanted speed at the band's last pose
   std::span<const Vec2> local_path_in_map;  // via-points of the robot band (>= 1 point)
   std::span<const Vec2> obstacles_in_map;
   std::span<const PlannerHuman> humans;  // every tracked human, in band or not
@@ -171,8 +170,8 @@ class CooperativeTerms final : public BandTermProvider {
     TtcTerm* ttc = nullptr;
     HumanStartAccelerationTerm* start = nullptr;
     HumanNominalSpeedTerm* nominal = nullptr;
-    int input_index = -1;                          // into data_.humans this cycle
-    uint64_t id = 0;                               // the track in this slot
+    int input_index = -1;  // into data_.humans this cycle
+    uint64_t id = 0;       // the track in this slot
     double radius_m = 0.3;
   };
   // Terms whose weight depends on the effort scales, with their base weight.
@@ -189,9 +188,10 @@ class CooperativeTerms final : public BandTermProvider {
   void AddRobotTerms(const BandGraph& graph, Problem& problem);
   void AddHumanTerms(const BandGraph& graph, Problem& problem, int agent);
   void AddSocialTerms(const BandGraph& graph, Problem& problem, int agent);
-  // Unit lateral direction (times the fade factor in [0, 1]) the robot via-point `via` of
-  // robot pose `pose` moves by for pass_right_m; {0, 0} when nobody walks towards it.
-  Vec2 PassRightShift(const BandGraph& graph, Vec2 via, int pose) const;
+  // Where the robot via-point `via` of robot pose `pose` moves for pass_right_m (already times
+  // the robot's share): right of the path, or of the line of a person walking towards the robot
+  // on its right; {0, 0} when nobody walks towards it.
+  Vec2 PassRightShift(const BandGraph& graph, Vec2 via, int pose, double pass_right_m) const;
   void UpdateObstacles(const BandSet& bands);
   // For every pose of every band: its obstacles_per_pose nearest obstacle points and behind_
   // (CooperativeTermsOptions::obstacle_crossing_radius_m), in one pass over the points.

@@ -196,8 +196,8 @@ CycleResult CyclePlanner::Plan(const CycleInput& input) {
     result.reinitialized = true;
     solver_.ResetDamping();  // a new problem: the last cycle's damping says nothing about it
   } else {
-    if (elapsed_s > 0.0 && bands_.PrunePassed(elapsed_s, options_.min_poses,
-                                               input.robot_pose_in_map.Position())) {
+    if (elapsed_s > 0.0 &&
+        bands_.PrunePassed(elapsed_s, options_.min_poses, input.robot_pose_in_map.Position())) {
       structure_dirty_ = true;
     }
     bands_.SetPose(0, 0, input.robot_pose_in_map);
@@ -233,7 +233,8 @@ CycleResult CyclePlanner::Plan(const CycleInput& input) {
     for (int s = 0; s < count; ++s) human_ids_.push_back(input.humans[selected[s]].track_id);
     structure_dirty_ = true;
   }
-  bool head_on = false;  // a fresh human band walks head-on towards the robot
+  bool head_on = false;        // a fresh human band walks head-on towards the robot
+  bool fresh_head_on = false;  // the same, whatever keep_right_m
   for (int s = 0; s < count; ++s) {
     const HumanInput& human = input.humans[selected[s]];
     const int agent = s + 1;
@@ -243,6 +244,10 @@ CycleResult CyclePlanner::Plan(const CycleInput& input) {
       bands_.InitializeHuman(agent, human.pose_in_map, human.predicted_path,
                              options_.human_horizon_s);
       const int m = bands_.num_poses(agent);
+      fresh_head_on =
+          fresh_head_on ||
+          IsHeadOn(input.robot_pose_in_map.Position(), input.goal_in_map.Position(),
+                   human.pose_in_map.Position(), bands_.pose2d(agent, m - 1).Position());
       if (options_.keep_right_m > 0.0 &&
           IsHeadOn(input.robot_pose_in_map.Position(), input.goal_in_map.Position(),
                    human.pose_in_map.Position(), bands_.pose2d(agent, m - 1).Position())) {
@@ -265,6 +270,8 @@ CycleResult CyclePlanner::Plan(const CycleInput& input) {
   if (reinit && head_on) {
     bands_.BulgeRight(0, options_.keep_right_m);
   }
+  if (fresh_head_on && options_.group_pass_right_m > 0.0)
+    BulgeRightOfAGroup(input, count, selected);
   if (structure_dirty_) {
     RebuildProblem();
     ++result.structure_rebuilds;
@@ -331,6 +338,49 @@ CycleResult CyclePlanner::Plan(const CycleInput& input) {
   const int check = std::min(options_.feasibility_check_poses, bands_.num_poses());
   if (!provider_->IsFeasible(bands_, check)) return finish(CycleStatus::kInfeasible);
   return finish(timed_out ? CycleStatus::kTimeout : CycleStatus::kOk);
+}
+
+void CyclePlanner::BulgeRightOfAGroup(const CycleInput& input, int count,
+                                      std::span<const int> selected) {
+  const Vec2 robot = input.robot_pose_in_map.Position();
+  const Vec2 drive = input.goal_in_map.Position() - robot;
+  const double length = drive.Norm();
+  if (length < 1e-6) return;
+  const Vec2 right{drive.y / length, -drive.x / length};
+  // The nearest head-on people's lines on each side of the robot's, and the outermost ones.
+  double nearest_left = -kPassLaneHalfWidthM, nearest_right = kPassLaneHalfWidthM;
+  double right_most = 0.0, left_most = 0.0;
+  bool left = false, right_side = false;
+  for (int s = 0; s < count; ++s) {
+    const HumanInput& human = input.humans[selected[s]];
+    const Vec2 at = human.pose_in_map.Position();
+    // On the person's own prediction: a warm band is bent by the last proposal.
+    if (human.predicted_path.empty() ||
+        !IsHeadOn(robot, input.goal_in_map.Position(), at, human.predicted_path.back().position)) {
+      continue;
+    }
+    const double lateral = (at - robot).Dot(right);
+    if (std::abs(lateral) >= kPassLaneHalfWidthM) continue;
+    if (lateral < 0.0) {
+      left = true;
+      nearest_left = std::max(nearest_left, lateral);
+      left_most = std::min(left_most, lateral);
+    } else {
+      right_side = true;
+      nearest_right = std::min(nearest_right, lateral);
+      right_most = std::max(right_most, lateral);
+    }
+  }
+  const double clearance = options_.robot_radius_m + kNominalHumanRadiusM + kPassMarginM;
+  if (!left || !right_side || nearest_right - nearest_left >= 2.0 * clearance) return;
+  // Round the group on the side pass_right_m's via-points take (PassRightShift's rule).
+  if (right_most + clearance > clearance - left_most + kKeepRightBiasM) return;
+  // Already right of the group: nothing to do (a band bulged by an earlier fresh band).
+  const double offset = right_most + options_.group_pass_right_m;
+  for (int i = 0; i < bands_.num_poses(); ++i) {
+    if ((bands_.pose2d(0, i).Position() - robot).Dot(right) > offset - 0.1) return;
+  }
+  bands_.BulgeRight(0, offset);
 }
 
 }  // namespace coopnav::planner

@@ -50,6 +50,17 @@ constexpr BandWeightScale WeightScaleFor(EffortSharing preset) {
   return {1.0, 1.0};
 }
 
+// Half width of the robot's lane for pass_right_m: a person predicted farther to the side of a
+// robot via-point at that pose's time is not walking towards the robot.
+inline constexpr double kPassLaneHalfWidthM = 1.5;
+// pass_right_m's choice of side (CooperativeTerms::PassRightShift) and the group bulge
+// (CycleOptions::group_pass_right_m): keep right of the people walking towards the
+// robot unless passing left of them all is shorter by more than kKeepRightBiasM, each side
+// clearing them by the robot's radius + kNominalHumanRadiusM + kPassMarginM.
+inline constexpr double kKeepRightBiasM = 0.5;
+inline constexpr double kNominalHumanRadiusM = 0.3;
+inline constexpr double kPassMarginM = 0.3;
+
 // A tracked human and its predicted path (times relative to the cycle's stamp).
 struct HumanInput {
   int64_t track_id = 0;
@@ -80,7 +91,7 @@ struct CycleOptions {
   // the PR2 at 0.1-0.3 m/s in the corridor, one 14 m ahead delayed its start by 1.5 s. The
   // others are moving obstacles on their predicted paths.
   double human_band_radius_m = 8.0;
-  int max_poses = 100;         // per band (capacity)
+  int max_poses = 100;  // per band (capacity)
   // Resizing does not split the robot band beyond this many times the poses a straight drive
   // to the local goal at cruise speed needs (dt_ref apart). Without the cap the band grows to
   // max_poses in a steady state: the time-optimal cost sum dt^2 of a band of duration T over n
@@ -108,8 +119,17 @@ struct CycleOptions {
   // agents): the head-on joint problem is nearly symmetric and otherwise flips sides between
   // re-initialisations. 0 = off
   double keep_right_m = 0.0;
-  double human_jump_m = 1.0;         // re-initialise a human band when its track jumps
-  double human_horizon_s = 5.0;      // human bands cover their prediction up to this time
+  // Two or more people walking head-on towards the robot with its path through the gap between
+  // them, too narrow for it (the open area's pair side by side): when one of them gets a fresh
+  // band, the robot band is bulged to the right of the right-hand one's line by this plus that
+  // line's offset, where the via-points already are (pass_right_m, cooperative_terms.h).
+  // Otherwise the robot stayed between them, the safety terms of the two cancelling, and asked
+  // them to split around it. Set by the planner from pass_right_m and the effort share (not a
+  // key of its own). 0 = off
+  double group_pass_right_m = 0.0;
+  double robot_radius_m = 0.3;   // of the footprint's circle, for the gap above
+  double human_jump_m = 1.0;     // re-initialise a human band when its track jumps
+  double human_horizon_s = 5.0;  // human bands cover their prediction up to this time
   EffortSharing effort_sharing = EffortSharing::kRobotTakesLoad;
   int feasibility_check_poses = 3;  // poses of the robot band checked before commanding
   SolverOptions solver;             // max_iterations is set from inner_iterations
@@ -194,12 +214,14 @@ class CyclePlanner {
  private:
   int SelectHumans(const CycleInput& input,
                    std::array<int, CycleOptions::kMaxHumansInBand>& out) const;
+  // CycleOptions::group_pass_right_m: bulges the robot band right of a head-on group whose
+  // gap its path threads.
+  void BulgeRightOfAGroup(const CycleInput& input, int count, std::span<const int> selected);
   void RebuildProblem();
   BandGraph Graph() const;
   VelocityCommand CommandFromBand() const;
   // Poses the robot band may be split up to (CycleOptions::reach_pose_factor).
   int ReachPoseCap() const;
-
 
   CycleOptions options_;
   BandTermProvider* provider_;

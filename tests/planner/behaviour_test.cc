@@ -34,7 +34,8 @@ PlannerOptions TestOptions() {
   return o;
 }
 
-PlannerOutput PlanSnapshot(CooperativePlanner& planner, Scene& scene, int cycles = kSnapshotCycles) {
+PlannerOutput PlanSnapshot(CooperativePlanner& planner, Scene& scene,
+                           int cycles = kSnapshotCycles) {
   PlannerOutput out;
   const PlannerInput input = scene.Input();
   for (int k = 0; k < cycles; ++k) out = planner.Plan(input);
@@ -43,8 +44,10 @@ PlannerOutput PlanSnapshot(CooperativePlanner& planner, Scene& scene, int cycles
 
 // A planner with these options after PlanSnapshot (a usable status expected), kept for the
 // caller to read its bands.
-std::unique_ptr<CooperativePlanner> PlanUsableSnapshot(const PlannerOptions& options, Scene& scene) {
-  auto planner = std::make_unique<CooperativePlanner>(scenarios::DiffDriveRobot(), options, &kClock);
+std::unique_ptr<CooperativePlanner> PlanUsableSnapshot(const PlannerOptions& options,
+                                                       Scene& scene) {
+  auto planner =
+      std::make_unique<CooperativePlanner>(scenarios::DiffDriveRobot(), options, &kClock);
   const PlannerOutput out = PlanSnapshot(*planner, scene);
   EXPECT_TRUE(IsUsable(out.status)) << ToString(out.status);
   return planner;
@@ -119,7 +122,8 @@ double LateralWhenThreeMetresApart(double pass_right_m, std::string* bands) {
   const BandSet& b = planner->bands();
   *bands = Describe(b);
   for (int i = 0; i < std::min(b.num_poses(0), b.num_poses(1)); ++i) {
-    const double d = std::hypot(b.pose(1, i)[0] - b.pose(0, i)[0], b.pose(1, i)[1] - b.pose(0, i)[1]);
+    const double d =
+        std::hypot(b.pose(1, i)[0] - b.pose(0, i)[0], b.pose(1, i)[1] - b.pose(0, i)[1]);
     if (d <= 3.0) return b.pose(0, i)[1];
   }
   ADD_FAILURE() << "the bands never come within 3 m\n" << *bands;
@@ -134,6 +138,57 @@ TEST(Behaviour, CorridorHeadOnRobotMovesRightBeforeThePersonIsWithinThreeMetres)
   EXPECT_LT(with, -0.1) << with_bands;
 }
 
+// Open area, two people side by side 0.9 m apart walking head-on at the robot, its path
+// between them (paper Fig. 5c: "the original plan suggested by the robot was to pass both
+// persons on its right side"). The robot keeps right of the right-hand person's line, so both
+// proposals pass on the robot's left, side by side; the robot does not stop between them and
+// ask them to split around it.
+TEST(Behaviour, OpenAreaTwoPeopleSideBySideArePassedOnTheRobotsRight) {
+  Scene s;
+  s.robot_velocity = {0.7, 0.0, 0.0};
+  s.walkers.push_back(Walker{1, {6.0, 0.45}, {-1.0, 0.0}, kHumanRadius});
+  s.walkers.push_back(Walker{2, {6.0, -0.45}, {-1.0, 0.0}, kHumanRadius});
+  const auto planner = PlanUsableSnapshot(TestOptions(), s);
+  const BandSet& b = planner->bands();
+  SCOPED_TRACE(Describe(b));
+  for (int a : {1, 2}) {
+    const int pass = scenarios::PassingIndex(b, a);
+    const double robot_y = b.pose(0, pass)[1];
+    const double human_y = b.pose(a, pass)[1];
+    std::printf("person %d: passes at t %.2f, robot y %.2f, person y %.2f, surface %.2f m\n", a,
+                scenarios::TimeAt(b, pass), robot_y, human_y,
+                scenarios::SurfaceDistance(b, a, pass, kRobotRadius, kHumanRadius));
+    EXPECT_LT(robot_y, human_y) << "person " << a << " is not on the robot's left";
+    // Each person is passed with room (the safety distance less its band's slack).
+    EXPECT_GT(scenarios::SurfaceDistance(b, a, pass, kRobotRadius, kHumanRadius), 0.3);
+  }
+  // The robot is not waiting for them: at the pass it still drives at half its cruise speed.
+  EXPECT_GT(scenarios::Speed(b, 0, scenarios::PassingIndex(b, 2)), 0.5 * kCruise);
+}
+
+// Two people side by side walking head-on, both well to the right of the robot's path (the
+// open area after a refusing person took the robot's side): passing left of them is the
+// shorter way round, so the robot keeps to their left instead of crossing their path to keep
+// right of them. (The earlier rule, 0.4 m right of the path whatever the people's lines, got
+// there too, 0.36 s later and with the nearer person asked to step 0.2 m aside, not 0.13 m.)
+TEST(Behaviour, OpenAreaPeopleRightOfThePathArePassedOnTheirLeft) {
+  Scene s;
+  s.robot_velocity = {0.7, 0.0, 0.0};
+  s.walkers.push_back(Walker{1, {6.0, -0.3}, {-1.0, 0.0}, kHumanRadius});
+  s.walkers.push_back(Walker{2, {6.0, -1.0}, {-1.0, 0.0}, kHumanRadius});
+  const auto planner = PlanUsableSnapshot(TestOptions(), s);
+  const BandSet& b = planner->bands();
+  SCOPED_TRACE(Describe(b));
+  for (int a : {1, 2}) {
+    const int pass = scenarios::PassingIndex(b, a);
+    std::printf("person %d: passes at t %.2f, robot y %.2f, person y %.2f, surface %.2f m\n", a,
+                scenarios::TimeAt(b, pass), b.pose(0, pass)[1], b.pose(a, pass)[1],
+                scenarios::SurfaceDistance(b, a, pass, kRobotRadius, kHumanRadius));
+    EXPECT_GT(b.pose(0, pass)[1], b.pose(a, pass)[1]) << "person " << a << " is not on the right";
+    EXPECT_GT(scenarios::SurfaceDistance(b, a, pass, kRobotRadius, kHumanRadius), 0.3);
+  }
+}
+
 TEST(Behaviour, ConfinedCorridorRobotYieldsWithoutBackingUp) {
   // 1.6 m: too narrow to pass side by side at 0.6 m; the robot has to make room.
   Scene s = Corridor(1.6);
@@ -143,8 +198,8 @@ TEST(Behaviour, ConfinedCorridorRobotYieldsWithoutBackingUp) {
   const BandSet& b = planner.bands();
   SCOPED_TRACE(Describe(b));
   for (int i = 0; i + 1 < b.num_poses(); ++i) {
-    EXPECT_GE(scenarios::ForwardSpeed(b, i), -0.05) << "backward motion between poses " << i
-                                                    << " and " << i + 1;
+    EXPECT_GE(scenarios::ForwardSpeed(b, i), -0.05)
+        << "backward motion between poses " << i << " and " << i + 1;
   }
   const int pass = scenarios::PassingIndex(b, 1);
   std::printf("confined: pass %d at t %.2f robot x %.2f speed %.2f, min surface %.2f\n", pass,
