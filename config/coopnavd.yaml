@@ -444,6 +444,20 @@ planner:
       weight: 1.0
       nominal_speed_mps: 1.1      # [0, 10], not above human_velocity.max_speed_mps (0.8-1.1 seen)
 
+    # The band proposed to a person does not send them back the way they came (walking
+    # direction from the tracked velocity, else the prediction; none for a person standing
+    # still): r = max(0, -(dp . u) / dt - max_backward). Off: measured in lockstep (seeds
+    # 1-40, weight 30): door successes 32 -> 38 (its stand-offs are proposals asking the person
+    # in the doorway to step back 0.3-0.4 m, which simulated people refuse), confined corridor
+    # 14 -> 17, corridor and open area as good; but in 4 of 20 door seeds the robot then drives
+    # into the door while the person is in it, 3 exceed the 1.15 path ratio, and in the
+    # recorded door replay it creeps towards the door at 0.13 m/s with the person in it.
+    # Weight 50 or max_backward 0.1 break the static confined-corridor test.
+    human_progress:
+      enabled: false
+      weight: 30.0
+      max_backward_mps: 0.0       # [0, 10]
+
     human_acceleration:
       enabled: true
       weight: 1.0

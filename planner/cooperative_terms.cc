@@ -13,6 +13,7 @@
 #include "planner/terms/human_human_safety_term.h"
 #include "planner/terms/human_nominal_speed_term.h"
 #include "planner/terms/human_obstacle_term.h"
+#include "planner/terms/human_progress_term.h"
 #include "planner/terms/human_robot_safety_term.h"
 #include "planner/terms/human_start_acceleration_term.h"
 #include "planner/terms/human_velocity_term.h"
@@ -343,6 +344,7 @@ void CooperativeTerms::AddHumanTerms(const BandGraph& graph, Problem& problem, i
   slot.start = Make<HumanStartAccelerationTerm>(o.human_acceleration.max_linear_mps2,
                                                 o.human_acceleration.max_angular_radps2, eps);
   slot.nominal = Make<HumanNominalSpeedTerm>(o.human_nominal_speed.nominal_speed_mps);
+  slot.progress = Make<HumanProgressTerm>(o.human_progress.max_backward_mps);
   for (int i = 0; i + 1 < n; ++i) {
     const Problem::BlockId b[] = {graph.pose_block(agent, i), graph.pose_block(agent, i + 1),
                                   graph.dt_block(i)};
@@ -350,6 +352,9 @@ void CooperativeTerms::AddHumanTerms(const BandGraph& graph, Problem& problem, i
       AddScaled(problem, human_velocity_, o.human_velocity.weight, false, b);
     if (o.human_nominal_speed.enabled) {
       AddScaled(problem, slot.nominal, o.human_nominal_speed.weight, false, b);
+    }
+    if (o.human_progress.enabled) {
+      AddScaled(problem, slot.progress, o.human_progress.weight, false, b);
     }
   }
   if (o.human_acceleration.enabled && n >= 2) {
@@ -440,7 +445,9 @@ void CooperativeTerms::Update(const CycleInput& /*input*/, const BandGraph& grap
     if (i + 1 < n) t += bands.dt_value(i);
   }
 
-  // Per-human data: radius, tracked start velocity, nominal pace (a standing person's is 0).
+  // Per-human data: radius, tracked start velocity, nominal pace (a standing person's is 0),
+  // walking direction.
+  constexpr double kMinWalkForDirectionM = 0.5;
   for (int a = 1; a < graph.num_agents(); ++a) {
     HumanSlot& slot = human_slots_[a - 1];
     slot.id = static_cast<uint64_t>(graph.human_track_id(a));
@@ -459,6 +466,17 @@ void CooperativeTerms::Update(const CycleInput& /*input*/, const BandGraph& grap
       const double nominal = terms_.human_nominal_speed.nominal_speed_mps;
       slot.nominal->set_nominal_speed(
           human->is_static || tracked < kStandingSpeedMps ? 0.0 : std::min(tracked, nominal));
+      // The way they are going: walking, their velocity; standing, their prediction's end (a
+      // person who stopped for the robot still means to go on); neither, none.
+      Vec2 direction{};
+      if (!human->is_static && tracked >= kStandingSpeedMps) {
+        direction = Vec2{v.vx / tracked, v.vy / tracked};
+      } else if (!human->is_static && !human->predicted_path.empty()) {
+        const Vec2 walk = human->predicted_path.back().position - human->pose_in_map.Position();
+        const double length = walk.Norm();
+        if (length > kMinWalkForDirectionM) direction = (1.0 / length) * walk;
+      }
+      slot.progress->set_direction(direction);
     }
   }
   for (const PairSlot& pair : pair_slots_) {

@@ -55,6 +55,7 @@ class HumanHumanSafetyTerm;
 class TtcTerm;
 class HumanStartAccelerationTerm;
 class HumanNominalSpeedTerm;
+class HumanProgressTerm;
 class RobotStartAccelerationTerm;
 class RobotGoalAccelerationTerm;
 class RobotHolonomicBoundaryAccelerationTerm;
@@ -170,6 +171,7 @@ class CooperativeTerms final : public BandTermProvider {
     TtcTerm* ttc = nullptr;
     HumanStartAccelerationTerm* start = nullptr;
     HumanNominalSpeedTerm* nominal = nullptr;
+    HumanProgressTerm* progress = nullptr;
     int input_index = -1;  // into data_.humans this cycle
     uint64_t id = 0;       // the track in this slot
     double radius_m = 0.3;

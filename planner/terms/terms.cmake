@@ -12,6 +12,7 @@ add_library(coopnav_planner_terms STATIC
   ${CMAKE_CURRENT_LIST_DIR}/human_acceleration_term.cc
   ${CMAKE_CURRENT_LIST_DIR}/human_human_safety_term.cc
   ${CMAKE_CURRENT_LIST_DIR}/human_nominal_speed_term.cc
+  ${CMAKE_CURRENT_LIST_DIR}/human_progress_term.cc
   ${CMAKE_CURRENT_LIST_DIR}/human_obstacle_term.cc
   ${CMAKE_CURRENT_LIST_DIR}/human_robot_safety_term.cc
   ${CMAKE_CURRENT_LIST_DIR}/human_start_acceleration_term.cc

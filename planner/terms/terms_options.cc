@@ -86,6 +86,12 @@ TermsOptions ReadTermsOptions(OptionsReader& reader) {
       r.AddError("nominal_speed_mps", "is above human_velocity.max_speed_mps");
     }
   }
+  {
+    OptionsReader r = reader.Child("human_progress");
+    auto& v = o.human_progress;
+    ReadEnabledWeight(r, &v.enabled, &v.weight);
+    v.max_backward_mps = r.GetDouble("max_backward_mps", 0.0, 10.0);
+  }
   o.human_acceleration = ReadAcceleration(reader, "human_acceleration");
   o.human_time_optimal = ReadWeight(reader, "human_time_optimal");
   o.human_via_point = ReadWeight(reader, "human_via_point");

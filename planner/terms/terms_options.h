@@ -1,9 +1,9 @@
 // Options of every optimiser cost term: enabled flag, weight (gamma in paper eq. 1; the graph
 // multiplies each residual by sqrt(weight)) and the term's thresholds. Defaults are those of
-// the `planner.terms` section of the planner: section of config/coopnavd.yaml (planner-formulas.md, "Default values seen
-// in reference configurations"; where the table gives a range the chosen value is stated in
-// the yaml). robot_model, robot_footprint and the robot's velocity / acceleration limits are
-// not configuration of the planner: CooperativePlanner sets them from the RobotProfile.
+// the `planner.terms` section of the planner: section of config/coopnavd.yaml (planner-formulas.md,
+// "Default values seen in reference configurations"; where the table gives a range the chosen value
+// is stated in the yaml). robot_model, robot_footprint and the robot's velocity / acceleration
+// limits are not configuration of the planner: CooperativePlanner sets them from the RobotProfile.
 // The graph builds each term from its own sub-struct (never passes the whole struct to a term).
 #pragma once
 
@@ -55,8 +55,8 @@ struct TermsOptions {
     double max_angular_radps2 = 0.4;
     friend bool operator==(const Acceleration&, const Acceleration&) = default;
   } robot_acceleration;
-  WeightOptions kinematics{true, 1000.0};  // differential drive only
-  WeightOptions forward_drive{true, 1000.0};  // every drive; hinge eps is 0
+  WeightOptions kinematics{true, 1000.0};       // differential drive only
+  WeightOptions forward_drive{true, 1000.0};    // every drive; hinge eps is 0
   WeightOptions heading_alignment{true, 20.0};  // omnidirectional only
   WeightOptions robot_time_optimal{true, 1.0};
   WeightOptions robot_via_point{true, 1.0};
@@ -82,6 +82,13 @@ struct TermsOptions {
     double nominal_speed_mps = 1.1;
     friend bool operator==(const NominalSpeed&, const NominalSpeed&) = default;
   } human_nominal_speed;
+  // The proposal does not send a person back the way they came (human_progress_term.h).
+  struct HumanProgress {
+    bool enabled = false;
+    double weight = 30.0;
+    double max_backward_mps = 0.0;
+    friend bool operator==(const HumanProgress&, const HumanProgress&) = default;
+  } human_progress;
   Acceleration human_acceleration{true, 1.0, 0.6, 0.8};
   WeightOptions human_time_optimal{true, 3.0};
   WeightOptions human_via_point{true, 1.0};
@@ -93,7 +100,8 @@ struct TermsOptions {
     double weight = 20.0;
     double min_distance_m = 0.6;
     friend bool operator==(const Safety&, const Safety&) = default;
-  } human_robot_safety{true, 200.0, 0.6};  // weight tuned, see the planner: section of config/coopnavd.yaml
+  } human_robot_safety{true, 200.0,
+                       0.6};  // weight tuned, see the planner: section of config/coopnavd.yaml
   Safety human_human_safety{true, 20.0, 0.2};
   struct TimeToCollision {
     bool enabled = true;
@@ -106,7 +114,8 @@ struct TermsOptions {
   struct Directional {
     bool enabled = true;
     double weight = 20.0;
-    double threshold_per_s = 1.0;  // tuned for the corrected sign, see the planner: section of config/coopnavd.yaml
+    double threshold_per_s =
+        1.0;  // tuned for the corrected sign, see the planner: section of config/coopnavd.yaml
     friend bool operator==(const Directional&, const Directional&) = default;
   } directional;
   struct RelativeVelocity {
@@ -126,8 +135,9 @@ struct TermsOptions {
   friend bool operator==(const TermsOptions&, const TermsOptions&) = default;
 };
 
-// Reads every key of the terms section (`planner.terms` in the planner: section of config/coopnavd.yaml) from `reader`,
-// range checking each value; errors are collected in the reader (its root's Finish() throws).
+// Reads every key of the terms section (`planner.terms` in the planner: section of
+// config/coopnavd.yaml) from `reader`, range checking each value; errors are collected in the
+// reader (its root's Finish() throws).
 TermsOptions ReadTermsOptions(OptionsReader& reader);
 
 // The footprint object the robot terms share.

@@ -23,6 +23,7 @@
 #include "planner/terms/human_human_safety_term.h"
 #include "planner/terms/human_nominal_speed_term.h"
 #include "planner/terms/human_obstacle_term.h"
+#include "planner/terms/human_progress_term.h"
 #include "planner/terms/human_robot_safety_term.h"
 #include "planner/terms/human_start_acceleration_term.h"
 #include "planner/terms/human_velocity_term.h"
@@ -103,6 +104,9 @@ std::vector<std::unique_ptr<Term>> AllTerms() {
   t.push_back(std::make_unique<HumanVelocityTerm>(o.human_velocity.max_speed_mps,
                                                   o.human_velocity.max_angular_radps, eps));
   t.push_back(std::make_unique<HumanNominalSpeedTerm>(o.human_nominal_speed.nominal_speed_mps));
+  auto progress = std::make_unique<HumanProgressTerm>(o.human_progress.max_backward_mps);
+  progress->set_direction({0.6, -0.8});
+  t.push_back(std::move(progress));
   t.push_back(std::make_unique<HumanAccelerationTerm>(
       o.human_acceleration.max_linear_mps2, o.human_acceleration.max_angular_radps2, eps));
   auto human_start = std::make_unique<HumanStartAccelerationTerm>(

@@ -12,6 +12,7 @@ coopnav_add_test(NAME planner_terms_test
     ${_terms_test_dir}/human_human_safety_term_test.cc
     ${_terms_test_dir}/human_nominal_speed_term_test.cc
     ${_terms_test_dir}/human_obstacle_term_test.cc
+    ${_terms_test_dir}/human_progress_term_test.cc
     ${_terms_test_dir}/human_robot_safety_term_test.cc
     ${_terms_test_dir}/human_start_acceleration_term_test.cc
     ${_terms_test_dir}/human_velocity_term_test.cc
