@@ -7,6 +7,8 @@
 #include <Eigen/SparseCore>
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <cstring>
 #include <vector>
 
 namespace coopnav::planner {
@@ -216,71 +218,183 @@ class CholmodSolver final : public LinearSolver {
   int n_ = 0;
 };
 
-// Sum of a[k] * b[k]: four accumulators, so the additions do not wait on each other (the
-// compiler may not reorder floating-point sums itself).
-double Dot(const double* a, const double* b, int len) {
-  double s0 = 0.0;
-  double s1 = 0.0;
-  double s2 = 0.0;
-  double s3 = 0.0;
-  int k = 0;
-  for (; k + 4 <= len; k += 4) {
-    s0 += a[k] * b[k];
-    s1 += a[k + 1] * b[k + 1];
-    s2 += a[k + 2] * b[k + 2];
-    s3 += a[k + 3] * b[k + 3];
-  }
-  for (; k < len; ++k) s0 += a[k] * b[k];
-  return (s0 + s1) + (s2 + s3);
+// The envelope solver's kernels are written once, as templates on a vector type, and compiled
+// twice (EnvelopeLdltSolver::FactorizeAvx2 / FactorizePortable, Solve likewise): with Double4
+// under target("avx2"), one 256-bit register, and for baseline x86-64 with the same four lanes
+// as two SSE2 registers (Double2x2, or two passes of Double2 where 8 accumulators of four lanes
+// would not fit in 16 registers). Lane l of an accumulator sums the products k = l mod 4 in
+// increasing k either way, each lane-wise multiply and add is the same IEEE-754 operation, and
+// the horizontal sums, (l0 + l1) + (l2 + l3), and the scalar tails (k >= len - len % 4) are
+// written out in one fixed order, so both compilations give bit-identical factors and solutions
+// (LinearSolverTest.Avx2AndPortableKernelsAreBitIdentical). target("avx2") deliberately leaves
+// FMA out: GCC contracts a * b + c into an FMA by default (-ffp-contract=fast outside ISO mode)
+// wherever the target has one, and the fused rounding would differ from the portable path (no
+// vfmadd in the object file: docs/planner_solver.md, round 7). GCC does not reassociate
+// floating-point arithmetic without -ffast-math, so the scalar code around the kernels, also
+// compiled twice, is at most vectorised element-wise.
+//
+// Why not Double4 for both: GCC does lower a 32-byte vector to pairs of SSE2 operations on
+// baseline x86-64, with the same bits, but keeps such vectors in memory (every accumulator
+// stored and reloaded per update): the portable cycle measured 45 % slower than the old SSE2
+// kernel. The struct of two registers stays in registers.
+using Double2 = double __attribute__((vector_size(16)));
+using Double4 = double __attribute__((vector_size(32)));
+// Unaligned (8-byte), may_alias variants for the loads, returned by reference: a function
+// returning a 32-byte vector by value would change the ABI between the compilations (-Wpsabi).
+using Double2Unaligned = double __attribute__((vector_size(16), aligned(8), may_alias));
+using Double4Unaligned = double __attribute__((vector_size(32), aligned(8), may_alias));
+
+struct Double2x2 {
+  Double2 lo;  // lanes 0, 1
+  Double2 hi;  // lanes 2, 3
+};
+[[gnu::always_inline]] inline Double2x2 operator*(const Double2x2& a, const Double2x2& b) {
+  return {a.lo * b.lo, a.hi * b.hi};
+}
+[[gnu::always_inline]] inline Double2x2& operator+=(Double2x2& a, const Double2x2& b) {
+  a.lo += b.lo;
+  a.hi += b.hi;
+  return a;
 }
 
-// Two doubles in one SSE2 register (GCC / Clang vector extension: the baseline x86-64 and
-// AArch64 instruction sets both have it, and element-wise multiply and add round exactly as the
-// scalar code does, so results do not depend on the machine).
-using Double2 = double __attribute__((vector_size(16)));
-inline Double2 Load2(const double* p) {
-  Double2 v;
-  __builtin_memcpy(&v, p, sizeof(v));  // unaligned load (movupd)
-  return v;
+// For each vector type: kWidth lanes, Load / Store of kWidth unaligned doubles, Lane(v, i).
+template <typename V>
+struct Lanes;
+template <>
+struct Lanes<Double4> {
+  static constexpr int kWidth = 4;
+  [[gnu::always_inline]] static const Double4Unaligned& Load(const double* p) {
+    return *reinterpret_cast<const Double4Unaligned*>(p);
+  }
+  [[gnu::always_inline]] static double Lane(const Double4& v, int i) { return v[i]; }
+  [[gnu::always_inline]] static void Store(const Double4& v, double* p) {
+    *reinterpret_cast<Double4Unaligned*>(p) = v;
+  }
+};
+template <>
+struct Lanes<Double2> {  // two of the four lanes (Dot4x2Body's passes)
+  static constexpr int kWidth = 2;
+  [[gnu::always_inline]] static const Double2Unaligned& Load(const double* p) {
+    return *reinterpret_cast<const Double2Unaligned*>(p);
+  }
+  [[gnu::always_inline]] static void Store(const Double2& v, double* p) {
+    *reinterpret_cast<Double2Unaligned*>(p) = v;
+  }
+};
+template <>
+struct Lanes<Double2x2> {
+  static constexpr int kWidth = 4;
+  [[gnu::always_inline]] static Double2x2 Load(const double* p) {
+    return {*reinterpret_cast<const Double2Unaligned*>(p),
+            *reinterpret_cast<const Double2Unaligned*>(p + 2)};
+  }
+  [[gnu::always_inline]] static double Lane(const Double2x2& v, int i) {
+    return i < 2 ? v.lo[i] : v.hi[i - 2];
+  }
+  [[gnu::always_inline]] static void Store(const Double2x2& v, double* p) {
+    *reinterpret_cast<Double2Unaligned*>(p) = v.lo;
+    *reinterpret_cast<Double2Unaligned*>(p + 2) = v.hi;
+  }
+};
+
+// The horizontal sum, in one order for both types.
+template <typename V>
+[[gnu::always_inline]] inline double Sum4(const V& a) {
+  using T = Lanes<V>;
+  return (T::Lane(a, 0) + T::Lane(a, 1)) + (T::Lane(a, 2) + T::Lane(a, 3));
+}
+
+// Sum of a[k] * b[k] in four lanes (the additions do not wait on each other; the compiler may
+// not reorder floating-point sums itself). The tail goes into lane 0 before the horizontal sum:
+// the same bits as the scalar four-accumulator loop this replaced.
+template <typename V>
+[[gnu::always_inline]] inline double DotBody(const double* a, const double* b, int len) {
+  using T = Lanes<V>;
+  V acc{};
+  int k = 0;
+  for (; k + 4 <= len; k += 4) acc += V(T::Load(a + k)) * V(T::Load(b + k));
+  double s0 = T::Lane(acc, 0);
+  for (; k < len; ++k) s0 += a[k] * b[k];
+  return (s0 + T::Lane(acc, 1)) + (T::Lane(acc, 2) + T::Lane(acc, 3));
+}
+
+// y[k] <- y[k] * inverse[k] (L_ik = y_k / D_k), returning sum_k L_ik y_k in DotBody's lanes
+// and order.
+template <typename V>
+[[gnu::always_inline]] inline double ScaleRowBody(double* y, const double* inverse, int len) {
+  using T = Lanes<V>;
+  V acc{};
+  int k = 0;
+  for (; k + 4 <= len; k += 4) {
+    const V v = T::Load(y + k);
+    const V l = v * V(T::Load(inverse + k));
+    acc += l * v;
+    T::Store(l, y + k);
+  }
+  double s0 = T::Lane(acc, 0);
+  for (; k < len; ++k) {
+    const double l = y[k] * inverse[k];
+    s0 += l * y[k];
+    y[k] = l;
+  }
+  return (s0 + T::Lane(acc, 1)) + (T::Lane(acc, 2) + T::Lane(acc, 3));
 }
 
 // Rows of L computed together by the envelope factorisation: each loaded entry of an earlier
 // row of L serves this many rows (the load, not the multiply, bounds the one-row kernel).
 constexpr int kEnvelopeGroupRows = 4;
 
-// s[r][c] += sum_{k < len} y[r][k] * l[c][k] for 4 rows r and 2 columns c: the register-blocked
-// inner kernel (8 two-wide accumulators: 6 loads per 8 multiply-adds, against 2 per 1 in a
-// single dot product).
-void Dot4x2(const double* const* y, const double* l0, const double* l1, int len,
-            double s[kEnvelopeGroupRows][2]) {
-  Double2 a00 = {0.0, 0.0}, a01 = a00, a10 = a00, a11 = a00;
-  Double2 a20 = a00, a21 = a00, a30 = a00, a31 = a00;
-  int k = 0;
-  for (; k + 2 <= len; k += 2) {
-    const Double2 m0 = Load2(l0 + k);
-    const Double2 m1 = Load2(l1 + k);
-    Double2 v = Load2(y[0] + k);
-    a00 += v * m0;
-    a01 += v * m1;
-    v = Load2(y[1] + k);
-    a10 += v * m0;
-    a11 += v * m1;
-    v = Load2(y[2] + k);
-    a20 += v * m0;
-    a21 += v * m1;
-    v = Load2(y[3] + k);
-    a30 += v * m0;
-    a31 += v * m1;
+// acc[2 r + c] += y[r][k .. k + kWidth) * l_c[k .. k + kWidth) for k = first, first + 4, ..
+// below whole: the main loop of Dot4x2Body, over kWidth of the four lanes.
+template <typename V>
+[[gnu::always_inline]] inline void Accumulate4x2(const double* const* y, const double* l0,
+                                                 const double* l1, int first, int whole,
+                                                 V acc[2 * kEnvelopeGroupRows]) {
+  using T = Lanes<V>;
+  for (int k = first; k < whole; k += 4) {
+    const V m0 = T::Load(l0 + k);
+    const V m1 = T::Load(l1 + k);
+#pragma GCC unroll 4  // the accumulators must stay registers (constant indices)
+    for (int r = 0; r < kEnvelopeGroupRows; ++r) {
+      const V v = T::Load(y[r] + k);
+      acc[2 * r] += v * m0;
+      acc[2 * r + 1] += v * m1;
+    }
   }
-  s[0][0] += a00[0] + a00[1];
-  s[0][1] += a01[0] + a01[1];
-  s[1][0] += a10[0] + a10[1];
-  s[1][1] += a11[0] + a11[1];
-  s[2][0] += a20[0] + a20[1];
-  s[2][1] += a21[0] + a21[1];
-  s[3][0] += a30[0] + a30[1];
-  s[3][1] += a31[0] + a31[1];
-  for (; k < len; ++k) {
+}
+
+// s[r][c] += sum_{k < len} y[r][k] * l[c][k] for 4 rows r and 2 columns c: the register-blocked
+// inner kernel (8 accumulators of four lanes: 6 loads per 8 multiply-adds, against 2 per 1 in a
+// single dot product). With AVX2 the 8 accumulators are 8 registers, one pass. On baseline
+// x86-64 they would be 16 SSE2 registers, all there are, and spill (the portable cycle measured
+// +30 % against the old 2-lane kernel), so there the lanes are swept in two passes, lanes 0-1
+// then 2-3, of 8 two-lane accumulators each. Every lane's chain of products is the same in both,
+// and so is the horizontal sum (l0 + l1) + (l2 + l3).
+template <typename V>
+[[gnu::always_inline]] inline void Dot4x2Body(const double* const* y, const double* l0,
+                                              const double* l1, int len,
+                                              double s[kEnvelopeGroupRows][2]) {
+  using T = Lanes<V>;
+  constexpr int kAccumulators = 2 * kEnvelopeGroupRows;
+  const int whole = len - len % 4;
+  double* sums = &s[0][0];  // sums[2 r + c] = s[r][c]
+  if constexpr (T::kWidth == 4) {
+    V acc[kAccumulators] = {};
+    Accumulate4x2(y, l0, l1, 0, whole, acc);
+#pragma GCC unroll 8
+    for (int i = 0; i < kAccumulators; ++i) sums[i] += Sum4(acc[i]);
+  } else {
+    static_assert(T::kWidth == 2);
+    V low[kAccumulators] = {};
+    V high[kAccumulators] = {};
+    Accumulate4x2(y, l0, l1, 0, whole, low);
+    Accumulate4x2(y, l0, l1, 2, whole, high);
+#pragma GCC unroll 8
+    for (int i = 0; i < kAccumulators; ++i) {
+      sums[i] += (low[i][0] + low[i][1]) + (high[i][0] + high[i][1]);  // Sum4's order
+    }
+  }
+  for (int k = whole; k < len; ++k) {
     for (int r = 0; r < kEnvelopeGroupRows; ++r) {
       s[r][0] += y[r][k] * l0[k];
       s[r][1] += y[r][k] * l1[k];
@@ -289,23 +403,54 @@ void Dot4x2(const double* const* y, const double* l0, const double* l1, int len,
 }
 
 // s[r] += sum_{k < len} y[r][k] * l[k] for 4 rows (one column left over).
-void Dot4x1(const double* const* y, const double* l, int len, double s[kEnvelopeGroupRows]) {
-  Double2 a0 = {0.0, 0.0}, a1 = a0, a2 = a0, a3 = a0;
+template <typename V>
+[[gnu::always_inline]] inline void Dot4x1Body(const double* const* y, const double* l, int len,
+                                              double s[kEnvelopeGroupRows]) {
+  using T = Lanes<V>;
+  V a0{}, a1{}, a2{}, a3{};
   int k = 0;
-  for (; k + 2 <= len; k += 2) {
-    const Double2 m = Load2(l + k);
-    a0 += Load2(y[0] + k) * m;
-    a1 += Load2(y[1] + k) * m;
-    a2 += Load2(y[2] + k) * m;
-    a3 += Load2(y[3] + k) * m;
+  for (; k + 4 <= len; k += 4) {
+    const V m = T::Load(l + k);
+    a0 += V(T::Load(y[0] + k)) * m;
+    a1 += V(T::Load(y[1] + k)) * m;
+    a2 += V(T::Load(y[2] + k)) * m;
+    a3 += V(T::Load(y[3] + k)) * m;
   }
-  s[0] += a0[0] + a0[1];
-  s[1] += a1[0] + a1[1];
-  s[2] += a2[0] + a2[1];
-  s[3] += a3[0] + a3[1];
+  s[0] += Sum4(a0);
+  s[1] += Sum4(a1);
+  s[2] += Sum4(a2);
+  s[3] += Sum4(a3);
   for (; k < len; ++k) {
     for (int r = 0; r < kEnvelopeGroupRows; ++r) s[r] += y[r][k] * l[k];
   }
+}
+
+// The vector types of the two compilations (DotBody, ScaleRowBody and Dot4x1Body take V,
+// Dot4x2Body V4x2).
+struct PortableKernels {
+  using V = Double2x2;
+  using V4x2 = Double2;
+};
+struct Avx2Kernels {
+  using V = Double4;
+  using V4x2 = Double4;
+};
+
+bool CpuAvx2() {
+  static const bool has = [] {
+    __builtin_cpu_init();  // safe to call early (e.g. from a static initialiser)
+    return __builtin_cpu_supports("avx2") != 0;
+  }();
+  return has;
+}
+
+// COOPNAV_NO_AVX2 (set, not "0"): kAuto takes the portable kernels. Read once per process.
+bool Avx2DisabledByEnvironment() {
+  static const bool disabled = [] {
+    const char* v = std::getenv("COOPNAV_NO_AVX2");
+    return v != nullptr && v[0] != '\0' && std::strcmp(v, "0") != 0;
+  }();
+  return disabled;
 }
 
 // LDL^T with row i of L stored densely from first(i) (the smallest row index in column i of the
@@ -321,6 +466,8 @@ void Dot4x1(const double* const* y, const double* l, int len, double s[kEnvelope
 // factorisation, 72 % of the cycle at 16 humans, became ~1.7x faster.
 class EnvelopeLdltSolver final : public LinearSolver {
  public:
+  explicit EnvelopeLdltSolver(bool avx2) : avx2_(avx2) {}
+
   bool Analyze(const SymmetricPattern& pattern) override {
     n_ = pattern.n;
     col_ptr_ = pattern.col_ptr;
@@ -346,6 +493,46 @@ class EnvelopeLdltSolver final : public LinearSolver {
   }
 
   bool Factorize(const double* values, double shift) override {
+    return avx2_ ? FactorizeAvx2(values, shift) : FactorizePortable(values, shift);
+  }
+
+  bool Solve(const double* rhs, double* x) override {
+    if (avx2_) {
+      SolveAvx2(rhs, x);
+    } else {
+      SolvePortable(rhs, x);
+    }
+    return AllFinite(x, n_);
+  }
+
+  double factor_nonzeros() const override { return static_cast<double>(row_start_[n_] + n_); }
+
+  // Rows of L (envelope storage), then 1 / D: for the tests comparing the two kernel sets.
+  std::vector<double> FactorCopy() const {
+    std::vector<double> copy(envelope_);
+    copy.insert(copy.end(), inverse_pivots_.begin(), inverse_pivots_.end());
+    return copy;
+  }
+
+ private:
+  // Factorize and Solve compiled twice with their kernels inlined (as the old kernels were):
+  // the scalar code around the kernels is compiled with AVX2 too, which without FMA changes no
+  // rounding (vectorised element-wise, never reassociated).
+  bool FactorizePortable(const double* values, double shift) {
+    return FactorizeBody<PortableKernels>(values, shift);
+  }
+  [[gnu::target("avx2")]] bool FactorizeAvx2(const double* values, double shift) {
+    return FactorizeBody<Avx2Kernels>(values, shift);
+  }
+  void SolvePortable(const double* rhs, double* x) { SolveBody<PortableKernels>(rhs, x); }
+  [[gnu::target("avx2")]] void SolveAvx2(const double* rhs, double* x) {
+    SolveBody<Avx2Kernels>(rhs, x);
+  }
+
+  template <typename K>
+  [[gnu::always_inline]] bool FactorizeBody(const double* values, double shift) {
+    using V = typename K::V;
+    using V4x2 = typename K::V4x2;
     for (int i0 = 0; i0 < n_; i0 += kEnvelopeGroupRows) {
       const int rows = std::min(kEnvelopeGroupRows, n_ - i0);
       const int gf = stored_first_[i0];
@@ -373,11 +560,11 @@ class EnvelopeLdltSolver final : public LinearSolver {
             const int c = k0 < shared ? 0 : 1;
             for (int r = 0; r < kEnvelopeGroupRows; ++r) at[r] = y[r] + (lead - gf);
             double lead_sum[kEnvelopeGroupRows] = {};
-            Dot4x1(at, L(j + c, lead), shared - lead, lead_sum);
+            Dot4x1Body<V>(at, L(j + c, lead), shared - lead, lead_sum);
             for (int r = 0; r < kEnvelopeGroupRows; ++r) s[r][c] = lead_sum[r];
           }
           for (int r = 0; r < kEnvelopeGroupRows; ++r) at[r] = y[r] + (shared - gf);
-          Dot4x2(at, L(j, shared), L(j + 1, shared), j - shared, s);
+          Dot4x2Body<V4x2>(at, L(j, shared), L(j + 1, shared), j - shared, s);
           const double l1_j = k1 <= j ? *L(j + 1, j) : 0.0;
           for (int r = 0; r < kEnvelopeGroupRows; ++r) {
             double& y_j = y[r][j - gf];
@@ -389,7 +576,7 @@ class EnvelopeLdltSolver final : public LinearSolver {
           const int k0 = std::max(gf, first_[j]);
           for (int r = 0; r < kEnvelopeGroupRows; ++r) at[r] = y[r] + (k0 - gf);
           double s0[kEnvelopeGroupRows] = {};
-          Dot4x1(at, L(j, k0), j - k0, s0);
+          Dot4x1Body<V>(at, L(j, k0), j - k0, s0);
           for (int r = 0; r < kEnvelopeGroupRows; ++r) y[r][j - gf] -= s0[r];
           ++j;
         }
@@ -400,18 +587,13 @@ class EnvelopeLdltSolver final : public LinearSolver {
         const int i = i0 + r;
         for (int c = j; c < i; ++c) {
           const int k0 = std::max(gf, first_[c]);
-          y[r][c - gf] -= Dot(y[r] + (k0 - gf), L(c, k0), c - k0);
+          y[r][c - gf] -= DotBody<V>(y[r] + (k0 - gf), L(c, k0), c - k0);
         }
         // L_ic = y_c / D_c by a multiplication: a division per envelope entry was 8 % of
         // the factorisation (divsd's throughput), the product differs by at most an ulp.
-        double d = values[col_ptr_[i + 1] - 1] + shift;
-        double* yr = y[r];
-        const double* inverse = inverse_pivots_.data() + gf;
-        for (int c = 0; c < i - gf; ++c) {
-          const double l = yr[c] * inverse[c];
-          d -= l * yr[c];
-          yr[c] = l;
-        }
+        // D_i = A_ii - sum_c L_ic y_c in four lanes (one serial chain of subtractions was 9 %).
+        const double d = (values[col_ptr_[i + 1] - 1] + shift) -
+                         ScaleRowBody<V>(y[r], inverse_pivots_.data() + gf, i - gf);
         if (!(d > 0.0) || !std::isfinite(d)) return false;
         inverse_pivots_[i] = 1.0 / d;
       }
@@ -419,10 +601,11 @@ class EnvelopeLdltSolver final : public LinearSolver {
     return true;
   }
 
-  bool Solve(const double* rhs, double* x) override {
+  template <typename K>
+  [[gnu::always_inline]] void SolveBody(const double* rhs, double* x) {
     for (int i = 0; i < n_; ++i) {  // L z = b
       const int fi = first_[i];
-      x[i] = rhs[i] - Dot(L(i, fi), x + fi, i - fi);
+      x[i] = rhs[i] - DotBody<typename K::V>(L(i, fi), x + fi, i - fi);
     }
     for (int i = 0; i < n_; ++i) x[i] *= inverse_pivots_[i];  // D w = z
     for (int i = n_ - 1; i >= 0; --i) {                       // L^T x = w
@@ -431,17 +614,14 @@ class EnvelopeLdltSolver final : public LinearSolver {
       const double xi = x[i];
       for (int k = 0; k < i - fi; ++k) x[fi + k] -= li[k] * xi;
     }
-    return AllFinite(x, n_);
   }
 
-  double factor_nonzeros() const override { return static_cast<double>(row_start_[n_] + n_); }
-
- private:
   // Entry (i, k) of L, k in [stored_first_[i], i): row i is contiguous from there.
   const double* L(int i, int k) const {
     return envelope_.data() + row_start_[i] + (k - stored_first_[i]);
   }
 
+  bool avx2_ = false;  // the AVX2 compilation of Factorize and Solve (bit-identical results)
   int n_ = 0;
   const int* col_ptr_ = nullptr;
   const int* row_idx_ = nullptr;
@@ -454,7 +634,27 @@ class EnvelopeLdltSolver final : public LinearSolver {
 
 }  // namespace
 
-std::unique_ptr<LinearSolver> MakeLinearSolver(LinearSolverType type, bool use_cholmod_amd) {
+bool CpuHasAvx2() { return CpuAvx2(); }
+
+bool EnvelopeAvx2Selected(EnvelopeKernels kernels) {
+  switch (kernels) {
+    case EnvelopeKernels::kAuto:
+      return CpuAvx2() && !Avx2DisabledByEnvironment();
+    case EnvelopeKernels::kPortable:
+      return false;
+    case EnvelopeKernels::kAvx2:
+      return CpuAvx2();
+  }
+  return false;
+}
+
+std::vector<double> EnvelopeFactorForTesting(const LinearSolver& solver) {
+  const auto* envelope = dynamic_cast<const EnvelopeLdltSolver*>(&solver);
+  return envelope != nullptr ? envelope->FactorCopy() : std::vector<double>{};
+}
+
+std::unique_ptr<LinearSolver> MakeLinearSolver(LinearSolverType type, bool use_cholmod_amd,
+                                               EnvelopeKernels kernels) {
   switch (type) {
     case LinearSolverType::kEigenSimplicialLdlt:
       return std::make_unique<EigenLdltSolver>();
@@ -463,7 +663,7 @@ std::unique_ptr<LinearSolver> MakeLinearSolver(LinearSolverType type, bool use_c
     case LinearSolverType::kCholmodSupernodal:
       return std::make_unique<CholmodSolver>(true, use_cholmod_amd);
     case LinearSolverType::kEnvelopeLdlt:
-      return std::make_unique<EnvelopeLdltSolver>();
+      return std::make_unique<EnvelopeLdltSolver>(EnvelopeAvx2Selected(kernels));
   }
   return nullptr;
 }

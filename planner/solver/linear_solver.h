@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <vector>
 
 #include "planner/solver/normal_equations.h"
 
@@ -44,8 +45,25 @@ class LinearSolver {
   virtual double factor_nonzeros() const = 0;
 };
 
+// The envelope solver's dot-product kernels: four lanes in one AVX2 register, or the same four
+// lanes in two SSE2 registers on baseline x86-64. Both give bit-identical factors and solutions
+// (same lane-wise operations in the same order, no FMA; docs/planner_solver.md, round 7), so
+// the choice only changes the speed. kAuto takes AVX2 if the CPU has it, unless the environment
+// variable COOPNAV_NO_AVX2 is set (to anything but "0"; read once per process: benchmarks
+// compare the two paths with it). kAvx2 ignores the variable but not the CPU (no AVX2: portable).
+enum class EnvelopeKernels : uint8_t { kAuto = 0, kPortable = 1, kAvx2 = 2 };
+bool CpuHasAvx2();
+// Whether a solver made with `kernels` runs the AVX2 compilation on this machine.
+bool EnvelopeAvx2Selected(EnvelopeKernels kernels);
+
 // use_cholmod_amd only affects the CHOLMOD solvers: let CHOLMOD reorder with its own AMD
 // (and postorder) on top of the given variable order. Off by default: see linear_solver.h.
-std::unique_ptr<LinearSolver> MakeLinearSolver(LinearSolverType type, bool use_cholmod_amd = false);
+// kernels only affects kEnvelopeLdlt.
+std::unique_ptr<LinearSolver> MakeLinearSolver(LinearSolverType type, bool use_cholmod_amd = false,
+                                               EnvelopeKernels kernels = EnvelopeKernels::kAuto);
+
+// The envelope solver's stored factor after Factorize (rows of L in envelope storage, then
+// 1 / D), for tests comparing the kernel paths bit for bit; empty for the other solvers.
+std::vector<double> EnvelopeFactorForTesting(const LinearSolver& solver);
 
 }  // namespace coopnav::planner
