@@ -226,7 +226,7 @@ class CholmodSolver final : public LinearSolver {
 // increasing k either way, each lane-wise multiply and add is the same IEEE-754 operation, and
 // the horizontal sums, (l0 + l1) + (l2 + l3), and the scalar tails (k >= len - len % 4) are
 // written out in one fixed order, so both compilations give bit-identical factors and solutions
-// (LinearSolverTest.Avx2AndPortableKernelsAreBitIdentical). target("avx2") deliberately leaves
+// (EnvelopeKernelsTest.Avx2AndPortableKernelsAreBitIdentical). target("avx2") deliberately leaves
 // FMA out: GCC contracts a * b + c into an FMA by default (-ffp-contract=fast outside ISO mode)
 // wherever the target has one, and the fused rounding would differ from the portable path (no
 // vfmadd in the object file: docs/planner_solver.md, round 7). GCC does not reassociate
@@ -257,7 +257,7 @@ struct Double2x2 {
   return a;
 }
 
-// For each vector type: kWidth lanes, Load / Store of kWidth unaligned doubles, Lane(v, i).
+// For each vector type: kWidth lanes, Load of kWidth unaligned doubles, Lane(v, i).
 template <typename V>
 struct Lanes;
 template <>
@@ -267,18 +267,12 @@ struct Lanes<Double4> {
     return *reinterpret_cast<const Double4Unaligned*>(p);
   }
   [[gnu::always_inline]] static double Lane(const Double4& v, int i) { return v[i]; }
-  [[gnu::always_inline]] static void Store(const Double4& v, double* p) {
-    *reinterpret_cast<Double4Unaligned*>(p) = v;
-  }
 };
 template <>
 struct Lanes<Double2> {  // two of the four lanes (Dot4x2Body's passes)
   static constexpr int kWidth = 2;
   [[gnu::always_inline]] static const Double2Unaligned& Load(const double* p) {
     return *reinterpret_cast<const Double2Unaligned*>(p);
-  }
-  [[gnu::always_inline]] static void Store(const Double2& v, double* p) {
-    *reinterpret_cast<Double2Unaligned*>(p) = v;
   }
 };
 template <>
@@ -290,10 +284,6 @@ struct Lanes<Double2x2> {
   }
   [[gnu::always_inline]] static double Lane(const Double2x2& v, int i) {
     return i < 2 ? v.lo[i] : v.hi[i - 2];
-  }
-  [[gnu::always_inline]] static void Store(const Double2x2& v, double* p) {
-    *reinterpret_cast<Double2Unaligned*>(p) = v.lo;
-    *reinterpret_cast<Double2Unaligned*>(p + 2) = v.hi;
   }
 };
 
@@ -315,28 +305,6 @@ template <typename V>
   for (; k + 4 <= len; k += 4) acc += V(T::Load(a + k)) * V(T::Load(b + k));
   double s0 = T::Lane(acc, 0);
   for (; k < len; ++k) s0 += a[k] * b[k];
-  return (s0 + T::Lane(acc, 1)) + (T::Lane(acc, 2) + T::Lane(acc, 3));
-}
-
-// y[k] <- y[k] * inverse[k] (L_ik = y_k / D_k), returning sum_k L_ik y_k in DotBody's lanes
-// and order.
-template <typename V>
-[[gnu::always_inline]] inline double ScaleRowBody(double* y, const double* inverse, int len) {
-  using T = Lanes<V>;
-  V acc{};
-  int k = 0;
-  for (; k + 4 <= len; k += 4) {
-    const V v = T::Load(y + k);
-    const V l = v * V(T::Load(inverse + k));
-    acc += l * v;
-    T::Store(l, y + k);
-  }
-  double s0 = T::Lane(acc, 0);
-  for (; k < len; ++k) {
-    const double l = y[k] * inverse[k];
-    s0 += l * y[k];
-    y[k] = l;
-  }
   return (s0 + T::Lane(acc, 1)) + (T::Lane(acc, 2) + T::Lane(acc, 3));
 }
 
@@ -425,8 +393,7 @@ template <typename V>
   }
 }
 
-// The vector types of the two compilations (DotBody, ScaleRowBody and Dot4x1Body take V,
-// Dot4x2Body V4x2).
+// The vector types of the two compilations (DotBody and Dot4x1Body take V, Dot4x2Body V4x2).
 struct PortableKernels {
   using V = Double2x2;
   using V4x2 = Double2;
@@ -592,8 +559,14 @@ class EnvelopeLdltSolver final : public LinearSolver {
         // L_ic = y_c / D_c by a multiplication: a division per envelope entry was 8 % of
         // the factorisation (divsd's throughput), the product differs by at most an ulp.
         // D_i = A_ii - sum_c L_ic y_c in four lanes (one serial chain of subtractions was 9 %).
-        const double d = (values[col_ptr_[i + 1] - 1] + shift) -
-                         ScaleRowBody<V>(y[r], inverse_pivots_.data() + gf, i - gf);
+        double d = values[col_ptr_[i + 1] - 1] + shift;
+        double* yr = y[r];
+        const double* inverse = inverse_pivots_.data() + gf;
+        for (int c = 0; c < i - gf; ++c) {
+          const double l = yr[c] * inverse[c];
+          d -= l * yr[c];
+          yr[c] = l;
+        }
         if (!(d > 0.0) || !std::isfinite(d)) return false;
         inverse_pivots_[i] = 1.0 / d;
       }
