@@ -239,6 +239,8 @@ class CholmodSolver final : public LinearSolver {
 // kernel. The struct of two registers stays in registers.
 using Double2 = double __attribute__((vector_size(16)));
 using Double4 = double __attribute__((vector_size(32)));
+using Long2 = long long __attribute__((vector_size(16)));  // shuffle masks
+using Long4 = long long __attribute__((vector_size(32)));
 // Unaligned (8-byte), may_alias variants for the loads, returned by reference: a function
 // returning a 32-byte vector by value would change the ABI between the compilations (-Wpsabi).
 using Double2Unaligned = double __attribute__((vector_size(16), aligned(8), may_alias));
@@ -345,28 +347,50 @@ template <typename V>
   using T = Lanes<V>;
   constexpr int kAccumulators = 2 * kEnvelopeGroupRows;
   const int whole = len - len % 4;
-  double* sums = &s[0][0];  // sums[2 r + c] = s[r][c]
+  // pair[r] = (s[r][0], s[r][1]) + (Sum4 of accumulator 2 r, Sum4 of 2 r + 1), two lanes at a
+  // time (element-wise the scalar code's operations: the same bits, fewer instructions).
+  Double2 pair[kEnvelopeGroupRows];
   if constexpr (T::kWidth == 4) {
     V acc[kAccumulators] = {};
     Accumulate4x2(y, l0, l1, 0, whole, acc);
-#pragma GCC unroll 8
-    for (int i = 0; i < kAccumulators; ++i) sums[i] += Sum4(acc[i]);
+#pragma GCC unroll 4
+    for (int r = 0; r < kEnvelopeGroupRows; ++r) {
+      const V& a = acc[2 * r];
+      const V& b = acc[2 * r + 1];
+      // (a0 + a1, b0 + b1, a2 + a3, b2 + b3), then its halves added: Sum4's order.
+      const V t =
+          __builtin_shuffle(a, b, Long4{0, 4, 2, 6}) + __builtin_shuffle(a, b, Long4{1, 5, 3, 7});
+      pair[r] = Double2{s[r][0], s[r][1]} + (Double2{t[0], t[1]} + Double2{t[2], t[3]});
+    }
   } else {
     static_assert(T::kWidth == 2);
     V low[kAccumulators] = {};
     V high[kAccumulators] = {};
     Accumulate4x2(y, l0, l1, 0, whole, low);
     Accumulate4x2(y, l0, l1, 2, whole, high);
-#pragma GCC unroll 8
-    for (int i = 0; i < kAccumulators; ++i) {
-      sums[i] += (low[i][0] + low[i][1]) + (high[i][0] + high[i][1]);  // Sum4's order
+#pragma GCC unroll 4
+    for (int r = 0; r < kEnvelopeGroupRows; ++r) {
+      const V& la = low[2 * r];
+      const V& lb = low[2 * r + 1];
+      const V& ha = high[2 * r];
+      const V& hb = high[2 * r + 1];
+      // (a0 + a1, b0 + b1) + (a2 + a3, b2 + b3): Sum4's order.
+      const Double2 lows =
+          __builtin_shuffle(la, lb, Long2{0, 2}) + __builtin_shuffle(la, lb, Long2{1, 3});
+      const Double2 highs =
+          __builtin_shuffle(ha, hb, Long2{0, 2}) + __builtin_shuffle(ha, hb, Long2{1, 3});
+      pair[r] = Double2{s[r][0], s[r][1]} + (lows + highs);
     }
   }
   for (int k = whole; k < len; ++k) {
-    for (int r = 0; r < kEnvelopeGroupRows; ++r) {
-      s[r][0] += y[r][k] * l0[k];
-      s[r][1] += y[r][k] * l1[k];
-    }
+    const Double2 l = {l0[k], l1[k]};
+#pragma GCC unroll 4
+    for (int r = 0; r < kEnvelopeGroupRows; ++r) pair[r] += Double2{y[r][k], y[r][k]} * l;
+  }
+#pragma GCC unroll 4
+  for (int r = 0; r < kEnvelopeGroupRows; ++r) {
+    s[r][0] = pair[r][0];
+    s[r][1] = pair[r][1];
   }
 }
 
