@@ -163,6 +163,10 @@ TEST(CircleCrossing, CooperativeReachesTheGoal) {
 // robot_obstacle.min_distance_m 0.05 everywhere: 13/20 (backward 0.60 m, delay 18.95 s). The
 // robot's clearance cut only at poses with a person beside it in a passage too narrow for
 // both clearances: 4-6/10 (seeds 1-10, backward 0.25-1.0 m). None shipped.]
+// [session 7 (a person in contact no longer makes every plan infeasible; keep right of a
+// group; AVX2 kernels), seeds 1-20: success 5/20, no collision, backward up to 0.99 m, the
+// person's delay 22.86 s vs 29.52 s reactive. Over seeds 1-40 the contact rule alone gave
+// 14/40; planner.terms.human_progress (off) 17/40.]
 TEST(ConfinedCorridor, DISABLED_CooperativeYieldsWithoutBackingUp) {
   int successes = 0;
   Stats backward, delay_coop, delay_reactive;
@@ -200,6 +204,12 @@ TEST(ConfinedCorridor, DISABLED_CooperativeYieldsWithoutBackingUp) {
 // [beh6 (standing people's headings held), seeds 1-20: success 13/20 (before 14/20; seeds 3 and
 // 20 now arrive, 6, 7 and 9 time out), no collision, path ratio <= 1.098. Open area 18/20 (12
 // seeds with a refusing person), min surface 0.051 m, as before.]
+// [session 7 (contact rule, keep right of a group, AVX2 kernels), seeds 1-20: success 15/20,
+// no collision, path ratio up to 1.317 (3 seeds above 1.15). In seeds 4 and 9 the robot goes
+// through first while the person waits beyond the door, so the check below (robot past the
+// wall's near side while the person is in the door) fires after the robot has passed.
+// planner.terms.human_progress (off): 19-20/20, but the robot then also enters the door with
+// the person in it in 4 seeds.]
 TEST(Door, DISABLED_RobotWaitsOutsideWhileThePersonPasses) {
   constexpr double kWallMinX = 2.9, kWallMaxX = 3.1, kDoorHalfWidth = 0.5;
   int successes = 0;
@@ -234,6 +244,12 @@ TEST(Door, DISABLED_RobotWaitsOutsideWhileThePersonPasses) {
 // [later on 2026-12-17 (obstacle side, approach guard; people who follow a proposal's timing
 // and stop 5 cm short of the robot), seeds 1-20: success 16/20, no collision, min surface 0.050 m]
 // [beh5, seeds 1-20: success 18/20, no collision, min surface 0.051 m]
+// [session 7, seeds 1-20: success 20/20 (seed 2's 30 s stand-off was the feasibility check
+// failing on a person in contact), no collision, min surface 0.050 m, mean of the per-run
+// minima 0.35 -> 0.45 m, the people's mean delay 5.0 -> 2.1 s. The 0.05 m runs are a person walking up to
+// a robot that waits between the two (the refusing person's constant-velocity prediction
+// extrapolates their 0.6 m/s side step for 5 s, and proposals made from it ask for 2-4 m
+// detours or steps back).]
 TEST(OpenArea, DISABLED_TwoPeopleIncludingRefusals) {
   int successes = 0, refusing_seeds = 0;
   Stats min_d;
@@ -261,6 +277,8 @@ TEST(OpenArea, DISABLED_TwoPeopleIncludingRefusals) {
 // door 16 vs 20 successes: reactive is still better.]
 // [beh5, seeds 1-20: confined corridor 3 vs 0 successes (delay 25.9 vs 29.5 s); door 14 vs 20:
 // reactive is still better at the door.]
+// [session 7, seeds 1-20: confined corridor 5 vs 0 (delay 22.86 vs 29.52 s); door 15 vs 20
+// (delay 11.25 vs 0.00 s): reactive is still better at the door.]
 TEST(CooperativeVsReactive, DISABLED_BetterOnConfinedCorridorAndDoor) {
   for (const char* name : {"confined_corridor", "door"}) {
     int ok_c = 0, ok_r = 0;
