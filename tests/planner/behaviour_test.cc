@@ -138,31 +138,42 @@ TEST(Behaviour, CorridorHeadOnRobotMovesRightBeforeThePersonIsWithinThreeMetres)
   EXPECT_LT(with, -0.1) << with_bands;
 }
 
-// Open area, two people side by side 0.9 m apart walking head-on at the robot, its path
-// between them (paper Fig. 5c: "the original plan suggested by the robot was to pass both
-// persons on its right side"). The robot keeps right of the right-hand person's line, so both
-// proposals pass on the robot's left, side by side; the robot does not stop between them and
-// ask them to split around it.
-TEST(Behaviour, OpenAreaTwoPeopleSideBySideArePassedOnTheRobotsRight) {
+// Two people walking head-on at 1 m/s from (6, y1) and (6, y2), the robot at cruise speed in the
+// open: plans the snapshot and checks, for each person, the side of the robot they pass on
+// (`left` true: the robot's left) and the room it leaves them (the safety distance less its
+// band's slack). Returns the planner for further checks.
+std::unique_ptr<CooperativePlanner> ExpectOpenAreaPass(double y1, double y2, bool left) {
   Scene s;
   s.robot_velocity = {0.7, 0.0, 0.0};
-  s.walkers.push_back(Walker{1, {6.0, 0.45}, {-1.0, 0.0}, kHumanRadius});
-  s.walkers.push_back(Walker{2, {6.0, -0.45}, {-1.0, 0.0}, kHumanRadius});
-  const auto planner = PlanUsableSnapshot(TestOptions(), s);
+  s.walkers.push_back(Walker{1, {6.0, y1}, {-1.0, 0.0}, kHumanRadius});
+  s.walkers.push_back(Walker{2, {6.0, y2}, {-1.0, 0.0}, kHumanRadius});
+  auto planner = PlanUsableSnapshot(TestOptions(), s);
   const BandSet& b = planner->bands();
   SCOPED_TRACE(Describe(b));
   for (int a : {1, 2}) {
     const int pass = scenarios::PassingIndex(b, a);
     const double robot_y = b.pose(0, pass)[1];
     const double human_y = b.pose(a, pass)[1];
+    const double surface = scenarios::SurfaceDistance(b, a, pass, kRobotRadius, kHumanRadius);
     std::printf("person %d: passes at t %.2f, robot y %.2f, person y %.2f, surface %.2f m\n", a,
-                scenarios::TimeAt(b, pass), robot_y, human_y,
-                scenarios::SurfaceDistance(b, a, pass, kRobotRadius, kHumanRadius));
-    EXPECT_LT(robot_y, human_y) << "person " << a << " is not on the robot's left";
-    // Each person is passed with room (the safety distance less its band's slack).
-    EXPECT_GT(scenarios::SurfaceDistance(b, a, pass, kRobotRadius, kHumanRadius), 0.3);
+                scenarios::TimeAt(b, pass), robot_y, human_y, surface);
+    EXPECT_EQ(robot_y < human_y, left)
+        << "person " << a << " is not on the robot's " << (left ? "left" : "right");
+    EXPECT_GT(surface, 0.3) << "person " << a;
   }
+  return planner;
+}
+
+// Open area, two people side by side 0.9 m apart walking head-on at the robot, its path
+// between them (paper Fig. 5c: "the original plan suggested by the robot was to pass both
+// persons on its right side"). The robot keeps right of the right-hand person's line, so both
+// proposals pass on the robot's left, side by side; the robot does not stop between them and
+// ask them to split around it (without the bulge of keep right of a group it did: robot at
+// y -0.07 between the two at the pass).
+TEST(Behaviour, OpenAreaTwoPeopleSideBySideArePassedOnTheRobotsRight) {
+  const auto planner = ExpectOpenAreaPass(0.45, -0.45, /*left=*/true);
   // The robot is not waiting for them: at the pass it still drives at half its cruise speed.
+  const BandSet& b = planner->bands();
   EXPECT_GT(scenarios::Speed(b, 0, scenarios::PassingIndex(b, 2)), 0.5 * kCruise);
 }
 
@@ -172,21 +183,7 @@ TEST(Behaviour, OpenAreaTwoPeopleSideBySideArePassedOnTheRobotsRight) {
 // right of them. (The earlier rule, 0.4 m right of the path whatever the people's lines, got
 // there too, 0.36 s later and with the nearer person asked to step 0.2 m aside, not 0.13 m.)
 TEST(Behaviour, OpenAreaPeopleRightOfThePathArePassedOnTheirLeft) {
-  Scene s;
-  s.robot_velocity = {0.7, 0.0, 0.0};
-  s.walkers.push_back(Walker{1, {6.0, -0.3}, {-1.0, 0.0}, kHumanRadius});
-  s.walkers.push_back(Walker{2, {6.0, -1.0}, {-1.0, 0.0}, kHumanRadius});
-  const auto planner = PlanUsableSnapshot(TestOptions(), s);
-  const BandSet& b = planner->bands();
-  SCOPED_TRACE(Describe(b));
-  for (int a : {1, 2}) {
-    const int pass = scenarios::PassingIndex(b, a);
-    std::printf("person %d: passes at t %.2f, robot y %.2f, person y %.2f, surface %.2f m\n", a,
-                scenarios::TimeAt(b, pass), b.pose(0, pass)[1], b.pose(a, pass)[1],
-                scenarios::SurfaceDistance(b, a, pass, kRobotRadius, kHumanRadius));
-    EXPECT_GT(b.pose(0, pass)[1], b.pose(a, pass)[1]) << "person " << a << " is not on the right";
-    EXPECT_GT(scenarios::SurfaceDistance(b, a, pass, kRobotRadius, kHumanRadius), 0.3);
-  }
+  ExpectOpenAreaPass(-0.3, -1.0, /*left=*/false);
 }
 
 TEST(Behaviour, ConfinedCorridorRobotYieldsWithoutBackingUp) {

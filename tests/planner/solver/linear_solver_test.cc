@@ -25,10 +25,10 @@ struct RandomMatrix {
   std::vector<std::vector<double>> dense;  // full symmetric matrix
 };
 
-// Column j holds rows from a random first(j) (within `band` of j, sometimes 0: an arrow) to j,
-// each kept with probability `density`; the diagonal dominates, so the matrix is definite.
-RandomMatrix MakeMatrix(unsigned seed, int n, int band, double density) {
-  std::mt19937 rng(seed);
+// Column j holds rows from first(j) to j, each after the first kept with probability `density`;
+// the diagonal dominates, so the matrix is definite. `first` may draw from the generator.
+template <typename First>
+RandomMatrix FillMatrix(std::mt19937& rng, int n, double density, First first_row) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   std::uniform_real_distribution<double> p(0.0, 1.0);
   RandomMatrix m;
@@ -36,8 +36,7 @@ RandomMatrix MakeMatrix(unsigned seed, int n, int band, double density) {
   m.dense.assign(n, std::vector<double>(n, 0.0));
   m.col_ptr.push_back(0);
   for (int j = 0; j < n; ++j) {
-    int first = std::max(0, j - static_cast<int>(p(rng) * band));
-    if (p(rng) < 0.05) first = 0;
+    const int first = first_row(j);
     for (int i = first; i < j; ++i) {
       if (i != first && p(rng) > density) continue;
       const double v = u(rng);
@@ -57,6 +56,17 @@ RandomMatrix MakeMatrix(unsigned seed, int n, int band, double density) {
     m.dense[j][j] = d;
   }
   return m;
+}
+
+// first(j) random within `band` of j, sometimes 0 (an arrow).
+RandomMatrix MakeMatrix(unsigned seed, int n, int band, double density) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> p(0.0, 1.0);
+  return FillMatrix(rng, n, density, [&](int j) {
+    int first = std::max(0, j - static_cast<int>(p(rng) * band));
+    if (p(rng) < 0.05) first = 0;
+    return first;
+  });
 }
 
 std::vector<double> DenseSolve(std::vector<std::vector<double>> a, std::vector<double> b) {
@@ -128,34 +138,8 @@ INSTANTIATE_TEST_SUITE_P(AllSolvers, LinearSolverTest,
 // (the first row of the reach always, so the envelope is two slices wide as in the planner).
 RandomMatrix MakeSliceMatrix(unsigned seed, int slices, int width, double density) {
   std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  std::uniform_real_distribution<double> p(0.0, 1.0);
-  RandomMatrix m;
-  m.n = slices * width;
-  const int n = m.n;
-  m.dense.assign(n, std::vector<double>(n, 0.0));
-  m.col_ptr.push_back(0);
-  for (int j = 0; j < n; ++j) {
-    const int first = std::max(0, (j / width - 2) * width + j % width);
-    for (int i = first; i < j; ++i) {
-      if (i != first && p(rng) > density) continue;
-      const double v = u(rng);
-      m.row_idx.push_back(i);
-      m.values.push_back(v);
-      m.dense[i][j] = m.dense[j][i] = v;
-    }
-    m.row_idx.push_back(j);
-    m.values.push_back(0.0);
-    m.col_ptr.push_back(static_cast<int>(m.row_idx.size()));
-  }
-  for (int j = 0; j < n; ++j) {
-    double off = 0.0;
-    for (int i = 0; i < n; ++i) off += i == j ? 0.0 : std::abs(m.dense[i][j]);
-    const double d = off + 0.1 + p(rng);
-    m.values[m.col_ptr[j + 1] - 1] = d;
-    m.dense[j][j] = d;
-  }
-  return m;
+  return FillMatrix(rng, slices * width, density,
+                    [&](int j) { return std::max(0, (j / width - 2) * width + j % width); });
 }
 
 // Sizes n % 4 = 0 .. 3 (the short last row group) up to a few hundred, bands that give kernel
