@@ -347,7 +347,9 @@ planner:
     reinit_goal_moved_m: 1.0    # re-initialise the robot band when the local goal jumps [0.01, 100]
     # Re-initialise the robot band when it takes this many times a fresh one (a stale
     # "retreat and wait" band after the person has passed). Gating it on nobody being ahead was
-    # worse (corridor seeds 1-6: 3 collisions instead of 0). [0 = off, 100]
+    # worse (corridor seeds 1-6: 3 collisions instead of 0). While the robot waits it fires every
+    # few cycles; at most one per 2 s / 5 s was worse too (seeds 1-20: confined corridor 5 -> 0
+    # successes with 6-7.6 m backward, open area mean minimum 0.45 -> 0.38 m). [0 = off, 100]
     reinit_slow_factor: 1.5
     # Fresh bands of a head-on encounter start bulged this far to their right (the robot and
     # the person walking towards it) so re-initialisations agree on the passing side. 0.4 (with

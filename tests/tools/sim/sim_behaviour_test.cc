@@ -226,7 +226,8 @@ TEST(Door, DISABLED_RobotWaitsOutsideWhileThePersonPasses) {
                                   std::abs(h.y) < kDoorHalfWidth;
       if (person_in_door) {
         EXPECT_LT(s.robot.pose_in_map.x, kWallMinX - log.robot_radius_m)
-            << "seed " << seed << " t " << s.time_s << ": the robot is in the door with the person";
+            << "seed " << seed << " t " << s.time_s
+            << ": the robot is in the door, or through it first, while the person is in it";
       }
     }
     ratio.Add(testing::PathRatio(log));
@@ -246,10 +247,10 @@ TEST(Door, DISABLED_RobotWaitsOutsideWhileThePersonPasses) {
 // [beh5, seeds 1-20: success 18/20, no collision, min surface 0.051 m]
 // [session 7, seeds 1-20: success 20/20 (seed 2's 30 s stand-off was the feasibility check
 // failing on a person in contact), no collision, min surface 0.050 m, mean of the per-run
-// minima 0.35 -> 0.45 m, the people's mean delay 5.0 -> 2.1 s. The 0.05 m runs are a person walking up to
-// a robot that waits between the two (the refusing person's constant-velocity prediction
-// extrapolates their 0.6 m/s side step for 5 s, and proposals made from it ask for 2-4 m
-// detours or steps back).]
+// minima 0.35 -> 0.45 m, the people's mean delay 5.0 -> 2.1 s. The 0.05 m runs are a person
+// walking up to a robot that waits between the two (the refusing person's constant-velocity
+// prediction extrapolates their 0.6 m/s side step for 5 s, and proposals made from it ask for
+// 2-4 m detours or steps back).]
 TEST(OpenArea, DISABLED_TwoPeopleIncludingRefusals) {
   int successes = 0, refusing_seeds = 0;
   Stats min_d;
