@@ -469,7 +469,9 @@ void CooperativeTerms::Update(const CycleInput& /*input*/, const BandGraph& grap
       // The way they are going: walking, their velocity; standing, their prediction's end (a
       // person who stopped for the robot still means to go on); neither, none.
       Vec2 direction{};
-      if (!human->is_static && tracked >= kStandingSpeedMps) {
+      if (!terms_.human_progress.enabled) {
+        // the term is not in the problem (shipped off)
+      } else if (!human->is_static && tracked >= kStandingSpeedMps) {
         direction = Vec2{v.vx / tracked, v.vy / tracked};
       } else if (!human->is_static && !human->predicted_path.empty()) {
         const Vec2 walk = human->predicted_path.back().position - human->pose_in_map.Position();
@@ -535,7 +537,6 @@ Vec2 CooperativeTerms::PassRightShift(const BandGraph& graph, Vec2 via, int pose
   constexpr double kCosHeadOn = 0.9;
   const Vec2 tangent = PolylineTangentNear(data_.local_path_in_map, via);
   const Vec2 right{tangent.y, -tangent.x};
-  const double reach = terms_.robot_footprint.radius_m;
   double fade = 0.0;  // the nearest-to-pass person's (1 until they are by)
   double right_most = -kPassLaneHalfWidthM, left_most = kPassLaneHalfWidthM;
   for (int a = 1; a < graph.num_agents(); ++a) {
@@ -574,10 +575,7 @@ Vec2 CooperativeTerms::PassRightShift(const BandGraph& graph, Vec2 via, int pose
   // path; people well to the right are passed on the left, with no shift at all (the safety
   // terms move the robot). Before, every such person moved the robot 0.4 m right of the path:
   // into the lane of the right-hand one of a pair, who was then asked to step round it.
-  const double clearance = reach + kNominalHumanRadiusM + kPassMarginM;
-  const double move_right = std::max(0.0, right_most + clearance);
-  const double move_left = std::max(0.0, clearance - left_most);
-  if (move_right > move_left + kKeepRightBiasM) return {};
+  if (!KeepsRightOf(left_most, right_most, terms_.robot_footprint.radius_m)) return {};
   const double shift = fade * (pass_right_m + std::max(0.0, right_most));
   return shift * right;
 }

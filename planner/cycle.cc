@@ -233,8 +233,7 @@ CycleResult CyclePlanner::Plan(const CycleInput& input) {
     for (int s = 0; s < count; ++s) human_ids_.push_back(input.humans[selected[s]].track_id);
     structure_dirty_ = true;
   }
-  bool head_on = false;        // a fresh human band walks head-on towards the robot
-  bool fresh_head_on = false;  // the same, whatever keep_right_m
+  bool fresh_head_on = false;  // a fresh human band walks head-on towards the robot
   for (int s = 0; s < count; ++s) {
     const HumanInput& human = input.humans[selected[s]];
     const int agent = s + 1;
@@ -244,15 +243,10 @@ CycleResult CyclePlanner::Plan(const CycleInput& input) {
       bands_.InitializeHuman(agent, human.pose_in_map, human.predicted_path,
                              options_.human_horizon_s);
       const int m = bands_.num_poses(agent);
-      fresh_head_on =
-          fresh_head_on ||
-          IsHeadOn(input.robot_pose_in_map.Position(), input.goal_in_map.Position(),
-                   human.pose_in_map.Position(), bands_.pose2d(agent, m - 1).Position());
-      if (options_.keep_right_m > 0.0 &&
-          IsHeadOn(input.robot_pose_in_map.Position(), input.goal_in_map.Position(),
+      if (IsHeadOn(input.robot_pose_in_map.Position(), input.goal_in_map.Position(),
                    human.pose_in_map.Position(), bands_.pose2d(agent, m - 1).Position())) {
-        bands_.BulgeRight(agent, options_.keep_right_m);
-        head_on = true;
+        fresh_head_on = true;
+        bands_.BulgeRight(agent, options_.keep_right_m);  // no-op at 0
       }
       if (bands_.num_poses(agent) != before) structure_dirty_ = true;
     } else {
@@ -267,9 +261,7 @@ CycleResult CyclePlanner::Plan(const CycleInput& input) {
     }
   }
 
-  if (reinit && head_on) {
-    bands_.BulgeRight(0, options_.keep_right_m);
-  }
+  if (reinit && fresh_head_on) bands_.BulgeRight(0, options_.keep_right_m);
   if (fresh_head_on && options_.group_pass_right_m > 0.0)
     BulgeRightOfAGroup(input, count, selected);
   if (structure_dirty_) {
@@ -371,10 +363,10 @@ void CyclePlanner::BulgeRightOfAGroup(const CycleInput& input, int count,
       right_most = std::max(right_most, lateral);
     }
   }
-  const double clearance = options_.robot_radius_m + kNominalHumanRadiusM + kPassMarginM;
+  const double clearance = PassClearanceM(options_.robot_radius_m);
   if (!left || !right_side || nearest_right - nearest_left >= 2.0 * clearance) return;
-  // Round the group on the side pass_right_m's via-points take (PassRightShift's rule).
-  if (right_most + clearance > clearance - left_most + kKeepRightBiasM) return;
+  // Round the group on the side pass_right_m's via-points take.
+  if (!KeepsRightOf(left_most, right_most, options_.robot_radius_m)) return;
   // Already right of the group: nothing to do (a band bulged by an earlier fresh band).
   const double offset = right_most + options_.group_pass_right_m;
   for (int i = 0; i < bands_.num_poses(); ++i) {

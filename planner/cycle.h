@@ -8,6 +8,7 @@
 // owns the bands, the problem graph and the solver; it never throws and reports a CycleStatus.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <span>
@@ -60,6 +61,16 @@ inline constexpr double kPassLaneHalfWidthM = 1.5;
 inline constexpr double kKeepRightBiasM = 0.5;
 inline constexpr double kNominalHumanRadiusM = 0.3;
 inline constexpr double kPassMarginM = 0.3;
+inline double PassClearanceM(double robot_radius_m) {
+  return robot_radius_m + kNominalHumanRadiusM + kPassMarginM;
+}
+// Whether the robot passes right of head-on people whose lines lie from left_most to
+// right_most (metres to the right of its path; < 0: left) rather than left of them all.
+inline bool KeepsRightOf(double left_most, double right_most, double robot_radius_m) {
+  const double clearance = PassClearanceM(robot_radius_m);
+  return std::max(0.0, right_most + clearance) <=
+         std::max(0.0, clearance - left_most) + kKeepRightBiasM;
+}
 
 // A tracked human and its predicted path (times relative to the cycle's stamp).
 struct HumanInput {
