@@ -275,7 +275,19 @@ bool HumanPredictor::IsConfined(Vec2 human, Vec2 robot) const {
 PredictionMode HumanPredictor::Select(const PredictionContext& ctx, const FilteredTrack& h) {
   if (external_.HasFreshPath(h.id, ctx.now)) return PredictionMode::kExternal;
   const bool moving = !h.is_static && h.speed_mps >= options_.static_speed_mps;
-  if (moving) {
+  if (!moving) {
+    // A person who stopped during an encounter (a goal behind the robot chosen while they
+    // walked, not reached, the robot still near) is waiting for the robot, not staying: they
+    // still mean to go on. Predicted standing for good, they were planned round like a post:
+    // the proposal asked them to stay while the robot waited too, and in the confined
+    // corridor the two stood face to face until the time limit.
+    const std::optional<Vec2> goal = behind_.GoalOf(h.uid);
+    if (goal &&
+        (ctx.robot_pose.Position() - h.pose.Position()).Norm() <= options_.interaction_range_m &&
+        (*goal - h.pose.Position()).Norm() > options_.goal_reached_m) {
+      return PredictionMode::kBehindRobot;
+    }
+  } else {
     const Vec2 to_robot = ctx.robot_pose.Position() - h.pose.Position();
     const double d = to_robot.Norm();
     // An encounter in progress keeps its prediction until the person has walked past the goal

@@ -461,11 +461,18 @@ void CooperativeTerms::Update(const CycleInput& /*input*/, const BandGraph& grap
       const Twist2D& v = human->velocity_in_map;
       slot.start->set_start_velocity(std::hypot(v.vx, v.vy), v.omega);
       // A person keeps their own pace: the tracked walking speed when moving (capped at the
-      // configured nominal, which is also the pace of a person just starting), 0 when standing.
+      // configured nominal, which is also the pace of a person just starting), 0 when standing
+      // and predicted to stay; standing but predicted to walk on (waiting for the robot), the
+      // configured nominal.
       const double tracked = std::hypot(v.vx, v.vy);
       const double nominal = terms_.human_nominal_speed.nominal_speed_mps;
-      slot.nominal->set_nominal_speed(
-          human->is_static || tracked < kStandingSpeedMps ? 0.0 : std::min(tracked, nominal));
+      const bool standing = human->is_static || tracked < kStandingSpeedMps;
+      const bool walks_on =
+          !human->predicted_path.empty() &&
+          (human->predicted_path.back().position - human->pose_in_map.Position()).Norm() >
+              kMinWalkForDirectionM;
+      slot.nominal->set_nominal_speed(standing ? (walks_on ? nominal : 0.0)
+                                               : std::min(tracked, nominal));
       // The way they are going: walking, their velocity; standing, their prediction's end (a
       // person who stopped for the robot still means to go on); neither, none.
       Vec2 direction{};

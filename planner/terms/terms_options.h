@@ -92,7 +92,7 @@ struct TermsOptions {
   Acceleration human_acceleration{true, 1.0, 0.6, 0.8};
   WeightOptions human_time_optimal{true, 3.0};
   WeightOptions human_via_point{true, 1.0};
-  Obstacle human_obstacle{true, 10.0, 0.2, 0.0};
+  Obstacle human_obstacle{true, 30.0, 0.2, 0.0};
 
   // ---- social ----
   struct Safety {

@@ -221,6 +221,41 @@ TEST_F(PolicyFixture, EncounterKeepsBehindRobotWhileThePersonPasses) {
             PredictionMode::kConstantVelocity);
 }
 
+// A person who stops during the encounter is waiting for the robot (to make room, in the
+// confined corridor): they still mean to go on, so the prediction walks them on to the goal
+// behind the robot at the nominal pace. Predicted standing for good, the planner proposed that
+// they stay while the robot waited too: the two stood face to face until the time limit.
+TEST_F(PolicyFixture, StoppingDuringTheEncounterIsWaitingNotStaying) {
+  HumanPredictor p(o);
+  ASSERT_EQ(p.SetStaticMap(testing::StraightCorridor()), CycleStatus::kOk);
+  const Pose2D robot{9.0, 5.0, std::numbers::pi};
+  const FilteredTrack first = Walking(1, {4.0, 5.2}, {1.0, 0.0});
+  std::vector<HumanPrediction> out;
+  p.Predict(Time::FromSeconds(5.0), robot, {&first, 1}, out);
+  ASSERT_EQ(out[0].used, PredictionMode::kBehindRobot);
+  const Vec2 goal = *p.behind_robot().GoalOf(first.uid);
+  FilteredTrack waiting = Walking(1, {7.6, 5.2}, {0.0, 0.0});
+  waiting.pose.theta = 0.0;
+  waiting.is_static = true;
+  EXPECT_EQ(p.Select(Ctx(robot), waiting), PredictionMode::kBehindRobot);
+  p.Predict(Time::FromSeconds(9.0), robot, {&waiting, 1}, out);
+  ASSERT_EQ(out[0].used, PredictionMode::kBehindRobot);
+  // On towards the goal at the nominal pace: 1 m/s for the first second.
+  EXPECT_NEAR(At(out[0].trajectory, 1.0).pose.x, 7.6 + o.nominal_speed_mps, 0.15);
+  EXPECT_GT(out[0].trajectory.points.back().pose.x, goal.x - 0.5);
+  // Standing without an encounter, with the robot out of range, or at the goal: staying.
+  FilteredTrack stranger = waiting;
+  stranger.id = 2;
+  stranger.uid = 102;
+  EXPECT_EQ(p.Select(Ctx(robot), stranger), PredictionMode::kConstantVelocity);
+  EXPECT_EQ(p.Select(Ctx({17.0, 5.0, std::numbers::pi}), waiting),
+            PredictionMode::kConstantVelocity);
+  FilteredTrack arrived = waiting;
+  arrived.pose.x = goal.x + 0.3;
+  arrived.pose.y = goal.y;
+  EXPECT_EQ(p.Select(Ctx(robot), arrived), PredictionMode::kConstantVelocity);
+}
+
 TEST_F(PolicyFixture, SameEncounterInOpenSpaceIsConstantVelocity) {
   HumanPredictor p(o);
   ASSERT_EQ(p.SetStaticMap(testing::OpenSpace()), CycleStatus::kOk);

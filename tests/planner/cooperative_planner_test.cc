@@ -272,6 +272,43 @@ TEST(CooperativePlanner, PersonInContactDoesNotFreezeTheRobot) {
   EXPECT_EQ(out.command_in_base, Twist2D{});
 }
 
+// A person standing but predicted to walk on (waiting for the robot, perception's
+// behind-robot prediction) is proposed to walk on at the nominal pace, not asked to stay: the
+// nominal-speed term of a standing person is 0 only when their prediction stays put too.
+TEST(CooperativePlanner, AStandingPersonPredictedToWalkOnIsProposedToWalk) {
+  auto walked = [](bool walks_on) {
+    Scene s;
+    Walker w;
+    w.position = {6.0, 2.5};  // well clear of the robot's way
+    w.velocity = {0.0, 0.0};
+    s.walkers.push_back(w);
+    CooperativePlanner planner(scenarios::DiffDriveRobot(), TestOptions(), &kClock);
+    PlannerInput in = s.Input();
+    std::vector<PlannerHuman> humans(in.humans.begin(), in.humans.end());
+    std::vector<PredictedSample> path;
+    for (int k = 1; k <= 10; ++k) {
+      const double t = 0.5 * k;
+      path.push_back({t, {6.0 - (walks_on ? 1.0 : 0.0) * t, 2.5}});
+    }
+    humans[0].is_static = true;
+    humans[0].pose_in_map.theta = std::numbers::pi;
+    humans[0].predicted_path = path;
+    in.humans = humans;
+    PlannerOutput out;
+    for (int cycle = 0; cycle < 3; ++cycle) out = planner.Plan(in);
+    EXPECT_TRUE(IsUsable(out.status)) << ToString(out.status);
+    const BandSet& b = planner.bands();
+    const int last = b.num_poses(1) - 1;
+    double t = 0.0;
+    for (int i = 0; i < last; ++i) t += b.dt_value(i);
+    std::printf("walks on %d: band walked %.2f m in %.2f s\n", walks_on, 6.0 - b.pose(1, last)[0],
+                t);
+    return (6.0 - b.pose(1, last)[0]) / t;  // mean pace along the prediction
+  };
+  EXPECT_GT(walked(true), 0.9);  // the nominal 1.1 m/s against the prediction's 1.0 m/s
+  EXPECT_LT(std::abs(walked(false)), 0.05);
+}
+
 TEST(CooperativePlanner, NonFiniteInputIsRejected) {
   Scene s;
   s.obstacles.push_back({std::nan(""), 0.0});
