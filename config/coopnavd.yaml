@@ -363,6 +363,13 @@ planner:
       step_tolerance: 1.0e-9            # stop on |h| relative to |x| [0, 1]
       relative_cost_tolerance: 1.0e-9   # stop on the relative cost reduction [0, 1]
       initial_damping_factor: 1.0e-4    # tau in mu0 = tau max diag(H) [1e-12, 1e6]
+      # mu0 = tau min(max diag(H), initial_damping_outlier_ratio * this quantile of diag(H)):
+      # robust to a few percent of huge curvatures (a crowd's collision hinges). 1 = max diag(H).
+      # Off: 0.95 reaches Ceres's 20-iteration cost at 11 of 12 benchmark crowd sizes but fails
+      # the confined-corridor behaviour test; 0.99 passes every test but changes the closed loop
+      # for no clear gain (docs/planner_solver.md, round 8). [0.5, 1]
+      initial_damping_quantile: 1.0
+      initial_damping_outlier_ratio: 10.0  # [1, 1e12]; see initial_damping_quantile
       # Start an inner solve at min(mu0, the last solve's damping) (reset on re-initialisation).
       # Off: alone it made the confined-corridor plan back up (docs/planner_solver.md).
       keep_damping: false

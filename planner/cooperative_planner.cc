@@ -41,6 +41,8 @@ SolverOptions ReadSolverOptions(OptionsReader& r) {
   o.step_tolerance = r.GetDouble("step_tolerance", 0.0, 1.0);
   o.relative_cost_tolerance = r.GetDouble("relative_cost_tolerance", 0.0, 1.0);
   o.initial_damping_factor = r.GetDouble("initial_damping_factor", 1e-12, 1e6);
+  o.initial_damping_quantile = r.GetDouble("initial_damping_quantile", 0.5, 1.0);
+  o.initial_damping_outlier_ratio = r.GetDouble("initial_damping_outlier_ratio", 1.0, 1e12);
   o.keep_damping = r.GetBool("keep_damping");
   o.line_search_steps = static_cast<int>(r.GetInt("line_search_steps", 0, 20));
   o.linear_solver = r.GetEnum<LinearSolverType>(

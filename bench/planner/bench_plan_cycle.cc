@@ -10,6 +10,8 @@
 //                        damping factor tau = 10^-e (4: the default), damping d = 0 identity,
 //                        1 Marquardt's diag(H), 2 hybrid, 3 Jacobi-scaled (as Ceres); s the linear
 //                        solver (-1: the default, the envelope LDLT; else a LinearSolverType).
+//   BM_PlanSolveQuantile/h/q/r  BM_PlanSolve/h/4/0/-1 with the outlier-robust initial damping
+//                        (SolverOptions::initial_damping_quantile q / 100, ratio r), more h.
 //   BM_PlanCycleCeres/h  the same terms (wrapped as ceres::CostFunction), blocks, bounds and
 //                        start, solved by Ceres 2.1 LM with SPARSE_NORMAL_CHOLESKY, exactly 20
 //                        iterations, one thread: the independent reference.
@@ -260,6 +262,22 @@ BENCHMARK(BM_PlanSolveGain)
     ->ArgsProduct({{1, 2, 4, 8, 16, 32}, {4, 8}, {0, 1, 3}, {0, 1}, {0, 4}})
     ->Unit(benchmark::kMillisecond);
 
+// BM_PlanSolveQuantile/h/q/r: BM_PlanSolve/h/4/0/-1 with initial_damping_quantile q / 100
+// (100: max diag(H), the default) and initial_damping_outlier_ratio r, on more crowd sizes
+// than BM_PlanSolve (3-28 people: P(h) for other h is another start, a check that a damping
+// choice does not fit five instances only; BM_PlanCycleCeres has the same h).
+void BM_PlanSolveQuantile(benchmark::State& state) {
+  FixedProblem fp(static_cast<int>(state.range(0)));
+  SolverOptions options = FixedSolveOptions();
+  options.initial_damping_quantile = static_cast<double>(state.range(1)) / 100.0;
+  options.initial_damping_outlier_ratio = static_cast<double>(state.range(2));
+  PlanSolve(state, fp, options);
+}
+BENCHMARK(BM_PlanSolveQuantile)
+    ->ArgsProduct({{2, 3, 4, 6, 8, 10, 12, 16, 20, 24, 28, 32}, {100, 99, 95}, {10}})
+    ->ArgsProduct({{2, 3, 4, 6, 8, 10, 12, 16, 20, 24, 28, 32}, {95}, {1}})
+    ->Unit(benchmark::kMillisecond);
+
 void BM_PlanSolve(benchmark::State& state) {
   FixedProblem fp(static_cast<int>(state.range(0)));
   SolverOptions options = FixedSolveOptions();
@@ -504,6 +522,16 @@ void BM_PlanSolveCurvature(benchmark::State& state) {
 }
 BENCHMARK(BM_PlanSolveCurvature)
     ->ArgsProduct({{2, 8, 16, 32}, {0, 1, 2, 3, 4, 5, 6}})
+    ->Unit(benchmark::kMillisecond);
+// The other crowd sizes of BM_PlanSolveQuantile.
+BENCHMARK(BM_PlanCycleCeres)
+    ->Arg(3)
+    ->Arg(6)
+    ->Arg(10)
+    ->Arg(12)
+    ->Arg(20)
+    ->Arg(24)
+    ->Arg(28)
     ->Unit(benchmark::kMillisecond);
 
 BENCHMARK(BM_PlanCycleCeres)->DenseRange(0, 2)->Arg(4)->Arg(8)->Arg(16)->Arg(32)->Unit(benchmark::kMillisecond);

@@ -8,6 +8,9 @@
 //     structure change (default solver).
 #include <benchmark/benchmark.h>
 
+#include <cstring>
+#include <vector>
+
 #include "bench/planner/teb_shaped_problem.h"
 #include "planner/solver/levenberg_marquardt.h"
 #include "planner/solver/linear_solver.h"
@@ -171,7 +174,46 @@ BENCHMARK(BM_StructureRebuild)
     ->Args({8, kPoses})
     ->Unit(benchmark::kMicrosecond);
 
+// Google Benchmark's CSV reporter (1.7) writes its header from the first ReportRuns call and
+// aborts when a later run has a counter that header lacks; this binary's families report
+// different counters (BM_PlanCycle's are not BM_PlanSolve's), so any filter matching two of
+// them aborted. Buffered, all runs reach it in one call at the end: one header with every
+// counter, an empty field where a run lacks one. (CSVReporter is deprecated in 1.7 in favour
+// of JSON, which has no such check; CSV is what the tables are pasted from.)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wdeprecated-declarations"
+class BufferedCsvReporter final : public benchmark::CSVReporter {
+ public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    runs_.insert(runs_.end(), runs.begin(), runs.end());
+  }
+  void Finalize() override {
+    if (!runs_.empty()) benchmark::CSVReporter::ReportRuns(runs_);
+    runs_.clear();
+    benchmark::CSVReporter::Finalize();
+  }
+
+ private:
+  std::vector<Run> runs_;
+};
+#pragma GCC diagnostic pop
+
 }  // namespace
 }  // namespace coopnav::planner::bench
 
-BENCHMARK_MAIN();
+// BENCHMARK_MAIN, except that --benchmark_format=csv uses BufferedCsvReporter (the file
+// reporter of --benchmark_out_format=csv is still the library's).
+int main(int argc, char** argv) {
+  bool csv = false;
+  for (int i = 1; i < argc; ++i) csv = csv || std::strcmp(argv[i], "--benchmark_format=csv") == 0;
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  if (csv) {
+    coopnav::planner::bench::BufferedCsvReporter reporter;
+    benchmark::RunSpecifiedBenchmarks(&reporter);
+  } else {
+    benchmark::RunSpecifiedBenchmarks();
+  }
+  benchmark::Shutdown();
+  return 0;
+}

@@ -132,6 +132,7 @@ bool LevenbergMarquardt::Rebuild(const Problem& problem) {
   damped_.assign(static_cast<size_t>(equations_->pattern().nnz()), 0.0);
   is_time_.assign(n, 0);
   scale_.assign(n, 1.0);
+  diagonal_.assign(n, 0.0);
   for (int b : free_blocks_) {
     if (problem.block(b).size == kTimeBlockSize) is_time_[equations_->offset(b)] = 1;
   }
@@ -188,6 +189,21 @@ double LevenbergMarquardt::PredictedReduction() {
   }
   last_step_gradient_ = hg;
   return -hg - 0.5 * hHh;
+}
+
+double LevenbergMarquardt::InitialDampingScale(double max_diagonal) {
+  const int n = equations_->num_variables();
+  if (options_.initial_damping_quantile >= 1.0 || n == 0) return max_diagonal;
+  for (int i = 0; i < n; ++i) {
+    diagonal_[i] = equations_->hessian_values()[equations_->diagonal_index(i)];
+  }
+  const int k = std::min(n - 1, static_cast<int>(options_.initial_damping_quantile * n));
+  // In place (introselect): no allocation, O(n).
+  std::nth_element(diagonal_.begin(), diagonal_.begin() + k, diagonal_.end());
+  const double robust = options_.initial_damping_outlier_ratio * diagonal_[k];
+  // A quantile of zeros (variables no term curves yet) would give mu0 = 0, and then a
+  // rejection could never raise it (mu *= nu): keep the maximum then.
+  return robust > 0.0 && robust < max_diagonal ? robust : max_diagonal;
 }
 
 bool LevenbergMarquardt::LineSearch(Problem& problem, double cost, double slope, double full_cost,
@@ -272,7 +288,7 @@ SolverSummary LevenbergMarquardt::Solve(Problem& problem, const Clock& clock, Du
   if (diagonal_damping) {
     mu = options_.initial_damping_factor;
   } else {
-    mu = options_.initial_damping_factor * max_diagonal;
+    mu = options_.initial_damping_factor * InitialDampingScale(max_diagonal);
   }
   // Re-seeded: the previous solve's damping when it is lower (it learned that the problem
   // takes larger steps), never more than a fresh start would use (a damping driven up by

@@ -5,8 +5,9 @@
 // problems", 2004): on an accepted step mu *= max(1/3, 1 - (2 rho - 1)^3) and nu = 2; on a
 // rejected step mu *= nu, nu *= 2. A step is accepted when the gain ratio rho = actual /
 // predicted cost reduction exceeds min_gain_ratio (0 by default: any reduction). D is the
-// identity by default (mu0 = tau * max diag(H)), Marquardt's clamped diag(H) (mu0 = tau), or
-// that diagonal in Ceres's Jacobi-scaled variables (kJacobiScaled). Optionally (off by
+// identity by default (mu0 = tau * max diag(H), or optionally tau * a quantile of diag(H) times
+// a ratio when that is lower: initial_damping_quantile), Marquardt's clamped diag(H) (mu0 =
+// tau), or that diagonal in Ceres's Jacobi-scaled variables (kJacobiScaled). Optionally (off by
 // default, line_search_steps) a full step that fails Armijo's sufficient decrease is shortened
 // by a projected backtracking line search before it is judged, as Ceres 2.1 does on any
 // problem with bounds (ours: the intervals' lower bounds); the gain ratio is then the
@@ -93,7 +94,21 @@ struct SolverOptions {
   // default by measurement in the planning cycle (docs/planner_solver.md).
   DampingType damping = DampingType::kIdentity;
   double initial_damping_factor = 1e-4;  // tau
-  double min_diagonal = 1e-6;            // kDiagonal: floor of D (keeps H + mu D definite)
+  // kIdentity: mu0 = tau * min(max diag(H), initial_damping_outlier_ratio * Q), Q the
+  // initial_damping_quantile quantile of diag(H) (the entry at index floor(q n) of the sorted
+  // diagonal): a start whose largest curvatures are a few percent of the variables far above the
+  // rest (collision hinges of a crowd's overlapping bands, 4.6e9 against a median of 68 at 32
+  // people) no longer sizes the damping of every variable on them. 1 (the default) is max
+  // diag(H) whatever the ratio; so is any q whose quantile is within the ratio of the maximum.
+  // Off by default: measured (docs/planner_solver.md, round 8), 0.99 with ratio 10 never changes
+  // mu0 in the behaviour tests but does in the closed loop (mixed to worse there over 20 seeds),
+  // and 0.95 reaches Ceres's 20-iteration cost at 11 of 12 crowd sizes (all of 2/4/8/16/32)
+  // but fails the confined-corridor behaviour test. The quantile is the cheapest scale-aware
+  // fix measured; the gap to Ceres is its per-variable (Jacobi) damping and line search, which
+  // the cycle's behaviour does not tolerate either (rounds 5-7).
+  double initial_damping_quantile = 1.0;
+  double initial_damping_outlier_ratio = 10.0;
+  double min_diagonal = 1e-6;  // kDiagonal: floor of D (keeps H + mu D definite)
   double max_diagonal = 1e32;
   double max_damping = 1e32;  // beyond this the problem is numerically hopeless
   // A step is accepted when its gain ratio rho exceeds this (Ceres: min_relative_decrease
@@ -146,7 +161,7 @@ struct SolverSummary {
   int iterations = 0;  // attempted steps
   int accepted_steps = 0;
   int line_search_trials = 0;  // cost-only evaluations of shortened steps
-  double initial_cost = 0.0;  // sum of weight * ||r||^2
+  double initial_cost = 0.0;   // sum of weight * ||r||^2
   double final_cost = 0.0;
   bool structure_rebuilt = false;  // this call recomputed pattern and symbolic factorisation
   bool structure_reused = false;   // a changed structure version matched a cached structure
@@ -194,6 +209,9 @@ class LevenbergMarquardt {
   // Backtracks along step_ from a full step whose cost failed Armijo; on success the blocks
   // hold the accepted point (not yet linearised). Allocation free.
   bool LineSearch(Problem& problem, double cost, double slope, double full_cost, int* trials) const;
+  // The identity damping's diagonal scale for mu0: max_diagonal, or the outlier-robust
+  // min(max_diagonal, ratio * quantile) (initial_damping_quantile < 1). Allocation free.
+  double InitialDampingScale(double max_diagonal);
 
   SolverOptions options_;
   std::vector<StructureSlot> slots_;
@@ -201,16 +219,17 @@ class LevenbergMarquardt {
   // The current slot's layout and solver.
   NormalEquations* equations_ = nullptr;
   LinearSolver* linear_solver_ = nullptr;
-  std::vector<int> free_blocks_;  // in problem order, with their offsets in equations_
-  std::vector<double> x_;         // values at the current (accepted) point
-  std::vector<double> step_;      // solution of the damped system
-  std::vector<double> applied_;   // step actually applied (after projection)
-  std::vector<double> rhs_;       // -g
-  std::vector<double> product_;   // H * applied
-  std::vector<double> damped_;    // kDiagonal, kHybrid: H + mu D (values in H's pattern)
-  std::vector<char> is_time_;     // per variable: belongs to a time block (kHybrid)
-  std::vector<double> scale_;     // kJacobiScaled: s_i^2 = 1 / (1 + sqrt(H0_ii))^2
-  double carried_damping_ = 0.0;  // 0: none
+  std::vector<int> free_blocks_;     // in problem order, with their offsets in equations_
+  std::vector<double> x_;            // values at the current (accepted) point
+  std::vector<double> step_;         // solution of the damped system
+  std::vector<double> applied_;      // step actually applied (after projection)
+  std::vector<double> rhs_;          // -g
+  std::vector<double> product_;      // H * applied
+  std::vector<double> damped_;       // kDiagonal, kHybrid: H + mu D (values in H's pattern)
+  std::vector<char> is_time_;        // per variable: belongs to a time block (kHybrid)
+  std::vector<double> scale_;        // kJacobiScaled: s_i^2 = 1 / (1 + sqrt(H0_ii))^2
+  std::vector<double> diagonal_;     // diag(H) reordered for the initial damping's quantile
+  double carried_damping_ = 0.0;     // 0: none
   double last_step_gradient_ = 0.0;  // h.g of the last PredictedReduction
 };
 

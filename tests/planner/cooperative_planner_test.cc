@@ -69,6 +69,8 @@ TEST(PlannerOptions, ShippedConfigEqualsTheStructDefaults) {
   EXPECT_EQ(c.solver.step_tolerance, dc.solver.step_tolerance);
   EXPECT_EQ(c.solver.relative_cost_tolerance, dc.solver.relative_cost_tolerance);
   EXPECT_EQ(c.solver.initial_damping_factor, dc.solver.initial_damping_factor);
+  EXPECT_EQ(c.solver.initial_damping_quantile, dc.solver.initial_damping_quantile);
+  EXPECT_EQ(c.solver.initial_damping_outlier_ratio, dc.solver.initial_damping_outlier_ratio);
   EXPECT_EQ(c.solver.keep_damping, dc.solver.keep_damping);
   EXPECT_EQ(c.solver.line_search_steps, dc.solver.line_search_steps);
   EXPECT_EQ(c.solver.structure_cache_size, dc.solver.structure_cache_size);

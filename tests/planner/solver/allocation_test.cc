@@ -129,6 +129,21 @@ TEST(OptionalPathsAllocationTest, SteadyStateSolveWithLineSearchAndJacobiScaling
   EXPECT_EQ(steady.mallocs, 0);
 }
 
+TEST(OptionalPathsAllocationTest, SteadyStateSolveWithOutlierRobustInitialDampingDoesNotAllocate) {
+  // The quantile of diag(H) is selected in a buffer sized at the structure change.
+  BandLike band;
+  SolverOptions options;
+  options.max_iterations = 10;
+  options.initial_damping_quantile = 0.5;
+  options.initial_damping_outlier_ratio = 1.0;
+  LevenbergMarquardt lm(options);
+  const auto [second, steady] = SolveTwiceCountingTheSecond(lm, band);
+  EXPECT_FALSE(second.structure_rebuilt);
+  EXPECT_LT(second.final_cost, second.initial_cost);
+  EXPECT_EQ(steady.news, 0);
+  EXPECT_EQ(steady.mallocs, 0);
+}
+
 // Not CHOLMOD supernodal: its numeric factorisation allocates by design (a transposed copy
 // of the matrix per call in cholmod_factorize_p, and ATLAS's dsyrk allocates a workspace on
 // every supernode update) -- measured ~60 allocations per iteration on this problem. It is

@@ -700,6 +700,67 @@ TEST(LevenbergMarquardtTest, MinGainRatioRejectsStepsThatTheDefaultAccepts) {
   EXPECT_GT(solve(0.9), solve(0.0));
 }
 
+// Ten scalars x_i = 1 with priors r = x_i (H = J^T W J = w_i, g = w_i x_i): nine soft (w = 1)
+// and one stiff (w = 1e8), the diagonal a crowd's collision hinge gives a few variables. One
+// identity-damped step moves x_i to mu / (w_i + mu) (h = -g / (w + mu)).
+struct OneStiffAmongSoft {
+  OneStiffAmongSoft() {
+    for (int i = 0; i < 10; ++i) {
+      x[i] = 1.0;
+      problem.AddTerm(&prior, i == 9 ? 1e8 : 1.0, {problem.AddTimeBlock(&x[i], {0, i})});
+    }
+  }
+  // x_0 after one step with the given quantile and outlier ratio (tau = 1e-4).
+  double SoftAfterOneStep(double quantile, double ratio) {
+    SolverOptions options = Options(1);
+    options.initial_damping_quantile = quantile;
+    options.initial_damping_outlier_ratio = ratio;
+    LevenbergMarquardt lm(options);
+    EXPECT_EQ(lm.Solve(problem, kClock, Duration::Max()).accepted_steps, 1);
+    return x[0];
+  }
+  double x[10];
+  ScalarPriorTerm prior{0.0};
+  Problem problem;
+};
+
+TEST(LevenbergMarquardtTest, OutlierRobustInitialDampingIgnoresAFewHugeCurvatures) {
+  // Default: mu0 = 1e-4 * max diag = 1e4, the soft variables barely move: 1e4 / (1 + 1e4).
+  EXPECT_NEAR(OneStiffAmongSoft().SoftAfterOneStep(1.0, 10.0), 1e4 / (1.0 + 1e4), 1e-12);
+  // Median (sorted diagonal[5] = 1) times 10: mu0 = 1e-3, the soft variables take nearly the
+  // Gauss-Newton step: 1e-3 / (1 + 1e-3).
+  OneStiffAmongSoft robust;
+  EXPECT_NEAR(robust.SoftAfterOneStep(0.5, 10.0), 1e-3 / (1.0 + 1e-3), 1e-12);
+  EXPECT_NEAR(robust.x[9], 1e-3 / (1e8 + 1e-3), 1e-18);  // the stiff one as well
+  // Unchanged where the quantile is within the ratio of the maximum, or is the maximum
+  // (index floor(0.99 * 10) = 9): the same bits as the default.
+  const double by_default = OneStiffAmongSoft().SoftAfterOneStep(1.0, 10.0);
+  EXPECT_EQ(OneStiffAmongSoft().SoftAfterOneStep(0.5, 1e9), by_default);
+  EXPECT_EQ(OneStiffAmongSoft().SoftAfterOneStep(0.99, 1.0), by_default);
+}
+
+TEST(LevenbergMarquardtTest, OutlierRobustInitialDampingKeepsTheMaximumOverUncurvedVariables) {
+  // Seven of ten scalars appear in no term (diag(H) = 0, held only by the damping): the median
+  // is 0 and mu0 would be 0 (no rejection could raise it); the maximum is used instead.
+  auto solve = [](double quantile) {
+    double x[10];
+    Problem problem;
+    ScalarPriorTerm prior{0.0};
+    for (int i = 0; i < 10; ++i) {
+      x[i] = 1.0;
+      const auto b = problem.AddTimeBlock(&x[i], {0, i});
+      if (i >= 7) problem.AddTerm(&prior, 1.0, {b});
+    }
+    SolverOptions options = Options(1);
+    options.initial_damping_quantile = quantile;
+    LevenbergMarquardt lm(options);
+    EXPECT_EQ(lm.Solve(problem, kClock, Duration::Max()).accepted_steps, 1);
+    return x[9];
+  };
+  EXPECT_NEAR(solve(0.5), 1e-4 / (1.0 + 1e-4), 1e-15);  // mu0 = 1e-4 * max diag = 1e-4
+  EXPECT_EQ(solve(0.5), solve(1.0));
+}
+
 TEST(LevenbergMarquardtTest, JacobiScaledDampingReachesTheSolutions) {
   for (DampingType damping : {DampingType::kDiagonal, DampingType::kJacobiScaled}) {
     Rosenbrock r;
