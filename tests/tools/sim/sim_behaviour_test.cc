@@ -141,8 +141,8 @@ TEST(CircleCrossing, CooperativeReachesTheGoal) {
 // person's "delay" -6.73 s (cooperative) vs -8.17 s (reactive): both end early at the collision.
 // [2026-12-17, seeds 1-10: cooperative 1/10 (9 collisions, backward up to 0.38 m), reactive 0/10]
 // [later on 2026-12-17 (obstacle side, approach guard; people who follow a proposal's timing
-// and stop 5 cm short of the robot), seeds 1-20: success 0/20, no collision: every run a stand-off, the
-// person 5 cm in front of the robot until the time limit; backward up to 0.704 m; the person's
+// and stop 5 cm short of the robot), seeds 1-20: success 0/20, no collision: every run a stand-off,
+// the person 5 cm in front of the robot until the time limit; backward up to 0.704 m; the person's
 // delay 29.52 s, the same as with reactive.]
 // [beh5 (prediction kept beside the robot, keep right), seeds 1-20: success 3/20 (1/20 in the
 // test run before the velocity condition), no collision, backward up to 0.44 m, the person's
@@ -167,7 +167,14 @@ TEST(CircleCrossing, CooperativeReachesTheGoal) {
 // group; AVX2 kernels), seeds 1-20: success 5/20, no collision, backward up to 0.99 m, the
 // person's delay 22.86 s vs 29.52 s reactive. Over seeds 1-40 the contact rule alone gave
 // 14/40; planner.terms.human_progress (off) 17/40.]
-TEST(ConfinedCorridor, DISABLED_CooperativeYieldsWithoutBackingUp) {
+// [session 8 (a person who stops during the encounter is predicted to walk on, not to stay;
+// human_obstacle weight 30), seeds 1-20: success 20/20, no collision, the person's delay
+// 13.60 s vs 29.52 s reactive; backward up to 0.766 m: while the two negotiate (10-20 s) the
+// robot's command dithers +-0.1 m/s. The stand-offs were the planner predicting the waiting
+// person standing for good (nominal pace 0) and proposing that they stay, while the robot
+// waited too. Either change alone: 13/20. Success, collisions and the delay are checked by the
+// test below (enabled); this one keeps the backward bound.]
+void RunConfinedCorridor(bool check_backward) {
   int successes = 0;
   Stats backward, delay_coop, delay_reactive;
   for (int seed = 1; seed <= Seeds(); ++seed) {
@@ -176,7 +183,9 @@ TEST(ConfinedCorridor, DISABLED_CooperativeYieldsWithoutBackingUp) {
     successes += testing::Success(c) ? 1 : 0;
     EXPECT_FALSE(c.stats.collision) << "seed " << seed;
     backward.Add(testing::Backward(c.log));
-    EXPECT_LE(backward.v.back(), 0.1) << "seed " << seed;
+    if (check_backward) {
+      EXPECT_LE(backward.v.back(), 0.1) << "seed " << seed;
+    }
     delay_coop.Add(testing::HumanDelay(c.log, 0));
     delay_reactive.Add(testing::HumanDelay(r.log, 0));
   }
@@ -188,6 +197,14 @@ TEST(ConfinedCorridor, DISABLED_CooperativeYieldsWithoutBackingUp) {
   EXPECT_LT(delay_coop.Mean(), delay_reactive.Mean());
 }
 
+TEST(ConfinedCorridor, CooperativeLetsThePersonPassSoonerThanReactive) {
+  RunConfinedCorridor(/*check_backward=*/false);
+}
+
+TEST(ConfinedCorridor, DISABLED_CooperativeYieldsWithoutBackingUp) {
+  RunConfinedCorridor(/*check_backward=*/true);
+}
+
 // door.yaml: the robot waits outside the door while the person is in it, path ratio <= 1.15,
 // no collision.
 // Seeds 1-20: the robot is never in the door while the person is (20/20 hold), path ratio
@@ -197,19 +214,22 @@ TEST(ConfinedCorridor, DISABLED_CooperativeYieldsWithoutBackingUp) {
 // [2026-12-17, seeds 1-20: success 19/20, 1 collision (min surface 0.000 m), mean min surface
 // 0.694 m; reactive 10/10 over seeds 1-10]
 // [later on 2026-12-17 (obstacle side, approach guard; people who follow a proposal's timing
-// and stop 5 cm short of the robot), seeds 1-20: success 16/20, no collision, path ratio <= 1.028; the 4
-// failures are stand-offs at the door; reactive 20/20]
-// [beh5, seeds 1-20: success 14/20, no collision, path ratio <= 1.123; the prediction change
-// alone 16/20 (ratio <= 1.028); keeping right without the head-on condition 11/20]
-// [beh6 (standing people's headings held), seeds 1-20: success 13/20 (before 14/20; seeds 3 and
-// 20 now arrive, 6, 7 and 9 time out), no collision, path ratio <= 1.098. Open area 18/20 (12
-// seeds with a refusing person), min surface 0.051 m, as before.]
+// and stop 5 cm short of the robot), seeds 1-20: success 16/20, no collision, path ratio <= 1.028;
+// the 4 failures are stand-offs at the door; reactive 20/20] [beh5, seeds 1-20: success 14/20, no
+// collision, path ratio <= 1.123; the prediction change alone 16/20 (ratio <= 1.028); keeping right
+// without the head-on condition 11/20] [beh6 (standing people's headings held), seeds 1-20: success
+// 13/20 (before 14/20; seeds 3 and 20 now arrive, 6, 7 and 9 time out), no collision, path ratio
+// <= 1.098. Open area 18/20 (12 seeds with a refusing person), min surface 0.051 m, as before.]
 // [session 7 (contact rule, keep right of a group, AVX2 kernels), seeds 1-20: success 15/20,
 // no collision, path ratio up to 1.317 (3 seeds above 1.15). In seeds 4 and 9 the robot goes
 // through first while the person waits beyond the door, so the check below (robot past the
 // wall's near side while the person is in the door) fires after the robot has passed.
 // planner.terms.human_progress (off): 19-20/20, but the robot then also enters the door with
 // the person in it in 4 seeds.]
+// [session 8 (waiting people predicted to walk on; human_obstacle weight 30), seeds 1-20:
+// success 17/20 (18/20 by metrics.json, which does not check the door), no collision, path
+// ratio up to 1.278 (seeds 1 and 11 above 1.15); seeds 4 and 9 still go through first: the
+// proposal asks the person, 1.5 m beyond the door, to wait while the robot passes.]
 TEST(Door, DISABLED_RobotWaitsOutsideWhileThePersonPasses) {
   constexpr double kWallMinX = 2.9, kWallMaxX = 3.1, kDoorHalfWidth = 0.5;
   int successes = 0;
@@ -251,6 +271,8 @@ TEST(Door, DISABLED_RobotWaitsOutsideWhileThePersonPasses) {
 // walking up to a robot that waits between the two (the refusing person's constant-velocity
 // prediction extrapolates their 0.6 m/s side step for 5 s, and proposals made from it ask for
 // 2-4 m detours or steps back).]
+// [session 8: unchanged (the same 20 runs: min surface 0.050 m, mean of the minima 0.446 m,
+// every run below 0.6 m).]
 TEST(OpenArea, DISABLED_TwoPeopleIncludingRefusals) {
   int successes = 0, refusing_seeds = 0;
   Stats min_d;
@@ -280,6 +302,8 @@ TEST(OpenArea, DISABLED_TwoPeopleIncludingRefusals) {
 // reactive is still better at the door.]
 // [session 7, seeds 1-20: confined corridor 5 vs 0 (delay 22.86 vs 29.52 s); door 15 vs 20
 // (delay 11.25 vs 0.00 s): reactive is still better at the door.]
+// [session 8, seeds 1-20: confined corridor 20 vs 0 (delay 13.60 vs 29.52 s); door 17 vs 20
+// (delay 11.29 vs 0.00 s: the reactive robot goes through first): reactive still better there.]
 TEST(CooperativeVsReactive, DISABLED_BetterOnConfinedCorridorAndDoor) {
   for (const char* name : {"confined_corridor", "door"}) {
     int ok_c = 0, ok_r = 0;
