@@ -486,8 +486,8 @@ planner:
       # 30, not the references' 10: with 10 the human-robot safety term (weight 200) pressed the
       # band proposed to a person in the 1.7 m confined corridor 0.1-0.3 m into the wall (the
       # simulated person refuses such proposals; the two then stood off). Lockstep seeds 1-20,
-      # with people who stop for the robot predicted to walk on: confined corridor 13 -> 20
-      # successes, door 14 -> 18, corridor min surface 0.625 -> 0.616 m, open area and circle
+      # with people who stop for the robot predicted to walk on: confined corridor 6 -> 20
+      # successes, door 14 -> 17, corridor min surface 0.625 -> 0.616 m, open area and circle
       # crossing unchanged. 20 and 25 fail static behaviour tests (head-on corridor, confined
       # corridor); 100 (before the prediction change) left the two standing 0.5 m apart.
       weight: 30.0

@@ -277,14 +277,17 @@ PredictionMode HumanPredictor::Select(const PredictionContext& ctx, const Filter
   const bool moving = !h.is_static && h.speed_mps >= options_.static_speed_mps;
   if (!moving) {
     // A person who stopped during an encounter (a goal behind the robot chosen while they
-    // walked, not reached, the robot still near) is waiting for the robot, not staying: they
-    // still mean to go on. Predicted standing for good, they were planned round like a post:
-    // the proposal asked them to stay while the robot waited too, and in the confined
-    // corridor the two stood face to face until the time limit.
+    // walked, not reached, the robot still near and still between them and that goal) is
+    // waiting for the robot, not staying: they still mean to go on. Predicted standing for
+    // good, they were planned round like a post: the proposal asked them to stay while the
+    // robot waited too, and in the confined corridor the two stood face to face until the
+    // time limit. Once past the robot a person who stops has arrived somewhere (the door's
+    // people stop at their own goal, short of the one behind the robot).
     const std::optional<Vec2> goal = behind_.GoalOf(h.uid);
-    if (goal &&
-        (ctx.robot_pose.Position() - h.pose.Position()).Norm() <= options_.interaction_range_m &&
-        (*goal - h.pose.Position()).Norm() > options_.goal_reached_m) {
+    const Vec2 to_robot = ctx.robot_pose.Position() - h.pose.Position();
+    const Vec2 to_goal = goal ? *goal - h.pose.Position() : Vec2{};
+    if (goal && to_robot.Norm() <= options_.interaction_range_m &&
+        to_goal.Norm() > options_.goal_reached_m && to_goal.Dot(to_robot) > 0.0) {
       return PredictionMode::kBehindRobot;
     }
   } else {

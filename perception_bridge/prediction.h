@@ -16,8 +16,9 @@
 //      confined (free width across the line between them, measured on the static map at the
 //      person and halfway to the robot, below confined_width_m)       -> behind_robot
 //      (an encounter in progress keeps it until the person walks past its goal; a person who
-//      stops during it, the robot still within interaction_range_m, is waiting for the robot
-//      and keeps it too: walked on at nominal_speed_mps, not predicted standing for good)
+//      stops during it, the robot still within interaction_range_m and between them and the
+//      goal, is waiting for the robot and keeps it too: walked on at nominal_speed_mps, not
+//      predicted standing for good)
 //   3. known goals configured and one of them is likely (heading within the goal cone)
 //                                                                       -> known_goals
 //   4. otherwise                                                        -> constant_velocity

@@ -254,6 +254,11 @@ TEST_F(PolicyFixture, StoppingDuringTheEncounterIsWaitingNotStaying) {
   arrived.pose.x = goal.x + 0.3;
   arrived.pose.y = goal.y;
   EXPECT_EQ(p.Select(Ctx(robot), arrived), PredictionMode::kConstantVelocity);
+  // Stopped past the robot, short of the goal behind it: arrived somewhere, not waiting.
+  FilteredTrack past = waiting;
+  past.pose.x = 10.5;
+  ASSERT_GT((goal - past.pose.Position()).Norm(), o.goal_reached_m);
+  EXPECT_EQ(p.Select(Ctx(robot), past), PredictionMode::kConstantVelocity);
 }
 
 TEST_F(PolicyFixture, SameEncounterInOpenSpaceIsConstantVelocity) {

@@ -172,8 +172,8 @@ TEST(CircleCrossing, CooperativeReachesTheGoal) {
 // 13.60 s vs 29.52 s reactive; backward up to 0.766 m: while the two negotiate (10-20 s) the
 // robot's command dithers +-0.1 m/s. The stand-offs were the planner predicting the waiting
 // person standing for good (nominal pace 0) and proposing that they stay, while the robot
-// waited too. Either change alone: 13/20. Success, collisions and the delay are checked by the
-// test below (enabled); this one keeps the backward bound.]
+// waited too. The prediction change alone: 6/20. Success, collisions and the delay are checked by
+// the test below (enabled); this one keeps the backward bound.]
 void RunConfinedCorridor(bool check_backward) {
   int successes = 0;
   Stats backward, delay_coop, delay_reactive;
@@ -227,7 +227,7 @@ TEST(ConfinedCorridor, DISABLED_CooperativeYieldsWithoutBackingUp) {
 // planner.terms.human_progress (off): 19-20/20, but the robot then also enters the door with
 // the person in it in 4 seeds.]
 // [session 8 (waiting people predicted to walk on; human_obstacle weight 30), seeds 1-20:
-// success 17/20 (18/20 by metrics.json, which does not check the door), no collision, path
+// success 17/20, no collision, path
 // ratio up to 1.278 (seeds 1 and 11 above 1.15); seeds 4 and 9 still go through first: the
 // proposal asks the person, 1.5 m beyond the door, to wait while the robot passes.]
 TEST(Door, DISABLED_RobotWaitsOutsideWhileThePersonPasses) {
