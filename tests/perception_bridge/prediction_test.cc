@@ -173,6 +173,16 @@ TEST(ExternalPath, JoinsAtTheClosestPointAndFollows) {
 struct PolicyFixture : ::testing::Test {
   PredictionOptions o;
   PredictionContext Ctx(Pose2D robot) { return {Time::FromSeconds(5.0), robot, nullptr}; }
+  // Person 1 walking at the robot along the straight corridor, 5 m apart: an encounter whose
+  // goal behind the robot is returned.
+  Vec2 StartEncounter(HumanPredictor& p, const Pose2D& robot) {
+    EXPECT_EQ(p.SetStaticMap(testing::StraightCorridor()), CycleStatus::kOk);
+    const FilteredTrack first = Walking(1, {4.0, 5.2}, {1.0, 0.0});
+    std::vector<HumanPrediction> out;
+    p.Predict(Time::FromSeconds(5.0), robot, {&first, 1}, out);
+    EXPECT_EQ(out.at(0).used, PredictionMode::kBehindRobot);
+    return p.behind_robot().GoalOf(first.uid).value_or(Vec2{});
+  }
 };
 
 TEST_F(PolicyFixture, FacingEachOtherInACorridorIsBehindRobot) {
@@ -194,13 +204,9 @@ TEST_F(PolicyFixture, FacingEachOtherInACorridorIsBehindRobot) {
 // aside runs into the wall).
 TEST_F(PolicyFixture, EncounterKeepsBehindRobotWhileThePersonPasses) {
   HumanPredictor p(o);
-  ASSERT_EQ(p.SetStaticMap(testing::StraightCorridor()), CycleStatus::kOk);
   const Pose2D robot{9.0, 5.0, std::numbers::pi};
-  const FilteredTrack first = Walking(1, {4.0, 5.2}, {1.0, 0.0});
+  const Vec2 goal = StartEncounter(p, robot);
   std::vector<HumanPrediction> out;
-  p.Predict(Time::FromSeconds(5.0), robot, {&first, 1}, out);
-  ASSERT_EQ(out[0].used, PredictionMode::kBehindRobot);
-  const Vec2 goal = *p.behind_robot().GoalOf(first.uid);
   // Stepping aside next to the robot, 95 degrees off the line to it (limit 45).
   const FilteredTrack beside = Walking(1, {8.7, 5.6}, {0.8, 0.5});
   EXPECT_EQ(p.Select(Ctx(robot), beside), PredictionMode::kBehindRobot);
@@ -227,13 +233,9 @@ TEST_F(PolicyFixture, EncounterKeepsBehindRobotWhileThePersonPasses) {
 // they stay while the robot waited too: the two stood face to face until the time limit.
 TEST_F(PolicyFixture, StoppingDuringTheEncounterIsWaitingNotStaying) {
   HumanPredictor p(o);
-  ASSERT_EQ(p.SetStaticMap(testing::StraightCorridor()), CycleStatus::kOk);
   const Pose2D robot{9.0, 5.0, std::numbers::pi};
-  const FilteredTrack first = Walking(1, {4.0, 5.2}, {1.0, 0.0});
+  const Vec2 goal = StartEncounter(p, robot);
   std::vector<HumanPrediction> out;
-  p.Predict(Time::FromSeconds(5.0), robot, {&first, 1}, out);
-  ASSERT_EQ(out[0].used, PredictionMode::kBehindRobot);
-  const Vec2 goal = *p.behind_robot().GoalOf(first.uid);
   FilteredTrack waiting = Walking(1, {7.6, 5.2}, {0.0, 0.0});
   waiting.pose.theta = 0.0;
   waiting.is_static = true;
