@@ -467,10 +467,11 @@ void CooperativeTerms::Update(const CycleInput& /*input*/, const BandGraph& grap
       const double tracked = std::hypot(v.vx, v.vy);
       const double nominal = terms_.human_nominal_speed.nominal_speed_mps;
       const bool standing = human->is_static || tracked < kStandingSpeedMps;
-      const bool walks_on =
-          !human->predicted_path.empty() &&
-          (human->predicted_path.back().position - human->pose_in_map.Position()).Norm() >
-              kMinWalkForDirectionM;
+      const Vec2 walk = human->predicted_path.empty()
+                            ? Vec2{}
+                            : human->predicted_path.back().position - human->pose_in_map.Position();
+      const double walk_m = walk.Norm();
+      const bool walks_on = walk_m > kMinWalkForDirectionM;
       slot.nominal->set_nominal_speed(standing ? (walks_on ? nominal : 0.0)
                                                : std::min(tracked, nominal));
       // The way they are going: walking, their velocity; standing, their prediction's end (a
@@ -480,10 +481,8 @@ void CooperativeTerms::Update(const CycleInput& /*input*/, const BandGraph& grap
         // the term is not in the problem (shipped off)
       } else if (!human->is_static && tracked >= kStandingSpeedMps) {
         direction = Vec2{v.vx / tracked, v.vy / tracked};
-      } else if (!human->is_static && !human->predicted_path.empty()) {
-        const Vec2 walk = human->predicted_path.back().position - human->pose_in_map.Position();
-        const double length = walk.Norm();
-        if (length > kMinWalkForDirectionM) direction = (1.0 / length) * walk;
+      } else if (!human->is_static && walks_on) {
+        direction = (1.0 / walk_m) * walk;
       }
       slot.progress->set_direction(direction);
     }
