@@ -275,45 +275,35 @@ bool HumanPredictor::IsConfined(Vec2 human, Vec2 robot) const {
 PredictionMode HumanPredictor::Select(const PredictionContext& ctx, const FilteredTrack& h) {
   if (external_.HasFreshPath(h.id, ctx.now)) return PredictionMode::kExternal;
   const bool moving = !h.is_static && h.speed_mps >= options_.static_speed_mps;
-  if (!moving) {
-    // A person who stopped during an encounter (a goal behind the robot chosen while they
-    // walked, not reached, the robot still near and still between them and that goal) is
-    // waiting for the robot, not staying: they still mean to go on. Predicted standing for
-    // good, they were planned round like a post: the proposal asked them to stay while the
-    // robot waited too, and in the confined corridor the two stood face to face until the
-    // time limit. Once past the robot a person who stops has arrived somewhere (the door's
-    // people stop at their own goal, short of the one behind the robot).
-    const std::optional<Vec2> goal = behind_.GoalOf(h.uid);
-    const Vec2 to_robot = ctx.robot_pose.Position() - h.pose.Position();
-    const Vec2 to_goal = goal ? *goal - h.pose.Position() : Vec2{};
-    if (goal && to_robot.Norm() <= options_.interaction_range_m &&
-        to_goal.Norm() > options_.goal_reached_m && to_goal.Dot(to_robot) > 0.0) {
+  const Vec2 to_robot = ctx.robot_pose.Position() - h.pose.Position();
+  const double d = to_robot.Norm();
+  // An encounter in progress keeps its prediction until the person has walked past the goal
+  // chosen behind the robot: beside the robot the two no longer face each other, and a
+  // constant-velocity prediction of a person stepping aside ran into the corridor's walls
+  // (corridor seed 4: proposals through the wall, the person stepping back towards the robot
+  // it was passing, 0.39 m). Walking, they must still be going towards that goal; standing,
+  // the robot must still be between them and it: they are waiting for the robot, not staying,
+  // and still mean to go on. Predicted standing for good, they were planned round like a post:
+  // the proposal asked them to stay while the robot waited too, and in the confined corridor
+  // the two stood face to face until the time limit. Once past the robot a person who stops
+  // has arrived somewhere (the door's people stop at their own goal, short of the one behind
+  // the robot).
+  if (const std::optional<Vec2> goal = behind_.GoalOf(h.uid);
+      goal && d <= options_.interaction_range_m) {
+    const Vec2 to_goal = *goal - h.pose.Position();
+    const Vec2 going = moving ? h.velocity_mps : to_robot;
+    if (to_goal.Norm() > options_.goal_reached_m && to_goal.Dot(going) > 0.0) {
       return PredictionMode::kBehindRobot;
     }
-  } else {
-    const Vec2 to_robot = ctx.robot_pose.Position() - h.pose.Position();
-    const double d = to_robot.Norm();
-    // An encounter in progress keeps its prediction until the person has walked past the goal
-    // chosen behind the robot: beside the robot the two no longer face each other, and a
-    // constant-velocity prediction of a person stepping aside ran into the corridor's walls
-    // (corridor seed 4: proposals through the wall, the person stepping back towards the robot
-    // it was passing, 0.39 m).
-    if (const std::optional<Vec2> goal = behind_.GoalOf(h.uid);
-        goal && d <= options_.interaction_range_m) {
-      const Vec2 to_goal = *goal - h.pose.Position();
-      if (to_goal.Norm() > options_.goal_reached_m && to_goal.Dot(h.velocity_mps) > 0.0) {
-        return PredictionMode::kBehindRobot;
-      }
-    }
-    if (d > 1e-6 && d <= options_.interaction_range_m) {
-      const double bearing = std::atan2(to_robot.y, to_robot.x);
-      const double human_off = std::abs(NormalizeAngle(bearing - h.pose.theta));
-      const double robot_off =
-          std::abs(NormalizeAngle(bearing + std::numbers::pi - ctx.robot_pose.theta));
-      if (human_off <= options_.facing_angle_rad && robot_off <= options_.facing_angle_rad &&
-          IsConfined(h.pose.Position(), ctx.robot_pose.Position())) {
-        return PredictionMode::kBehindRobot;
-      }
+  }
+  if (moving && d > 1e-6 && d <= options_.interaction_range_m) {
+    const double bearing = std::atan2(to_robot.y, to_robot.x);
+    const double human_off = std::abs(NormalizeAngle(bearing - h.pose.theta));
+    const double robot_off =
+        std::abs(NormalizeAngle(bearing + std::numbers::pi - ctx.robot_pose.theta));
+    if (human_off <= options_.facing_angle_rad && robot_off <= options_.facing_angle_rad &&
+        IsConfined(h.pose.Position(), ctx.robot_pose.Position())) {
+      return PredictionMode::kBehindRobot;
     }
   }
   if (goals_.MostLikelyGoal(h) >= 0) return PredictionMode::kKnownGoals;
