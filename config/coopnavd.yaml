@@ -452,6 +452,15 @@ planner:
       enabled: true
       weight: 1.0
       nominal_speed_mps: 1.1      # [0, 10], not above human_velocity.max_speed_mps (0.8-1.1 seen)
+      # The pace proposed to a person is their own, as perception saw them walk (the configured
+      # nominal until it has: a just-started person's velocity fit is still low), and to one
+      # who has slowed down not below this fraction of it: much of the slowing down is our own
+      # proposal being followed. Lockstep seeds 1-20 with 0.5 against the tracked speed alone
+      # (before): door 17 -> 19 successes (the person's delay 11.3 -> 4.7 s), confined corridor
+      # 20 -> 20 (13.6 -> 11.3 s), corridor min surface 0.616 -> 0.608 m. Fraction 1 (their
+      # full pace): confined corridor delay 5.7 s, but corridor min 0.563 m (the proposals to a
+      # person passing the waiting robot zig-zag and both crawl); 0.75: 0.596 m.
+      min_pace_fraction: 0.5      # [0, 1]
 
     # The band proposed to a person does not send them back the way they came (walking
     # direction from the tracked velocity, else the prediction; none for a person standing

@@ -238,6 +238,7 @@ const TickOutput& Navigator::TickCommand(Time now) {
           h.velocity_in_map = {t.velocity_mps.x, t.velocity_mps.y, t.turn_rate_radps};
           h.radius_m = t.radius_m;
           h.is_static = t.is_static;
+          h.pace_mps = t.pace_mps;
           break;
         }
       }

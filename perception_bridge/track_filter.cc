@@ -94,6 +94,7 @@ TrackFilter::Slot* TrackFilter::Allocate(uint64_t id, Time stamp, const HumanTra
     s.has_heading = false;
     s.ever_moved = false;
     s.slow = false;
+    s.walking = false;
     s.out = FilteredTrack{};
     s.out.id = id;
     s.out.uid = s.uid;
@@ -186,7 +187,16 @@ void TrackFilter::ComputeOutput(Slot& s) {
     o.pose.theta = heading;
     s.slow = false;
     o.is_static = false;
+    if (!s.walking) {
+      s.walking = true;
+      s.walking_since = s.last_stamp;
+    }
+    // From one window after the start, the fit no longer averages the standing samples in.
+    if ((s.last_stamp - s.walking_since).Seconds() >= options_.window_s - 1e-9) {
+      o.pace_mps = std::max(o.pace_mps, o.speed_mps);
+    }
   } else {
+    s.walking = false;
     // Standing people keep the heading they walked with; the tracker's yaw until then.
     o.pose.theta = s.ever_moved ? s.prev_heading : NormalizeAngle(s.input_yaw);
     o.turn_rate_radps = 0.0;

@@ -59,6 +59,11 @@ struct FilteredTrack {
   double turn_rate_radps = 0.0;
   double radius_m = 0.3;
   bool is_static = false;
+  // The person's own walking pace [m/s]: the fastest velocity fit over a window they spent
+  // walking throughout (window_s after they last started to move); 0 until such a window has
+  // been seen. A person who then slows down or stops (for the robot, at our proposal) keeps it:
+  // the planner proposes their pace, not the one our own proposal made them walk at.
+  double pace_mps = 0.0;
 };
 
 struct TrackFilterCounters {
@@ -127,6 +132,8 @@ class TrackFilter {
     Time prev_heading_stamp;
     Time slow_since;
     bool slow = false;
+    bool walking = false;  // moving since walking_since (the pace's window)
+    Time walking_since;
   };
 
   Slot* FindLive(uint64_t id);

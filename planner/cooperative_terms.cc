@@ -35,10 +35,27 @@
 namespace coopnav::planner {
 namespace {
 
-// Below this tracked speed a person counts as standing (nominal pace 0).
+// Below this tracked speed a person counts as standing.
 constexpr double kStandingSpeedMps = 0.1;
+// A standing person whose prediction ends farther away than this walks on.
+constexpr double kMinWalkForDirectionM = 0.5;
 
 }  // namespace
+
+double ProposedPaceMps(const PlannerHuman& human, double nominal_mps, double min_pace_fraction) {
+  const double tracked = std::hypot(human.velocity_in_map.vx, human.velocity_in_map.vy);
+  const bool standing = human.is_static || tracked < kStandingSpeedMps;
+  if (standing) {
+    const bool walks_on =
+        !human.predicted_path.empty() &&
+        (human.predicted_path.back().position - human.pose_in_map.Position()).Norm() >
+            kMinWalkForDirectionM;
+    if (!walks_on) return 0.0;
+  }
+  if (human.pace_mps <= 0.0) return nominal_mps;
+  if (standing) return std::min(nominal_mps, human.pace_mps);
+  return std::min(nominal_mps, std::max(tracked, min_pace_fraction * human.pace_mps));
+}
 
 Vec2 PredictedPositionAt(Vec2 measured, std::span<const PredictedSample> path, double t_s) {
   if (path.empty() || t_s <= 0.0) return measured;
@@ -447,7 +464,6 @@ void CooperativeTerms::Update(const CycleInput& /*input*/, const BandGraph& grap
 
   // Per-human data: radius, tracked start velocity, nominal pace (a standing person's is 0),
   // walking direction.
-  constexpr double kMinWalkForDirectionM = 0.5;
   for (int a = 1; a < graph.num_agents(); ++a) {
     HumanSlot& slot = human_slots_[a - 1];
     slot.id = static_cast<uint64_t>(graph.human_track_id(a));
@@ -460,20 +476,15 @@ void CooperativeTerms::Update(const CycleInput& /*input*/, const BandGraph& grap
     if (human != nullptr) {
       const Twist2D& v = human->velocity_in_map;
       slot.start->set_start_velocity(std::hypot(v.vx, v.vy), v.omega);
-      // A person keeps their own pace: the tracked walking speed when moving (capped at the
-      // configured nominal, which is also the pace of a person just starting), 0 when standing
-      // and predicted to stay; standing but predicted to walk on (waiting for the robot), the
-      // configured nominal.
       const double tracked = std::hypot(v.vx, v.vy);
-      const double nominal = terms_.human_nominal_speed.nominal_speed_mps;
-      const bool standing = human->is_static || tracked < kStandingSpeedMps;
+      slot.nominal->set_nominal_speed(
+          ProposedPaceMps(*human, terms_.human_nominal_speed.nominal_speed_mps,
+                          terms_.human_nominal_speed.min_pace_fraction));
       const Vec2 walk = human->predicted_path.empty()
                             ? Vec2{}
                             : human->predicted_path.back().position - human->pose_in_map.Position();
       const double walk_m = walk.Norm();
       const bool walks_on = walk_m > kMinWalkForDirectionM;
-      slot.nominal->set_nominal_speed(standing ? (walks_on ? nominal : 0.0)
-                                               : std::min(tracked, nominal));
       // The way they are going: walking, their velocity; standing, their prediction's end (a
       // person who stopped for the robot still means to go on); neither, none.
       Vec2 direction{};

@@ -67,6 +67,8 @@ struct PlannerHuman {
   Twist2D velocity_in_map;  // vx, vy [m/s] in the map frame, omega [rad/s]
   double radius_m = 0.3;
   bool is_static = false;
+  // Their own walking pace [m/s] (perception: FilteredTrack::pace_mps); 0 = not known yet.
+  double pace_mps = 0.0;
   std::span<const PredictedSample> predicted_path;  // times after the cycle's stamp
 };
 
@@ -260,6 +262,19 @@ class CooperativeTerms final : public BandTermProvider {
   std::vector<int> pose_nearest_count_;
   std::vector<int> pose_nearest_;
 };
+
+// The pace [m/s] the band proposed to a person keeps (HumanNominalSpeedTerm), at most
+// nominal_mps:
+//   - standing (static, or tracked below 0.1 m/s) with a prediction that stays put: 0;
+//   - their pace not known yet (pace_mps 0: perception has not seen them walk a full fit
+//     window): nominal_mps. The velocity fit of a person who has just started still averages
+//     their standing in, and a cooperative person slows down to the slow pace proposed, which
+//     the next cycle measured and proposed again (lockstep door seed 4: 0.28 m/s at the start,
+//     then 0.2 m/s for 12 s while the robot went through the door first);
+//   - standing, predicted to walk on (waiting for the robot): their pace;
+//   - walking: the tracked speed, but not below min_pace_fraction of their pace. Much of a
+//     slowing down is our own proposal being followed; their full pace was worse (coopnavd.yaml).
+double ProposedPaceMps(const PlannerHuman& human, double nominal_mps, double min_pace_fraction);
 
 // Position on a predicted path at time t after the stamp: linear interpolation from the
 // measured position to the first sample and between samples (band.h's convention), and

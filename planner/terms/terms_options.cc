@@ -85,6 +85,7 @@ TermsOptions ReadTermsOptions(OptionsReader& reader) {
     if (v.nominal_speed_mps > o.human_velocity.max_speed_mps) {
       r.AddError("nominal_speed_mps", "is above human_velocity.max_speed_mps");
     }
+    v.min_pace_fraction = r.GetDouble("min_pace_fraction", 0.0, 1.0);
   }
   {
     OptionsReader r = reader.Child("human_progress");

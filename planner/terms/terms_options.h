@@ -80,6 +80,9 @@ struct TermsOptions {
     bool enabled = true;
     double weight = 1.0;
     double nominal_speed_mps = 1.1;
+    // A person seen walking at their own pace (perception's FilteredTrack::pace_mps) who has
+    // slowed down is proposed at least this fraction of it (cooperative_terms.cc).
+    double min_pace_fraction = 0.5;
     friend bool operator==(const NominalSpeed&, const NominalSpeed&) = default;
   } human_nominal_speed;
   // The proposal does not send a person back the way they came (human_progress_term.h).

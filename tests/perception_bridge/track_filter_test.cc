@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-
 #include <cmath>
 #include <limits>
 #include <random>
@@ -156,6 +155,56 @@ TEST(TrackFilter, StandingHumanBecomesStaticAfterMinDuration) {
   EXPECT_NEAR(Find(f, 9)->pose.theta, 1.2, 1e-9);  // never moved: tracker's yaw
 }
 
+// The pace is the person's own walking speed: unknown (0) while the velocity fit still
+// averages the standing before the start in, then the speed they walked at, and kept when they
+// slow down and stop (the planner must not learn our own "wait" proposal as their pace).
+TEST(TrackFilter, PaceIsKnownAfterAWindowOfWalkingAndKeptWhenSlowingDown) {
+  TrackFilter f(TrackFilterOptions{});  // 0.5 s window, 10 Hz output
+  std::mt19937 rng(3);
+  std::normal_distribution<double> noise(0.0, 0.01);
+  double x = 0.0;
+  double pace_at_0_3 = -1.0, speed_at_0_3 = -1.0, pace_at_0_8 = -1.0;
+  double pace_slow = -1.0, speed_slow = -1.0, pace_stopped = -1.0;
+  bool static_stopped = false;
+  // Standing 1 s, walking at 1.0 m/s from t = 1 s to 4 s, at 0.2 m/s to 6 s, standing to 8 s.
+  for (int i = 0; i <= 800; ++i) {
+    const double t = 0.01 * i;
+    if (i > 0) x += 0.01 * (t <= 1.0 ? 0.0 : t <= 4.0 ? 1.0 : t <= 6.0 ? 0.2 : 0.0);
+    f.Update(Msg(t, {Human(4, x + noise(rng), noise(rng))}), std::nullopt);
+    if (!f.output_updated()) continue;
+    const FilteredTrack* h = Find(f, 4);
+    ASSERT_NE(h, nullptr);
+    if (std::abs(t - 1.3) < 1e-9) {
+      pace_at_0_3 = h->pace_mps;  // 0.3 s after the start
+      speed_at_0_3 = h->speed_mps;
+    }
+    if (std::abs(t - 1.8) < 1e-9) pace_at_0_8 = h->pace_mps;
+    if (std::abs(t - 5.9) < 1e-9) {
+      pace_slow = h->pace_mps;
+      speed_slow = h->speed_mps;
+    }
+    if (std::abs(t - 8.0) < 1e-9) {
+      pace_stopped = h->pace_mps;
+      static_stopped = h->is_static;
+    }
+    EXPECT_LE(h->pace_mps, 1.05) << "t " << t;
+  }
+  EXPECT_GT(speed_at_0_3, 0.1);  // walking, but the fit still averages the standing in
+  EXPECT_LT(speed_at_0_3, 0.8);
+  EXPECT_EQ(pace_at_0_3, 0.0);  // not known yet
+  EXPECT_NEAR(pace_at_0_8, 1.0, 0.05);
+  EXPECT_NEAR(speed_slow, 0.2, 0.05);
+  EXPECT_NEAR(pace_slow, 1.0, 0.05);
+  EXPECT_TRUE(static_stopped);
+  EXPECT_NEAR(pace_stopped, 1.0, 0.05);
+
+  // Lost and seen again: a new person, whose pace is not known.
+  f.Expire(Time::FromSeconds(9.5));
+  f.Update(Msg(10.0, {Human(4, x, 0.0)}), std::nullopt);
+  ASSERT_NE(Find(f, 4), nullptr);
+  EXPECT_EQ(Find(f, 4)->pace_mps, 0.0);
+}
+
 TEST(TrackFilter, NonFiniteHumansAreDroppedAndCounted) {
   TrackFilter f(TrackFilterOptions{});
   const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -304,7 +353,7 @@ TEST(TrackFilter, CapAppliesToLiveTracksAcrossMessagesNearestKept) {
                      Human(21, 0.5, 0.5)}),
            robot);
   f.Update(Msg(2.05, {Human(11, 3.0, 0.0), Human(12, 2.0, 0.0), Human(13, 1.0, 0.0),
-                     Human(21, 0.5, 0.5)}),
+                      Human(21, 0.5, 0.5)}),
            robot);
   std::vector<uint64_t> ids;
   for (const auto& t : f.tracks()) {

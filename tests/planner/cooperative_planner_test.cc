@@ -311,6 +311,43 @@ TEST(CooperativePlanner, AStandingPersonPredictedToWalkOnIsProposedToWalk) {
   EXPECT_LT(std::abs(walked(false)), 0.05);
 }
 
+// The pace the band proposed to a person keeps (planner.terms.human_nominal_speed: nominal
+// 1.1 m/s, min_pace_fraction 0.5), by hand: their own pace as perception saw them walk, the
+// configured nominal while it is not known, not below half of it when they have slowed down.
+TEST(CooperativePlanner, APersonIsProposedTheirOwnPaceNotTheOneTheyJustStartedOrSlowedTo) {
+  std::vector<PredictedSample> walking_on, staying;
+  for (int k = 1; k <= 10; ++k) {
+    walking_on.push_back({0.5 * k, {6.0 - 0.5 * k, 2.5}});
+    staying.push_back({0.5 * k, {6.0, 2.5}});
+  }
+  auto pace = [&](double tracked_mps, double pace_mps, bool is_static, bool walks_on) {
+    PlannerHuman h;
+    h.pose_in_map = {6.0, 2.5, std::numbers::pi};
+    h.velocity_in_map = {-tracked_mps, 0.0, 0.0};
+    h.pace_mps = pace_mps;
+    h.is_static = is_static;
+    h.predicted_path = walks_on ? walking_on : staying;
+    return ProposedPaceMps(h, 1.1, 0.5);
+  };
+  // Just started: the velocity fit says 0.28 m/s and the pace is not known yet. The old rule
+  // (the tracked speed) proposed 0.28, which a cooperative person then walks at.
+  EXPECT_DOUBLE_EQ(pace(0.28, 0.0, false, true), 1.1);
+  // Seen walking at 1.0 m/s, slowed to 0.2 (by an earlier proposal): half their pace.
+  EXPECT_DOUBLE_EQ(pace(0.2, 1.0, false, true), 0.5);
+  EXPECT_DOUBLE_EQ(pace(0.8, 1.0, false, true), 0.8);  // above half: the tracked speed
+  // A slow walker at their own 0.6 m/s is not hurried to the configured nominal.
+  EXPECT_DOUBLE_EQ(pace(0.6, 0.6, false, true), 0.6);
+  // Fast walkers are capped at the configured nominal.
+  EXPECT_DOUBLE_EQ(pace(1.4, 1.4, false, true), 1.1);
+  // Waiting (standing, predicted to walk on): their pace, or the nominal if never seen walking.
+  EXPECT_DOUBLE_EQ(pace(0.0, 0.7, true, true), 0.7);
+  EXPECT_DOUBLE_EQ(pace(0.05, 0.7, false, true), 0.7);  // below 0.1 m/s is standing
+  EXPECT_DOUBLE_EQ(pace(0.0, 0.0, true, true), 1.1);
+  // Standing with a prediction that stays: 0, whatever their pace.
+  EXPECT_DOUBLE_EQ(pace(0.0, 0.7, true, false), 0.0);
+  EXPECT_DOUBLE_EQ(pace(0.0, 0.0, false, false), 0.0);
+}
+
 TEST(CooperativePlanner, NonFiniteInputIsRejected) {
   Scene s;
   s.obstacles.push_back({std::nan(""), 0.0});

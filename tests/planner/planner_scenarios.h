@@ -86,6 +86,7 @@ struct Scene {
       h.pose_in_map = {w.position.x, w.position.y, std::atan2(w.velocity.y, w.velocity.x)};
       h.velocity_in_map = {w.velocity.x, w.velocity.y, 0.0};
       h.radius_m = w.radius_m;
+      h.pace_mps = w.velocity.Norm();  // walking at their pace since before the snapshot
       h.predicted_path = predictions[k];
       humans.push_back(h);
     }

@@ -54,6 +54,9 @@ constexpr double kCruiseMps = 0.7;  // planner.cycle.cruise_speed_mps (= the PR2
 // Standing steps of human bands hold their heading (BandSet::HoldStandingHumanHeadings, the
 // circle crossing fix), seeds 1-20: success 20/20, min surface 0.615 m (mean 0.629), aside at
 // 3 m min 0.385 m, passing speed max 0.42 m/s, speed within 5 s after max-of-min 0.70 m/s. 28 s.
+// Session 9 (a person is proposed their own pace: planner::ProposedPaceMps), seeds 1-20:
+// success 20/20, min surface 0.608 m (mean 0.629), aside at 3 m min 0.417 m, passing speed max
+// 0.44 m/s, speed after max-of-min 0.70 m/s; the person's delay 4.8 -> 4.4 s. 26 s.
 TEST(Corridor, CooperativePassesAsInThePaper) {
   int successes = 0;
   Stats min_d, aside, pass_speed, after_speed;
@@ -111,6 +114,7 @@ TEST(Corridor, CooperativePassesAsInThePaper) {
 // <= 0.75 m elsewhere. Re-deriving the walking steps' headings too was faster here (<= 22.8 s)
 // but made the robot drive towards the door at 0.13 m/s while the person was in it (replay
 // sim_door). RRT* (docs/evaluation.md) seeds 1-5: 1/5 -> 5/5. 45 s.
+// Session 9 (own pace): 20/20, min surface 0.204 m (mean 0.415), time to goal max 22.3 s.
 TEST(CircleCrossing, CooperativeReachesTheGoal) {
   int successes = 0;
   Stats min_d, time_to_goal;
@@ -174,6 +178,9 @@ TEST(CircleCrossing, CooperativeReachesTheGoal) {
 // person standing for good (nominal pace 0) and proposing that they stay, while the robot
 // waited too. The prediction change alone: 6/20. Success, collisions and the delay are checked by
 // the test below (enabled); this one keeps the backward bound.]
+// [session 9 (a person is proposed their own pace, not the one they just started at or slowed
+// to), seeds 1-20: success 20/20, the person's delay 11.34 s vs 29.52 s reactive; backward up
+// to 0.671 m (seed 3 0.31 m, 10 seeds above 0.1 m).]
 void RunConfinedCorridor(bool check_backward) {
   int successes = 0;
   Stats backward, delay_coop, delay_reactive;
@@ -230,6 +237,12 @@ TEST(ConfinedCorridor, DISABLED_CooperativeYieldsWithoutBackingUp) {
 // success 17/20, no collision, path
 // ratio up to 1.278 (seeds 1 and 11 above 1.15); seeds 4 and 9 still go through first: the
 // proposal asks the person, 1.5 m beyond the door, to wait while the robot passes.]
+// [session 9 (a person is proposed their own pace: the tracked speed of a person who had just
+// set off, 0.28 m/s, was proposed to them and followed: seeds 4 and 9 were 12 s beside the door
+// at 0.2 m/s while the robot went through first), seeds 1-20: success 19/20, no collision, the
+// robot outside the door whenever the person is in it in 20/20, path ratio max 1.078; seed 8
+// times out. Their full pace while slowed (min_pace_fraction 1): 20/20 but path ratio 1.157 and
+// the robot in the door with the person in seed 14.]
 TEST(Door, DISABLED_RobotWaitsOutsideWhileThePersonPasses) {
   constexpr double kWallMinX = 2.9, kWallMaxX = 3.1, kDoorHalfWidth = 0.5;
   int successes = 0;
@@ -273,6 +286,8 @@ TEST(Door, DISABLED_RobotWaitsOutsideWhileThePersonPasses) {
 // 2-4 m detours or steps back).]
 // [session 8: unchanged (the same 20 runs: min surface 0.050 m, mean of the minima 0.446 m,
 // every run below 0.6 m).]
+// [session 9 (own pace): success 20/20, no collision, min surface 0.050 m, mean of the minima
+// 0.450 m.]
 TEST(OpenArea, DISABLED_TwoPeopleIncludingRefusals) {
   int successes = 0, refusing_seeds = 0;
   Stats min_d;
@@ -304,6 +319,8 @@ TEST(OpenArea, DISABLED_TwoPeopleIncludingRefusals) {
 // (delay 11.25 vs 0.00 s): reactive is still better at the door.]
 // [session 8, seeds 1-20: confined corridor 20 vs 0 (delay 13.60 vs 29.52 s); door 17 vs 20
 // (delay 11.29 vs 0.00 s: the reactive robot goes through first): reactive still better there.]
+// [session 9, seeds 1-20: confined corridor 20 vs 0 (delay 11.34 vs 29.52 s); door 19 vs 20
+// (delay 4.68 vs 0.00 s): the reactive robot passes without delaying the person at all.]
 TEST(CooperativeVsReactive, DISABLED_BetterOnConfinedCorridorAndDoor) {
   for (const char* name : {"confined_corridor", "door"}) {
     int ok_c = 0, ok_r = 0;
