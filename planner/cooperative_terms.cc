@@ -40,18 +40,19 @@ constexpr double kStandingSpeedMps = 0.1;
 // A standing person whose prediction ends farther away than this walks on.
 constexpr double kMinWalkForDirectionM = 0.5;
 
+// From where the person is to where their prediction ends (zero without one).
+Vec2 PredictedWalk(const PlannerHuman& human) {
+  return human.predicted_path.empty()
+             ? Vec2{}
+             : human.predicted_path.back().position - human.pose_in_map.Position();
+}
+
 }  // namespace
 
 double ProposedPaceMps(const PlannerHuman& human, double nominal_mps, double min_pace_fraction) {
   const double tracked = std::hypot(human.velocity_in_map.vx, human.velocity_in_map.vy);
   const bool standing = human.is_static || tracked < kStandingSpeedMps;
-  if (standing) {
-    const bool walks_on =
-        !human.predicted_path.empty() &&
-        (human.predicted_path.back().position - human.pose_in_map.Position()).Norm() >
-            kMinWalkForDirectionM;
-    if (!walks_on) return 0.0;
-  }
+  if (standing && PredictedWalk(human).Norm() <= kMinWalkForDirectionM) return 0.0;
   if (human.pace_mps <= 0.0) return nominal_mps;
   if (standing) return std::min(nominal_mps, human.pace_mps);
   return std::min(nominal_mps, std::max(tracked, min_pace_fraction * human.pace_mps));
@@ -480,9 +481,7 @@ void CooperativeTerms::Update(const CycleInput& /*input*/, const BandGraph& grap
       slot.nominal->set_nominal_speed(
           ProposedPaceMps(*human, terms_.human_nominal_speed.nominal_speed_mps,
                           terms_.human_nominal_speed.min_pace_fraction));
-      const Vec2 walk = human->predicted_path.empty()
-                            ? Vec2{}
-                            : human->predicted_path.back().position - human->pose_in_map.Position();
+      const Vec2 walk = PredictedWalk(*human);
       const double walk_m = walk.Norm();
       const bool walks_on = walk_m > kMinWalkForDirectionM;
       // The way they are going: walking, their velocity; standing, their prediction's end (a
