@@ -197,6 +197,12 @@ TEST(Behaviour, ConfinedCorridorRobotYieldsWithoutBackingUp) {
   for (int i = 0; i + 1 < b.num_poses(); ++i) {
     EXPECT_GE(scenarios::ForwardSpeed(b, i), -0.05)
         << "backward motion between poses " << i << " and " << i + 1;
+    // Nor a retreat facing the other way: a differential-drive band can turn round and drive
+    // back "forwards" (the converged optimum of this snapshot does, docs/planner.md). The
+    // goal is along +x: no step back along the corridor beyond the same 0.05 m/s.
+    const double dx = b.pose(0, i + 1)[0] - b.pose(0, i)[0];
+    EXPECT_GE(dx / b.dt_value(i), -0.05)
+        << "retreat along the corridor between poses " << i << " and " << i + 1;
   }
   const int pass = scenarios::PassingIndex(b, 1);
   std::printf("confined: pass %d at t %.2f robot x %.2f speed %.2f, min surface %.2f\n", pass,
