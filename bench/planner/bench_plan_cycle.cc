@@ -523,8 +523,13 @@ void BM_PlanSolveCurvature(benchmark::State& state) {
 BENCHMARK(BM_PlanSolveCurvature)
     ->ArgsProduct({{2, 8, 16, 32}, {0, 1, 2, 3, 4, 5, 6}})
     ->Unit(benchmark::kMillisecond);
-// The other crowd sizes of BM_PlanSolveQuantile.
+// The standard sizes, then the other crowd sizes of BM_PlanSolveQuantile.
 BENCHMARK(BM_PlanCycleCeres)
+    ->DenseRange(0, 2)
+    ->Arg(4)
+    ->Arg(8)
+    ->Arg(16)
+    ->Arg(32)
     ->Arg(3)
     ->Arg(6)
     ->Arg(10)
@@ -533,8 +538,6 @@ BENCHMARK(BM_PlanCycleCeres)
     ->Arg(24)
     ->Arg(28)
     ->Unit(benchmark::kMillisecond);
-
-BENCHMARK(BM_PlanCycleCeres)->DenseRange(0, 2)->Arg(4)->Arg(8)->Arg(16)->Arg(32)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace coopnav::planner::bench
