@@ -22,8 +22,30 @@ include(CoopnavFuzzing)
 include(CoopnavDependencies)
 include(CoopnavFastddsgen)
 
-# Where the shared materials (paper, ROS 2 .msg files, pedestrian data) live: ../shared.
-set(COOPNAV_SHARED_DIR ${CMAKE_CURRENT_SOURCE_DIR}/../shared CACHE PATH "Path to shared materials")
+# Where the shared materials (paper, ROS 2 .msg files, pedestrian data) live. By default
+# ../shared beside this checkout; for a checkout cloned elsewhere (a scratch directory) the
+# environment's COOPNAV_SHARED_DIR, else ../shared beside the repository it was cloned from.
+set(_coopnav_shared_default ${CMAKE_CURRENT_SOURCE_DIR}/../shared)
+if(NOT EXISTS ${_coopnav_shared_default}/ros2_interfaces)
+  if(DEFINED ENV{COOPNAV_SHARED_DIR})
+    set(_coopnav_shared_default $ENV{COOPNAV_SHARED_DIR})
+  else()
+    execute_process(COMMAND git -C ${CMAKE_CURRENT_SOURCE_DIR} config --get remote.origin.url
+                    OUTPUT_VARIABLE _coopnav_origin OUTPUT_STRIP_TRAILING_WHITESPACE
+                    ERROR_QUIET)
+    string(REGEX REPLACE "^file://" "" _coopnav_origin "${_coopnav_origin}")
+    if(_coopnav_origin AND IS_DIRECTORY "${_coopnav_origin}"
+       AND EXISTS "${_coopnav_origin}/../shared/ros2_interfaces")
+      get_filename_component(_coopnav_shared_default "${_coopnav_origin}/../shared" ABSOLUTE)
+    endif()
+  endif()
+endif()
+set(COOPNAV_SHARED_DIR ${_coopnav_shared_default} CACHE PATH "Path to shared materials")
+if(NOT EXISTS ${COOPNAV_SHARED_DIR}/ros2_interfaces)
+  message(FATAL_ERROR "The shared materials (ros2_interfaces/, data/pedestrians/) are not at "
+                      "${COOPNAV_SHARED_DIR}: configure with -DCOOPNAV_SHARED_DIR=<dir> or set "
+                      "the environment variable COOPNAV_SHARED_DIR.")
+endif()
 
 if(COOPNAV_BUILD_TESTS)
   enable_testing()

@@ -9,7 +9,7 @@ robot:
   start_pose: [-4.0, -2.0, 0.0]
   goal_pose: [5.0, -2.0, 0.0]
 replay:
-  file: ../../../shared/data/pedestrians/biwi_hotel.txt   # relative to this file
+  file: ${COOPNAV_SHARED_DIR}/data/pedestrians/biwi_hotel.txt   # the shared materials
   window_start_s: 390.0
   window_length_s: 30.0
   window_start_jitter_s: 20.0

@@ -157,7 +157,9 @@ void CheckAgainstIdl(const std::vector<MsgFile>& msgs) {
 TEST(IdlConformance, Ros2StandardTypesMatchTheirMsgDefinitions) {
   const fs::path root = fs::path(COOPNAV_SHARED_DIR) / "ros2_interfaces";
   ASSERT_TRUE(fs::is_directory(root))
-      << root << " not found: the shared materials must sit beside the repository (../shared)";
+      << root
+      << " not found: the shared materials sit beside the repository (../shared) or where "
+         "COOPNAV_SHARED_DIR says";
   const auto msgs = FindMsgs(root);
   // The list: all of these must be present and checked.
   std::set<std::string> names;

@@ -7,6 +7,9 @@ add_library(coopnav_sim STATIC
 coopnav_common_settings(coopnav_sim)
 target_link_libraries(coopnav_sim PUBLIC coopnav_common coopnav_navigator coopnav_perception
                                          coopnav_global coopnav_crowd_import)
+# ${COOPNAV_SHARED_DIR} in a scenario file's paths, when the environment does not set it.
+target_compile_definitions(coopnav_sim PRIVATE
+                           COOPNAV_DEFAULT_SHARED_DIR="${COOPNAV_SHARED_DIR}")
 
 # --realtime: the same simulation on the DDS topics of a real robot, a separate coopnavd plans.
 add_library(coopnav_sim_dds STATIC dds_run.cc)

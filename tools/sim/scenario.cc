@@ -1,9 +1,11 @@
 #include "tools/sim/scenario.h"
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <string_view>
 
 #include "common/options.h"
 
@@ -50,8 +52,26 @@ std::vector<Vec2> ReadPoints(OptionsReader& r, const std::string& key, size_t mi
   return out;
 }
 
-std::string Resolve(const std::string& file, const std::string& base_dir) {
-  if (file.empty() || std::filesystem::path(file).is_absolute()) return file;
+constexpr std::string_view kSharedDirVariable = "${COOPNAV_SHARED_DIR}";
+
+// A file named in a scenario: relative to the scenario file, or under the shared materials when
+// it starts with ${COOPNAV_SHARED_DIR} (the environment variable of that name, else the build's
+// directory), so that a shipped scenario does not depend on where the checkout sits. Any other
+// ${...} is an error naming `key`.
+std::string Resolve(OptionsReader& r, const std::string& key, const std::string& file,
+                    const std::string& base_dir) {
+  if (file.empty()) return file;
+  if (file.rfind(kSharedDirVariable, 0) == 0) {
+    const char* from_env = std::getenv("COOPNAV_SHARED_DIR");
+    const std::string shared_dir =
+        from_env != nullptr && *from_env != '\0' ? from_env : COOPNAV_DEFAULT_SHARED_DIR;
+    return (std::filesystem::path(shared_dir).string() + file.substr(kSharedDirVariable.size()));
+  }
+  if (file.find("${") != std::string::npos) {
+    r.AddError(key, "only ${COOPNAV_SHARED_DIR}, at the start, is expanded in '" + file + "'");
+    return file;
+  }
+  if (std::filesystem::path(file).is_absolute()) return file;
   return (std::filesystem::path(base_dir) / file).lexically_normal().string();
 }
 
@@ -82,7 +102,7 @@ void ReadWorld(OptionsReader& w, const std::string& base_dir, WorldSpec* out) {
     }
   }
   if (w.Has("map_file")) {
-    out->map_file = Resolve(w.GetString("map_file"), base_dir);
+    out->map_file = Resolve(w, "map_file", w.GetString("map_file"), base_dir);
     if (!std::filesystem::exists(out->map_file)) {
       w.AddError("map_file", out->map_file + " does not exist");
     }
@@ -123,7 +143,7 @@ void ReadHuman(OptionsReader& h, HumanSpec* out) {
 
 void ReadReplay(OptionsReader& r, const std::string& base_dir, ReplaySpec* out) {
   out->enabled = true;
-  out->file = Resolve(r.GetString("file"), base_dir);
+  out->file = Resolve(r, "file", r.GetString("file"), base_dir);
   if (!out->file.empty() && !std::filesystem::exists(out->file)) {
     r.AddError("file", out->file + " does not exist");
   }

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <numbers>
 #include <random>
@@ -454,6 +455,33 @@ TEST(ScenarioLoader, ErrorsNameTheKey) {
   EXPECT_NE(e.find("bounds_m"), std::string::npos) << e;
   e = LoadError(base + "sensors:\n  laser: {beams: 1}\n");
   EXPECT_NE(e.find("sensors.laser.beams"), std::string::npos) << e;
+}
+
+TEST(ScenarioLoader, FilesUnderTheSharedMaterialsDoNotDependOnWhereTheCheckoutIs) {
+  const std::string replay =
+      "replay:\n  file: ${COOPNAV_SHARED_DIR}/data/pedestrians/biwi_hotel.txt\n"
+      "  window_start_s: 390\n  window_length_s: 30\n";
+  // Without the environment variable: the build's shared directory.
+  ASSERT_EQ(unsetenv("COOPNAV_SHARED_DIR"), 0);
+  Scenario s;
+  std::string error;
+  ASSERT_TRUE(ParseScenario(std::string(kMinimal) + replay, "t", "/nowhere", &s, &error)) << error;
+  EXPECT_EQ(s.replay.file, std::string(COOPNAV_SHARED_DIR) + "/data/pedestrians/biwi_hotel.txt");
+
+  // The environment's directory wins over the build's, so an installed tool can be pointed at
+  // the materials; a missing file is reported under its key.
+  ASSERT_EQ(setenv("COOPNAV_SHARED_DIR", "/nowhere/shared", 1), 0);
+  std::string e = LoadError(std::string(kMinimal) + replay);
+  ASSERT_EQ(unsetenv("COOPNAV_SHARED_DIR"), 0);
+  EXPECT_NE(e.find("replay.file"), std::string::npos) << e;
+  EXPECT_NE(e.find("/nowhere/shared/data/pedestrians/biwi_hotel.txt"), std::string::npos) << e;
+
+  // No other variable is expanded.
+  e = LoadError(std::string(kMinimal) +
+                "replay:\n  file: ${HOME}/hotel.txt\n  window_start_s: 0\n"
+                "  window_length_s: 30\n");
+  EXPECT_NE(e.find("replay.file"), std::string::npos) << e;
+  EXPECT_NE(e.find("only ${COOPNAV_SHARED_DIR}"), std::string::npos) << e;
 }
 
 TEST(ScenarioLoader, ShippedScenariosLoad) {
