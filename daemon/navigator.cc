@@ -33,13 +33,19 @@ planner::PlannerOptions WithLoopBudget(planner::PlannerOptions p, const LoopOpti
   return p;
 }
 
+// Perception's prediction routes people around the robot's footprint (prediction.h).
+perception::PerceptionOptions WithRobotRadius(perception::PerceptionOptions o, double radius_m) {
+  o.prediction.robot_radius_m = radius_m;
+  return o;
+}
+
 }  // namespace
 
 Navigator::Navigator(const NavigatorOptions& options, const Clock* clock, bool worker_threaded)
     : options_(options),
       clock_(clock),
       worker_threaded_(worker_threaded),
-      perception_(options.perception),
+      perception_(WithRobotRadius(options.perception, options.daemon.robot.footprint.radius_m)),
       worker_(options.global_planner, clock),
       planner_(std::make_unique<planner::CooperativePlanner>(
           options.daemon.robot, WithLoopBudget(options.planner, options.daemon.loop), clock)),

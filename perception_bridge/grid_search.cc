@@ -93,6 +93,27 @@ bool GridSearch::LineFree(int x0, int y0, int x1, int y1) const {
 }
 
 bool GridSearch::FindPath(Vec2 start, Vec2 goal, std::vector<Vec2>& path) {
+  keep_out_r2_cells_ = 0.0;
+  return Search(start, goal, path);
+}
+
+bool GridSearch::FindPath(Vec2 start, Vec2 goal, Vec2 keep_out, double keep_out_radius_m,
+                          std::vector<Vec2>& path) {
+  int kx = 0, ky = 0;
+  if (keep_out_radius_m > 0.0 && ToCell(keep_out, kx, ky)) {
+    keep_out_x_cells_ = kx;
+    keep_out_y_cells_ = ky;
+    const double r = keep_out_radius_m / res_;
+    keep_out_r2_cells_ = r * r;
+  } else {
+    keep_out_r2_cells_ = 0.0;
+  }
+  const bool found = Search(start, goal, path);
+  keep_out_r2_cells_ = 0.0;
+  return found;
+}
+
+bool GridSearch::Search(Vec2 start, Vec2 goal, std::vector<Vec2>& path) {
   path.clear();
   int sx, sy, gx, gy;
   if (!ToCell(start, sx, sy) || !ToCell(goal, gx, gy)) return false;
@@ -160,7 +181,7 @@ bool GridSearch::FindPath(Vec2 start, Vec2 goal, std::vector<Vec2>& path) {
       if (nx < 0 || ny < 0 || nx >= width_ || ny >= height_) continue;
       const size_t nc = static_cast<size_t>(ny) * width_ + nx;
       if (wall_[nc]) continue;
-      if (blocked_[nc] && !from_blocked) continue;
+      if (Blocked(nx, ny) && !from_blocked) continue;
       const float g = g_[ec] + kCost[k];
       if (visited_[nc] == search_id_ && g >= g_[nc]) continue;
       visited_[nc] = search_id_;

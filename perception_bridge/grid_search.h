@@ -34,6 +34,11 @@ class GridSearch {
   // inflated map allows. False when there is none (or no map). A start inside the inflation
   // (a person next to a wall) is allowed; a blocked goal moves to the nearest free cell.
   bool FindPath(Vec2 start, Vec2 goal, std::vector<Vec2>& path);
+  // The same, keeping every point of the route at least `keep_out_radius_m` from `keep_out`
+  // (a body that is not on the static map, such as the robot). A start inside the disc may
+  // leave it.
+  bool FindPath(Vec2 start, Vec2 goal, Vec2 keep_out, double keep_out_radius_m,
+                std::vector<Vec2>& path);
 
   // Raw (not inflated) obstacle test; outside the map counts as an obstacle.
   bool IsWall(Vec2 p) const;
@@ -44,8 +49,14 @@ class GridSearch {
   bool ToCell(Vec2 p, int& ix, int& iy) const;
   Vec2 CellCenter(int ix, int iy) const;
   bool Blocked(int ix, int iy) const {
-    return blocked_[static_cast<size_t>(iy) * width_ + ix] != 0;
+    return blocked_[static_cast<size_t>(iy) * width_ + ix] != 0 || InKeepOut(ix, iy);
   }
+  bool InKeepOut(int ix, int iy) const {
+    if (keep_out_r2_cells_ <= 0.0) return false;
+    const double dx = ix - keep_out_x_cells_, dy = iy - keep_out_y_cells_;
+    return dx * dx + dy * dy < keep_out_r2_cells_;
+  }
+  bool Search(Vec2 start, Vec2 goal, std::vector<Vec2>& path);
   bool LineFree(int x0, int y0, int x1, int y1) const;
 
   GridSearchOptions options_;
@@ -56,6 +67,8 @@ class GridSearch {
   double cos_ = 1.0, sin_ = 0.0;
   std::vector<uint8_t> wall_;
   std::vector<uint8_t> blocked_;
+  // The keep-out disc of the current search, in cell units (r2 <= 0: none).
+  double keep_out_x_cells_ = 0.0, keep_out_y_cells_ = 0.0, keep_out_r2_cells_ = 0.0;
   // Search buffers, reused.
   std::vector<float> g_;
   std::vector<int32_t> parent_;

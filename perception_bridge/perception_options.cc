@@ -101,6 +101,7 @@ PredictionOptions ReadPrediction(OptionsReader r) {
   o.interaction_range_m = r.GetDouble("interaction_range_m", 0.0, 100.0);
   o.facing_angle_rad = r.GetDouble("facing_angle_rad", 0.0, kPi);
   o.confined_width_m = r.GetDouble("confined_width_m", 0.0, 50.0);
+  o.route_around_robot_within_m = r.GetDouble("route_around_robot_within_m", 0.0, 100.0);
   for (OptionsReader g : r.ChildList("known_goals")) {
     o.known_goals.push_back({g.GetDouble("x_m", -1e6, 1e6), g.GetDouble("y_m", -1e6, 1e6)});
   }

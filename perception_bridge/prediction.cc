@@ -131,7 +131,19 @@ bool BehindRobotStrategy::Predict(const PredictionContext& ctx, const FilteredTr
     goals_.emplace_back(h.uid, *goal);
   }
   if (ctx.grid != nullptr && ctx.grid->has_map()) {
-    if (!ctx.grid->FindPath(h.pose.Position(), *goal, path_)) return false;
+    // Close to the robot the person's route passes beside it, not through it: a route through
+    // a robot that has moved aside pulled the band proposed to them into it, where the safety
+    // term held it, and the two stood off (confined corridor, seeds 1-40: the person's delay
+    // 11.6 -> 10.4 s, backward motion max 0.78 -> 0.61 m). No room beside it: they wait for
+    // it, on the route through it.
+    const Vec2 robot = ctx.robot_pose.Position();
+    const bool near = (robot - h.pose.Position()).Norm() < o_.route_around_robot_within_m;
+    const bool around = near && o_.robot_radius_m > 0.0 &&
+                        ctx.grid->FindPath(h.pose.Position(), *goal, robot,
+                                           o_.robot_radius_m + h.radius_m, path_);
+    if (!around && !ctx.grid->FindPath(h.pose.Position(), *goal, path_)) {
+      return false;
+    }
   } else {
     path_.assign({h.pose.Position(), *goal});
   }

@@ -18,7 +18,8 @@
 //      (an encounter in progress keeps it until the person walks past its goal; a person who
 //      stops during it, the robot still within interaction_range_m and between them and the
 //      goal, is waiting for the robot and keeps it too: walked on at nominal_speed_mps, not
-//      predicted standing for good)
+//      predicted standing for good); within route_around_robot_within_m of the robot the
+//      route passes beside it where there is room, not through it
 //   3. known goals configured and one of them is likely (heading within the goal cone)
 //                                                                       -> known_goals
 //   4. otherwise                                                        -> constant_velocity
@@ -63,6 +64,12 @@ struct PredictionOptions {
   double interaction_range_m = 8.0;
   double facing_angle_rad = 0.7854;  // 45 degrees
   double confined_width_m = 3.0;
+  // behind_robot: a person within this distance of the robot is routed around it (its disc, of
+  // robot_radius_m + their radius, kept out of the grid search) when there is room, and
+  // through it when there is none (they wait for it); 0 = never. Farther away the robot will
+  // have moved by the time they meet.
+  double route_around_robot_within_m = 3.0;
+  double robot_radius_m = 0.0;  // the robot profile's footprint radius: not configuration
   // known_goals
   std::vector<Vec2> known_goals;  // map frame
   double goal_cone_rad = 1.0472;  // 60 degrees: a goal farther off the heading is unlikely

@@ -734,13 +734,24 @@ bool CooperativeTerms::IsFeasible(const BandSet& bands, int poses) const {
   // standing robot would be to their prediction at that time, and the two overlap. A centre
   // inside the footprint is infeasible whatever the plan: a collision or a tracking fault that
   // no motion of the robot undoes on its own.
+  //
+  // Obstacles likewise: a surface point inside the footprint by more than kContactDepthM is a
+  // collision or a mapping fault and infeasible whatever the plan; a shallower one is contact
+  // (the robot grazing a wall, as the measured pose and footprint see it), and a plan that takes
+  // the footprint no deeper into any such point is feasible. Before, contact alone made every
+  // plan infeasible, the command stayed zero and the robot stood at the wall for good (confined
+  // corridor: a square footprint turned 0.3 rad 0.2 m from the wall, 27 s to the time limit).
+  constexpr double kContactDepthM = 0.05;
   const int n = std::min(poses, bands.num_poses());
   const double* stopped = bands.pose(0, 0);
   double t = 0.0;
   for (int i = 0; i < n; ++i) {
     const double* rp = bands.pose(0, i);
     for (const Vec2& o : data_.obstacles_in_map) {
-      if (footprint_->SignedDistance(rp, o, nullptr, nullptr) < 0.0) return false;
+      const double d = footprint_->SignedDistance(rp, o, nullptr, nullptr);
+      if (d >= 0.0) continue;
+      if (d < -kContactDepthM) return false;
+      if (i > 0 && d < footprint_->SignedDistance(stopped, o, nullptr, nullptr)) return false;
     }
     // The proposed human bands at the same time, and every human's own prediction.
     for (int a = 1; a < bands.num_agents(); ++a) {

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "tests/perception_bridge/map_fixtures.h"
 
 namespace coopnav::perception {
@@ -66,6 +69,35 @@ TEST(GridSearch, StartNextToWallIsAllowedBlockedGoalMovesUnreachableFails) {
   bad.width += 1;
   EXPECT_EQ(g.SetMap(bad), CycleStatus::kInvalidInput);
   EXPECT_TRUE(g.FindPath({2.0, 5.0}, {15.0, 5.0}, path));  // old map kept
+}
+
+// A disc kept out of the search (a body not on the map, the robot): the route passes beside
+// it, every point at least its radius from its centre, on the side with room; a disc that
+// closes the corridor leaves no route; without the disc the search is as before.
+TEST(GridSearch, KeepOutDiscIsPassedBesideOrBlocksTheCorridor) {
+  GridSearch g(GridSearchOptions{});  // corridor y in [4, 6], inflation 0.3: free y [4.3, 5.7]
+  ASSERT_EQ(g.SetMap(testing::StraightCorridor()), CycleStatus::kOk);
+  std::vector<Vec2> path;
+  const Vec2 body{8.0, 4.6};
+  ASSERT_TRUE(g.FindPath({2.0, 5.0}, {15.0, 5.0}, body, 0.6, path));
+  double closest = 1e9;
+  for (size_t i = 1; i < path.size(); ++i) {
+    const Vec2 d = path[i] - path[i - 1];
+    const int n = static_cast<int>(d.Norm() / 0.01) + 1;
+    for (int k = 0; k <= n; ++k) {
+      const Vec2 q = path[i - 1] + (static_cast<double>(k) / n) * d;
+      closest = std::min(closest, (q - body).Norm());
+      if (std::abs(q.x - body.x) < 0.01) {
+        EXPECT_GT(q.y, 5.1) << "passes left of it";
+      }
+    }
+  }
+  EXPECT_GE(closest, 0.6 - 0.05);  // the grid's cell size
+  EXPECT_TRUE(KeepsClearance(g, path, 0.25));
+
+  EXPECT_FALSE(g.FindPath({2.0, 5.0}, {15.0, 5.0}, {8.0, 5.0}, 0.8, path));
+  ASSERT_TRUE(g.FindPath({2.0, 5.0}, {15.0, 5.0}, path));
+  EXPECT_NEAR(Length(path), 13.0, 0.05);
 }
 
 TEST(GridSearch, FreeDistanceMeasuresCorridorWidth) {

@@ -75,6 +75,7 @@ TEST(PerceptionOptions, ShippedYamlEqualsStructDefaults) {
   EXPECT_DOUBLE_EQ(p.interaction_range_m, pd.interaction_range_m);
   EXPECT_DOUBLE_EQ(p.facing_angle_rad, pd.facing_angle_rad);
   EXPECT_DOUBLE_EQ(p.confined_width_m, pd.confined_width_m);
+  EXPECT_DOUBLE_EQ(p.route_around_robot_within_m, pd.route_around_robot_within_m);
   EXPECT_EQ(p.known_goals.size(), pd.known_goals.size());
   EXPECT_DOUBLE_EQ(p.goal_cone_rad, pd.goal_cone_rad);
   EXPECT_DOUBLE_EQ(p.progress_weight, pd.progress_weight);

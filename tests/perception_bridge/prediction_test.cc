@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <numbers>
 
 #include "tests/perception_bridge/map_fixtures.h"
@@ -106,6 +107,53 @@ TEST(BehindRobot, FollowsTheCorridorOnTheMap) {
     EXPECT_GE(p.pose.y, 4.3 - 1e-9);
     EXPECT_LE(p.pose.y, 5.7 + 1e-9);
   }
+}
+
+// A person close to a robot that stands aside in a corridor is predicted to walk past it where
+// there is room, not into it; farther away than route_around_robot_within_m, or without room
+// beside the robot, the route goes through where the robot is (it will have moved, or the
+// person waits for it).
+TEST(BehindRobot, RoutesBesideACloseRobotWhereThereIsRoom) {
+  PredictionOptions o;
+  o.robot_radius_m = 0.34;
+  GridSearch grid(o.grid);  // corridor y in [4, 6]: free for a person in y [4.3, 5.7]
+  ASSERT_EQ(grid.SetMap(testing::StraightCorridor()), CycleStatus::kOk);
+  auto min_distance = [](const HumanTrajectoryMsg& tr, Vec2 p) {
+    double d = 1e9;
+    for (const auto& q : tr.points) d = std::min(d, (q.pose.Position() - p).Norm());
+    return d;
+  };
+  const Vec2 robot{8.0, 4.6};  // aside, to the person's left
+  const PredictionContext ctx{Time::FromSeconds(1), {robot.x, robot.y, std::numbers::pi}, &grid};
+  FilteredTrack h = Walking(1, {6.0, 5.0}, {1.0, 0.0});
+  h.radius_m = 0.3;
+  BehindRobotStrategy near(o);
+  HumanTrajectoryMsg out;
+  ASSERT_TRUE(near.Predict(ctx, h, out));
+  EXPECT_GE(min_distance(out, robot), 0.64 - 0.05);  // radii 0.34 + 0.3, less a grid cell
+  EXPECT_GT(out.points.back().pose.x, 9.0);          // and on past it
+
+  // The same robot 3.5 m away (beyond 3 m): the route goes where the robot is now.
+  h.pose.x = 4.5;
+  BehindRobotStrategy far(o);
+  ASSERT_TRUE(far.Predict(ctx, h, out));
+  EXPECT_LT(min_distance(out, robot), 0.5);
+
+  // No room: a 0.6 m robot in the middle of the corridor (0.9 m from its centre needed, 0.7 m
+  // free); the person waits for it, on the route through it (not no prediction at all).
+  h.pose.x = 6.0;
+  const PredictionContext middle{Time::FromSeconds(1), {8.0, 5.0, std::numbers::pi}, &grid};
+  PredictionOptions wide = o;
+  wide.robot_radius_m = 0.6;
+  BehindRobotStrategy blocked(wide);
+  ASSERT_TRUE(blocked.Predict(middle, h, out));
+  EXPECT_LT(min_distance(out, {8.0, 5.0}), 0.5);
+
+  // Off (0): through the robot even when close.
+  o.route_around_robot_within_m = 0.0;
+  BehindRobotStrategy off(o);
+  ASSERT_TRUE(off.Predict(ctx, h, out));
+  EXPECT_LT(min_distance(out, robot), 0.5);
 }
 
 TEST(KnownGoals, PicksTheGoalInTheHeadingAndFollowsTheMap) {

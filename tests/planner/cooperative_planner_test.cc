@@ -244,6 +244,30 @@ TEST(CooperativePlanner, ObstacleInsideTheFootprintIsInfeasibleWithZeroCommand) 
   EXPECT_EQ(out.command_in_base, Twist2D{});
 }
 
+// The robot grazing a wall (a surface point 3 cm inside its footprint at its side, as after a
+// turn close to a wall): the plan is usable, its first poses go no deeper into that point, and
+// the robot drives on. Before, the contact alone made every plan infeasible and the robot stood
+// at the wall for good. A point 15 cm inside stays infeasible (the test above).
+TEST(CooperativePlanner, ContactWithAWallDoesNotFreezeTheRobot) {
+  Scene s;
+  const Vec2 wall_point{0.0, 0.22};  // DiffDriveRobot: radius 0.25 m
+  for (int k = -10; k <= 10; ++k) s.obstacles.push_back({wall_point.x + 0.05 * k, wall_point.y});
+  CooperativePlanner planner(scenarios::DiffDriveRobot(), TestOptions(), &kClock);
+  const PlannerOutput out = planner.Plan(s.Input());
+  ASSERT_TRUE(IsUsable(out.status)) << ToString(out.status);
+  EXPECT_GT(out.command_in_base.vx, 0.0);
+  const BandSet& b = planner.bands();
+  for (int i = 1; i < std::min(3, b.num_poses()); ++i) {
+    for (const Vec2& o : s.obstacles) {
+      const double now = std::hypot(b.pose(0, 0)[0] - o.x, b.pose(0, 0)[1] - o.y);
+      const double d = std::hypot(b.pose(0, i)[0] - o.x, b.pose(0, i)[1] - o.y);
+      if (d < 0.25) {
+        EXPECT_GE(d, now - 1e-9) << "pose " << i << ", point " << o.x;
+      }
+    }
+  }
+}
+
 // A person standing in contact with the robot (their disc overlaps its footprint by 6 cm, their
 // centre is outside it): the plan is usable and takes the robot no closer to them. Before, the
 // feasibility check failed on the overlap itself whatever the plan, the command was zero every
