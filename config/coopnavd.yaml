@@ -160,7 +160,7 @@ perception:
     confined_width_m: 3.0         # auto: free width across the person-robot line below this = confined
     # behind_robot: a person this close to the robot is routed beside it where there is room (its
     # footprint radius + theirs), not through it; 0 = never. Confined corridor seeds 1-40: the
-    # person's delay 11.6 -> 10.4 s, backward motion max 0.78 -> 0.61 m. [0, 100] m
+    # person's delay 11.6 -> 10.4 s, backward motion max 0.78 -> 0.60 m. [0, 100] m
     route_around_robot_within_m: 3.0
     known_goals: []               # list of {x_m, y_m}: goals people walk to (doors, desks)
     goal_cone_rad: 1.0472         # known_goals: goals farther off the heading (60 deg) are unlikely

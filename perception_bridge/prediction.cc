@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace coopnav::perception {
 namespace {
@@ -17,6 +18,19 @@ Duration Step(size_t k, double dt_s) {
 Vec2 Unit(Vec2 v) {
   const double n = v.Norm();
   return n > 1e-12 ? (1.0 / n) * v : Vec2{0.0, 0.0};
+}
+
+// Distance from p to the nearest point of a polyline (a point: its distance).
+double DistanceToPolyline(std::span<const Vec2> polyline, Vec2 p) {
+  double best = std::numeric_limits<double>::infinity();
+  for (size_t k = 0; k < polyline.size(); ++k) {
+    const Vec2 a = polyline[k];
+    const Vec2 ab = k + 1 < polyline.size() ? polyline[k + 1] - a : Vec2{};
+    const double len2 = ab.SquaredNorm();
+    const double f = len2 > 1e-12 ? std::clamp((p - a).Dot(ab) / len2, 0.0, 1.0) : 0.0;
+    best = std::min(best, (a + f * ab - p).Norm());
+  }
+  return best;
 }
 
 // Walking speed for strategies that move a person along a route.
@@ -131,18 +145,20 @@ bool BehindRobotStrategy::Predict(const PredictionContext& ctx, const FilteredTr
     goals_.emplace_back(h.uid, *goal);
   }
   if (ctx.grid != nullptr && ctx.grid->has_map()) {
+    if (!ctx.grid->FindPath(h.pose.Position(), *goal, path_)) return false;
     // Close to the robot the person's route passes beside it, not through it: a route through
     // a robot that has moved aside pulled the band proposed to them into it, where the safety
     // term held it, and the two stood off (confined corridor, seeds 1-40: the person's delay
-    // 11.6 -> 10.4 s, backward motion max 0.78 -> 0.61 m). No room beside it: they wait for
-    // it, on the route through it.
+    // 11.6 -> 10.4 s, backward motion max 0.78 -> 0.60 m). No room beside it: they wait for
+    // it, on the route through it. The second search only where the first route goes through
+    // the robot (a failing one explores everything reachable, up to max_expansions).
     const Vec2 robot = ctx.robot_pose.Position();
-    const bool near = (robot - h.pose.Position()).Norm() < o_.route_around_robot_within_m;
-    const bool around = near && o_.robot_radius_m > 0.0 &&
-                        ctx.grid->FindPath(h.pose.Position(), *goal, robot,
-                                           o_.robot_radius_m + h.radius_m, path_);
-    if (!around && !ctx.grid->FindPath(h.pose.Position(), *goal, path_)) {
-      return false;
+    const double keep_out_m = o_.robot_radius_m + h.radius_m;
+    if (o_.robot_radius_m > 0.0 &&
+        (robot - h.pose.Position()).Norm() < o_.route_around_robot_within_m &&
+        DistanceToPolyline(path_, robot) < keep_out_m &&
+        ctx.grid->FindPath(h.pose.Position(), *goal, robot, keep_out_m, around_)) {
+      path_.swap(around_);
     }
   } else {
     path_.assign({h.pose.Position(), *goal});

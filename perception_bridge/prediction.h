@@ -128,6 +128,7 @@ class BehindRobotStrategy final : public PredictionStrategy {
   PredictionOptions o_;
   std::vector<std::pair<uint64_t, Vec2>> goals_;
   std::vector<Vec2> path_;
+  std::vector<Vec2> around_;  // the route beside the robot
 };
 
 class KnownGoalsStrategy final : public PredictionStrategy {
