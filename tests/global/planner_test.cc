@@ -220,8 +220,11 @@ TEST(GlobalPlannerTest, PrmRoadmapKeptOnUnchangedMapAndDroppedWhenHumansChange) 
   const GlobalPlanResult again = planner.Plan({1.0, 1.0, 0.0}, {15.0, 3.0, 0.0});
   ASSERT_TRUE(again.ok()) << again.message;
   // A growing query added (grown - first) vertices; against a full roadmap a query only adds
-  // what its first solution needs (PRM*'s sampling thread makes the exact count vary).
-  EXPECT_LT(planner.roadmap_vertices() - full, (grown - first) / 3);
+  // what its first solution needs. PRM*'s sampling thread makes the exact count vary: it grows
+  // the roadmap until the querying thread sees the solution, and under load (ctest -j2 beside
+  // a build) that took 1236 vertices against a growing query's 2802 (1 run in 12 beyond a
+  // third); one that does not stop adds as many as a growing query.
+  EXPECT_LT(planner.roadmap_vertices() - full, (grown - first) / 2);
 }
 
 // The daemon hands its people over every 0.2 s. Moving people and an unchanged set of standing
