@@ -3,8 +3,10 @@
 // seconds, in the frame the owning message states (the map frame unless said otherwise).
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <span>
 
 namespace coopnav {
 
@@ -80,5 +82,25 @@ inline bool IsFinite(const Twist2D& t) {
   return std::isfinite(t.vx) && std::isfinite(t.vy) && std::isfinite(t.omega);
 }
 inline bool IsFinite(Vec2 v) { return std::isfinite(v.x) && std::isfinite(v.y); }
+
+// The point of a polyline nearest to p (the single point if it has one; p if it is empty).
+inline Vec2 NearestPointOnPolyline(std::span<const Vec2> polyline, Vec2 p) {
+  if (polyline.empty()) return p;
+  Vec2 best = polyline.front();
+  double best_d2 = (best - p).SquaredNorm();
+  for (size_t k = 1; k < polyline.size(); ++k) {
+    const Vec2 a = polyline[k - 1];
+    const Vec2 ab = polyline[k] - a;
+    const double len2 = ab.SquaredNorm();
+    const double f = len2 > 1e-12 ? std::clamp((p - a).Dot(ab) / len2, 0.0, 1.0) : 0.0;
+    const Vec2 q = a + f * ab;
+    const double d2 = (q - p).SquaredNorm();
+    if (d2 < best_d2) {
+      best_d2 = d2;
+      best = q;
+    }
+  }
+  return best;
+}
 
 }  // namespace coopnav

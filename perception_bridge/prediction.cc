@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 namespace coopnav::perception {
 namespace {
@@ -18,19 +17,6 @@ Duration Step(size_t k, double dt_s) {
 Vec2 Unit(Vec2 v) {
   const double n = v.Norm();
   return n > 1e-12 ? (1.0 / n) * v : Vec2{0.0, 0.0};
-}
-
-// Distance from p to the nearest point of a polyline (a point: its distance).
-double DistanceToPolyline(std::span<const Vec2> polyline, Vec2 p) {
-  double best = std::numeric_limits<double>::infinity();
-  for (size_t k = 0; k < polyline.size(); ++k) {
-    const Vec2 a = polyline[k];
-    const Vec2 ab = k + 1 < polyline.size() ? polyline[k + 1] - a : Vec2{};
-    const double len2 = ab.SquaredNorm();
-    const double f = len2 > 1e-12 ? std::clamp((p - a).Dot(ab) / len2, 0.0, 1.0) : 0.0;
-    best = std::min(best, (a + f * ab - p).Norm());
-  }
-  return best;
 }
 
 // Walking speed for strategies that move a person along a route.
@@ -156,7 +142,7 @@ bool BehindRobotStrategy::Predict(const PredictionContext& ctx, const FilteredTr
     const double keep_out_m = o_.robot_radius_m + h.radius_m;
     if (o_.robot_radius_m > 0.0 &&
         (robot - h.pose.Position()).Norm() < o_.route_around_robot_within_m &&
-        DistanceToPolyline(path_, robot) < keep_out_m &&
+        (NearestPointOnPolyline(path_, robot) - robot).Norm() < keep_out_m &&
         ctx.grid->FindPath(h.pose.Position(), *goal, robot, keep_out_m, around_)) {
       path_.swap(around_);
     }

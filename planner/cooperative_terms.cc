@@ -82,25 +82,6 @@ Vec2 PredictedPositionAt(Vec2 measured, std::span<const PredictedSample> path, d
   return a.position + f * (b.position - a.position);
 }
 
-Vec2 NearestPointOnPolyline(std::span<const Vec2> polyline, Vec2 p) {
-  if (polyline.empty()) return p;
-  Vec2 best = polyline.front();
-  double best_d2 = (best - p).SquaredNorm();
-  for (size_t k = 1; k < polyline.size(); ++k) {
-    const Vec2 a = polyline[k - 1];
-    const Vec2 ab = polyline[k] - a;
-    const double len2 = ab.SquaredNorm();
-    const double f = len2 > 1e-12 ? std::clamp((p - a).Dot(ab) / len2, 0.0, 1.0) : 0.0;
-    const Vec2 q = a + f * ab;
-    const double d2 = (q - p).SquaredNorm();
-    if (d2 < best_d2) {
-      best_d2 = d2;
-      best = q;
-    }
-  }
-  return best;
-}
-
 Vec2 PolylineTangentNear(std::span<const Vec2> polyline, Vec2 p) {
   Vec2 best{1.0, 0.0};
   double best_d2 = std::numeric_limits<double>::infinity();

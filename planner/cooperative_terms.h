@@ -281,8 +281,6 @@ double ProposedPaceMps(const PlannerHuman& human, double nominal_mps, double min
 // beyond the last sample extrapolated with the last segment's velocity.
 Vec2 PredictedPositionAt(Vec2 measured, std::span<const PredictedSample> path, double t_s);
 
-// The point of a polyline nearest to p (the single point if it has one).
-Vec2 NearestPointOnPolyline(std::span<const Vec2> polyline, Vec2 p);
 // Unit direction of the polyline's segment nearest to p ({1, 0} for fewer than two points).
 Vec2 PolylineTangentNear(std::span<const Vec2> polyline, Vec2 p);
 
