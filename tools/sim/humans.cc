@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
+
+#include "perception_bridge/grid_search.h"
 
 namespace coopnav::sim {
 namespace {
@@ -14,6 +17,10 @@ constexpr double kProposalMaxRegressM = 0.3;
 constexpr double kRefuseLateralSpeedMps = 0.6;
 constexpr double kMinSpeedForHeadingMps = 0.05;
 constexpr double kBodyClearanceM = 0.05;  // a person who sees the robot stops this far from it
+// A person kept back by the robot this long walks around it (a person waits a moment for a
+// robot in their way to move, then goes round), passing it at kDetourClearanceM.
+constexpr double kDetourAfterS = 1.0;
+constexpr double kDetourClearanceM = 0.08;
 
 }  // namespace
 
@@ -55,6 +62,10 @@ void SimHuman::Step(double t, double dt, const World& world, std::span<const Nei
         adopted_s_ = adopted_s;
         on_adopted_ = on_adopted;
         refuse_offset_m_ = refuse_offset;
+        blocked_s_ += dt;
+        if (blocked_s_ >= kDetourAfterS - 1e-9) DetourAround(robot, world);
+      } else {
+        blocked_s_ = 0.0;
       }
     }
   }
@@ -75,6 +86,39 @@ void SimHuman::Step(double t, double dt, const World& world, std::span<const Nei
     done_ = true;
     goal_time_s_ = t + dt;
   }
+}
+
+void SimHuman::DetourAround(const Neighbour& robot, const World& world) {
+  blocked_s_ = 0.0;  // tried again after another kDetourAfterS when there is no way round
+  perception::GridSearchOptions o;
+  o.inflation_m = spec_.radius_m + 0.02;
+  perception::GridSearch search(o);
+  std::vector<Vec2> points;
+  // The keep-out disc is the robot plus this person, so the route's centre line passes the
+  // robot's surface at kDetourClearanceM. The person stands inside it (5 cm from the robot), and
+  // a search from inside may cross it, i.e. through the robot: it starts from the disc's edge
+  // straight away from the robot instead, the person's first step (which the robot allows).
+  const double keep_out_m = robot.radius_m + spec_.radius_m + kDetourClearanceM;
+  const Vec2 away = position_ - robot.position;
+  const double distance_m = away.Norm();
+  if (distance_m < 1e-6) return;
+  const double edge_m = keep_out_m + world.grid().resolution_m;
+  const Vec2 start =
+      distance_m < edge_m ? robot.position + (edge_m / distance_m) * away : position_;
+  if (search.SetMap(world.grid()) != CycleStatus::kOk || search.IsWall(start) ||
+      !search.FindPath(start, spec_.goal_in_map, robot.position, keep_out_m, points) ||
+      points.size() < 2) {
+    return;
+  }
+  points.front() = start;
+  points.back() = spec_.goal_in_map;
+  if ((start - position_).SquaredNorm() > 1e-12) points.insert(points.begin(), position_);
+  global_ = Polyline(std::move(points));
+  global_s_ = 0.0;
+  on_adopted_ = false;
+  refuse_target_m_ = 0.0;  // the detour is its own side
+  refuse_offset_m_ = 0.0;
+  ++detours_;
 }
 
 void SimHuman::FollowPath(double t, double dt, const Neighbour& robot) {

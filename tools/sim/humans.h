@@ -12,6 +12,10 @@
 //   refusing       takes the other side: on the first proposal that asks it to move aside it
 //                  commits to the opposite lateral offset (refuse_offset_m) until the robot is
 //                  behind it (paper Fig. 1, bottom);
+//   (cooperative and refusing people see the robot: a step that would bring them within 5 cm
+//   of it, closer than they are, is not taken; after kDetourAfterS of such waiting they walk
+//   around it, on an A* route to their goal that keeps clear of the robot where there is room,
+//   as a person does around a robot that stands in their way; where there is none they wait)
 //   social_force   the social force model (social_force.h) towards a point 1 m ahead on its
 //                  path; walls, other people and the robot push it (the social term, plus the
 //                  obstacle term on every body's surface distance).
@@ -65,10 +69,13 @@ class SimHuman {
   double goal_time_s() const { return goal_time_s_; }
   double path_length_m() const { return walked_m_; }
   int proposals_adopted() const { return adopted_; }
+  int detours() const { return detours_; }  // routes taken around a robot that blocked them
   const Polyline& global_path() const { return global_; }
 
  private:
   void FollowPath(double t_s, double dt_s, const Neighbour& robot);
+  // A* from here to the goal keeping clear of the robot; replaces the global path when found.
+  void DetourAround(const Neighbour& robot, const World& world);
   void SocialForceStep(double dt_s, const World& world, std::span<const Neighbour> others,
                        const Neighbour& robot);
 
@@ -98,6 +105,8 @@ class SimHuman {
   double goal_time_s_ = 0.0;
   double walked_m_ = 0.0;
   int adopted_ = 0;
+  double blocked_s_ = 0.0;  // how long the robot has kept every step of this person back
+  int detours_ = 0;
 };
 
 }  // namespace coopnav::sim

@@ -374,17 +374,94 @@ TEST(Humans, CooperativeStopsShortOfTheRobotAPathFollowerDoesNot) {
   SimHuman blind(Walker(HumanModel::kPathFollower), Polyline({{0, 0}, {8, 0}}));
   Neighbour robot{true, {4.0, 0.0}, {}, 0.34};
   double t = 0.0;
-  for (; t < 7.0 - 1e-9; t += 0.005) {
+  // Reaches the robot at t = 1 + (4 - 0.69) = 4.31 s; waits there less than the detour delay.
+  for (; t < 5.0 - 1e-9; t += 0.005) {
     coop.Step(t, 0.005, w, {}, robot);
     blind.Step(t, 0.005, w, {}, robot);
   }
   const double surface = (coop.position() - robot.position).Norm() - 0.34 - 0.3;
   EXPECT_GE(surface, 0.05 - 1e-9);
   EXPECT_LT(surface, 0.06);
-  EXPECT_GT(blind.position().x, 5.0);
+  EXPECT_EQ(coop.detours(), 0);
   robot.position = {4.0, 2.0};  // out of the way
-  for (; t < 9.0 - 1e-9; t += 0.005) coop.Step(t, 0.005, w, {}, robot);
+  for (; t < 7.0 - 1e-9; t += 0.005) {
+    coop.Step(t, 0.005, w, {}, robot);
+    blind.Step(t, 0.005, w, {}, {true, {4.0, 0.0}, {}, 0.34});
+  }
+  EXPECT_GT(blind.position().x, 5.0);  // walked through the robot
   EXPECT_GT(coop.position().x, 4.5);
+  EXPECT_EQ(coop.detours(), 0);  // walked on along its own path
+}
+
+// Surface distance from a person to the robot (radii 0.3 and 0.34).
+double Surface(const SimHuman& h, const Neighbour& robot) {
+  return (h.position() - robot.position).Norm() - 0.34 - 0.3;
+}
+
+// A robot that keeps standing in a cooperative person's way: after 1 s of waiting 5 cm short
+// the person walks round it to their goal, never closer than the 5 cm they stopped at.
+TEST(Humans, CooperativeWalksAroundARobotThatKeepsStandingInTheWay) {
+  const World w = OpenWorld();
+  SimHuman coop(Walker(HumanModel::kCooperative), Polyline({{0, 0}, {8, 0}}));
+  const Neighbour robot{true, {4.0, 0.0}, {}, 0.34};
+  double t = 0.0;
+  double closest = 1e9;
+  double waited_s = 0.0;
+  for (; t < 15.0 && !coop.done(); t += 0.005) {
+    coop.Step(t, 0.005, w, {}, robot);
+    closest = std::min(closest, Surface(coop, robot));
+    if (t > 1.0 && coop.velocity().Norm() < 1e-9) waited_s += 0.005;
+  }
+  EXPECT_TRUE(coop.done());
+  EXPECT_EQ(coop.detours(), 1);
+  EXPECT_GE(closest, 0.05 - 1e-9);
+  EXPECT_NEAR(waited_s, 1.0, 0.02);
+  EXPECT_NEAR(coop.position().x, 6.0, 1e-6);  // its goal
+  // Round the robot costs little more than the 6 m of the straight walk.
+  EXPECT_GT(coop.path_length_m(), 6.0);
+  EXPECT_LT(coop.path_length_m(), 7.0);
+}
+
+// The confined corridor's squeeze (1.7 m wide, the robot 0.27 m off the centre towards one
+// wall): the person passes on the other side with centimetres to spare, as a person squeezes
+// past; where the robot stands in the middle of a 1.2 m corridor there is no way round and the
+// person keeps waiting 5 cm short.
+TEST(Humans, CooperativeSqueezesPastWhereThereIsRoomAndWaitsWhereThereIsNone) {
+  auto corridor = [](double half_width_m) {
+    WorldSpec spec;
+    spec.min_corner_in_map = {-1, -2};
+    spec.max_corner_in_map = {9, 2};
+    spec.rectangles = {{{-1, -2}, {9, -half_width_m}}, {{-1, half_width_m}, {9, 2}}};
+    World w;
+    std::string error;
+    EXPECT_TRUE(w.Build(spec, &error)) << error;
+    return w;
+  };
+  {
+    const World w = corridor(0.85);
+    HumanSpec spec = Walker(HumanModel::kCooperative);
+    spec.start_in_map = {0.0, 0.1};
+    spec.goal_in_map = {8.0, 0.1};
+    SimHuman coop(spec, Polyline({spec.start_in_map, spec.goal_in_map}));
+    const Neighbour robot{true, {4.0, -0.27}, {}, 0.34};
+    double closest = 1e9;
+    for (double t = 0.0; t < 20.0 && !coop.done(); t += 0.005) {
+      coop.Step(t, 0.005, w, {}, robot);
+      closest = std::min(closest, Surface(coop, robot));
+    }
+    EXPECT_TRUE(coop.done());
+    EXPECT_EQ(coop.detours(), 1);
+    EXPECT_GE(closest, 0.05 - 1e-9);
+  }
+  {
+    const World w = corridor(0.6);
+    SimHuman coop(Walker(HumanModel::kCooperative), Polyline({{0, 0}, {8, 0}}));
+    const Neighbour robot{true, {4.0, 0.0}, {}, 0.34};
+    for (double t = 0.0; t < 10.0; t += 0.005) coop.Step(t, 0.005, w, {}, robot);
+    EXPECT_FALSE(coop.done());
+    EXPECT_EQ(coop.detours(), 0);
+    EXPECT_NEAR(Surface(coop, robot), 0.05, 0.01);
+  }
 }
 
 TEST(Humans, SocialForcePersonAvoidsAStandingRobot) {
