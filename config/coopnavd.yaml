@@ -549,6 +549,17 @@ planner:
       weight: 20.0
       threshold: 1.5              # [0, 100]
 
+    # Speed and separation: the robot's speed limit falls from the profile's forward limit
+    # beyond far_distance_m of a person to near_speed_mps within near_distance_m (surface
+    # distances at the same time; r = above(|v_R|, limit(d))), so it passes people slowly.
+    # Without it a converged band that keeps its distance passes at full speed.
+    passing_speed:
+      enabled: false
+      weight: 20.0
+      near_distance_m: 0.45       # [0, 10] m (the intimate zone, docs/evaluation.md)
+      far_distance_m: 1.2         # [0, 20] m, > near_distance_m (the personal zone)
+      near_speed_mps: 0.3         # [0, 10] m/s; capped at the profile's forward limit
+
     visibility:                   # CoHAN: above(|bearing|, fov/2, eps) * max(0, 1 - d / range)
       enabled: false
       weight: 10.0                # (not in the table)

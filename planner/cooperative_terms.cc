@@ -18,6 +18,7 @@
 #include "planner/terms/human_start_acceleration_term.h"
 #include "planner/terms/human_velocity_term.h"
 #include "planner/terms/kinematics_term.h"
+#include "planner/terms/passing_speed_term.h"
 #include "planner/terms/relative_velocity_term.h"
 #include "planner/terms/robot_acceleration_term.h"
 #include "planner/terms/robot_goal_acceleration_term.h"
@@ -145,6 +146,13 @@ CooperativeTerms::CooperativeTerms(const TermsOptions& terms,
       terms_.human_acceleration.max_linear_mps2, terms_.human_acceleration.max_angular_radps2, eps);
   directional_ = Make<DirectionalTerm>(terms_.directional.threshold_per_s, eps);
   relative_velocity_ = Make<RelativeVelocityTerm>(terms_.relative_velocity.threshold, eps);
+  {
+    const auto& ps = terms_.passing_speed;
+    const double far_speed = rv.max_forward_mps;
+    passing_speed_ = Make<PassingSpeedTerm>(
+        footprint_->circumscribed_radius_m(), terms_.human_radius_m, ps.near_distance_m,
+        ps.far_distance_m, std::min(ps.near_speed_mps, far_speed), far_speed, eps);
+  }
   visibility_ =
       Make<VisibilityTerm>(terms_.visibility.field_of_view_rad, terms_.visibility.range_m, eps);
   // The shared terms above went to owned_ through Make; keep them for the object's life.
@@ -418,6 +426,9 @@ void CooperativeTerms::AddSocialTerms(const BandGraph& graph, Problem& problem, 
       problem.AddTerm(directional_, o.directional.weight, {r0, r1, t, h0, h1, t});
     if (o.relative_velocity.enabled) {
       problem.AddTerm(relative_velocity_, o.relative_velocity.weight, {r0, r1, t, h0, h1, t});
+    }
+    if (o.passing_speed.enabled) {
+      problem.AddTerm(passing_speed_, o.passing_speed.weight, {r0, r1, t, h0, h1, t});
     }
   }
   for (int i = 1; i < n; ++i) {

@@ -227,6 +227,7 @@ class CooperativeTerms final : public BandTermProvider {
   const Term* human_acceleration_ = nullptr;
   const Term* directional_ = nullptr;
   const Term* relative_velocity_ = nullptr;
+  const Term* passing_speed_ = nullptr;
   const Term* visibility_ = nullptr;
   RobotStartAccelerationTerm* robot_start_ = nullptr;
   RobotGoalAccelerationTerm* robot_goal_ = nullptr;

@@ -18,6 +18,7 @@ add_library(coopnav_planner_terms STATIC
   ${CMAKE_CURRENT_LIST_DIR}/human_start_acceleration_term.cc
   ${CMAKE_CURRENT_LIST_DIR}/human_velocity_term.cc
   ${CMAKE_CURRENT_LIST_DIR}/kinematics_term.cc
+  ${CMAKE_CURRENT_LIST_DIR}/passing_speed_term.cc
   ${CMAKE_CURRENT_LIST_DIR}/relative_velocity_term.cc
   ${CMAKE_CURRENT_LIST_DIR}/robot_acceleration_term.cc
   ${CMAKE_CURRENT_LIST_DIR}/robot_goal_acceleration_term.cc

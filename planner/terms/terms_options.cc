@@ -121,6 +121,17 @@ TermsOptions ReadTermsOptions(OptionsReader& reader) {
     v.threshold = r.GetDouble("threshold", 0.0, 100.0);
   }
   {
+    OptionsReader r = reader.Child("passing_speed");
+    auto& v = o.passing_speed;
+    ReadEnabledWeight(r, &v.enabled, &v.weight);
+    v.near_distance_m = r.GetDouble("near_distance_m", 0.0, 10.0);
+    v.far_distance_m = r.GetDouble("far_distance_m", 0.0, 20.0);
+    v.near_speed_mps = r.GetDouble("near_speed_mps", 0.0, 10.0);
+    if (v.far_distance_m <= v.near_distance_m) {
+      r.AddError("far_distance_m", "must be greater than near_distance_m");
+    }
+  }
+  {
     OptionsReader r = reader.Child("visibility");
     auto& v = o.visibility;
     ReadEnabledWeight(r, &v.enabled, &v.weight);

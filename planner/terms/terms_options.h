@@ -127,6 +127,17 @@ struct TermsOptions {
     double threshold = 1.5;
     friend bool operator==(const RelativeVelocity&, const RelativeVelocity&) = default;
   } relative_velocity;
+  // Speed and separation (passing_speed_term.h): the robot's speed limit falls from its
+  // forward limit (the profile's, filled in by CooperativePlanner) beyond far_distance_m to
+  // near_speed_mps within near_distance_m of a person (surface distances).
+  struct PassingSpeed {
+    bool enabled = false;
+    double weight = 20.0;
+    double near_distance_m = 0.45;
+    double far_distance_m = 1.2;
+    double near_speed_mps = 0.3;
+    friend bool operator==(const PassingSpeed&, const PassingSpeed&) = default;
+  } passing_speed;
   struct Visibility {
     bool enabled = false;
     double weight = 10.0;

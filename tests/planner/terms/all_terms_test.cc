@@ -28,6 +28,7 @@
 #include "planner/terms/human_start_acceleration_term.h"
 #include "planner/terms/human_velocity_term.h"
 #include "planner/terms/kinematics_term.h"
+#include "planner/terms/passing_speed_term.h"
 #include "planner/terms/relative_velocity_term.h"
 #include "planner/terms/robot_acceleration_term.h"
 #include "planner/terms/robot_goal_acceleration_term.h"
@@ -120,6 +121,10 @@ std::vector<std::unique_ptr<Term>> AllTerms() {
                                         ttc.threshold_s, ttc.alpha, ttc.graze_band, eps));
   t.push_back(std::make_unique<DirectionalTerm>(o.directional.threshold_per_s, eps));
   t.push_back(std::make_unique<RelativeVelocityTerm>(o.relative_velocity.threshold, eps));
+  const auto& ps = o.passing_speed;
+  t.push_back(std::make_unique<PassingSpeedTerm>(kCircle.circumscribed_radius_m(),
+                                                 o.human_radius_m, ps.near_distance_m,
+                                                 ps.far_distance_m, ps.near_speed_mps, 0.7, eps));
   t.push_back(
       std::make_unique<VisibilityTerm>(o.visibility.field_of_view_rad, o.visibility.range_m, eps));
   return t;

@@ -38,6 +38,7 @@ TEST(TermsOptions, ShippedConfigEqualsTheStructDefaults) {
   EXPECT_DOUBLE_EQ(o.kinematics.weight, 1000.0);
   EXPECT_DOUBLE_EQ(o.robot_footprint.radius_m, 0.34);
   EXPECT_FALSE(o.relative_velocity.enabled);
+  EXPECT_FALSE(o.passing_speed.enabled);
 }
 
 // The shipped file's text with one replacement.
@@ -54,6 +55,15 @@ TEST(TermsOptions, OutOfRangeValueIsReportedWithItsKey) {
   ReadTermsOptions(r);
   const std::string err = FinishError(r);
   EXPECT_NE(err.find("time_to_collision.threshold_s"), std::string::npos) << err;
+}
+
+TEST(TermsOptions, PassingSpeedRampMustRiseWithDistance) {
+  OptionsReader r =
+      OptionsReader::FromString(ShippedWith("far_distance_m: 1.2", "far_distance_m: 0.45"));
+  ReadTermsOptions(r);
+  const std::string err = FinishError(r);
+  EXPECT_NE(err.find("passing_speed.far_distance_m"), std::string::npos) << err;
+  EXPECT_NE(err.find("greater than near_distance_m"), std::string::npos) << err;
 }
 
 TEST(TermsOptions, UnknownKeyIsReported) {

@@ -18,6 +18,7 @@ coopnav_add_test(NAME planner_terms_test
     ${_terms_test_dir}/human_velocity_term_test.cc
     ${_terms_test_dir}/kinematics_term_test.cc
     ${_terms_test_dir}/penalties_test.cc
+    ${_terms_test_dir}/passing_speed_term_test.cc
     ${_terms_test_dir}/relative_velocity_term_test.cc
     ${_terms_test_dir}/robot_acceleration_term_test.cc
     ${_terms_test_dir}/robot_goal_acceleration_term_test.cc
