@@ -77,6 +77,22 @@ approach_guard:
   step_s: 0.05                              # its time step [0.005, 0.5] s
   min_surface_distance_m: 0.2               # [0, 2] m
 
+# When the planner has no usable plan (infeasible, no global path) while a tracked person is in
+# contact with the robot, the robot backs away from them at speed_mps instead of standing still
+# (daemon/make_room.h): a person standing in a doorway blocks the global path, the planner
+# rejects plans deeper into a contact, and a person waiting for the robot to move would face a
+# robot that never does. Not into a wall, not towards another person in contact. Off: measured
+# (lockstep seeds 1-40, with the shipped planner) it ends such stand-offs (door seed 33: backed
+# away, the person passed) but the simulated people already walk round a standing robot, and it
+# added backward motion (confined corridor max 0.16 -> 0.30 m) and a door time-out (37 vs 38
+# of 40); docs/planner.md. [static]
+make_room:
+  enabled: false
+  contact_m: 0.15                           # surface distance of a contact [0, 1] m
+  speed_mps: 0.1                            # [0.01, 1] m/s (capped by the profile's limits)
+  horizon_s: 1.0                            # the motion checked against walls [0.1, 10] s
+  wall_clearance_m: 0.05                    # [0, 1] m
+
 navigation:                                 # [dynamic] every key of this section
   goal_tolerance_m: 0.2
   goal_yaw_tolerance_rad: 0.3
@@ -345,7 +361,14 @@ planner:
     dt_hysteresis_s: 0.1        # resize outside dt_ref +- this [0, dt_ref) s
     min_dt_s: 0.01              # lower bound of every interval [0.001, dt_ref - hysteresis) s
     outer_iterations: 4         # resize + rebuild + inner LM (paper / references: 4) [1, 50]
-    inner_iterations: 5         # LM iterations per outer iteration (5) [1, 200]
+    # LM iterations per outer iteration [1, 200]. 20, not the paper's / references' 5: with 5
+    # the closed loop acts on a band far from its optimum (a solve stops earlier once
+    # converged, relative_cost_tolerance). Lockstep seeds 1-40, with passing_speed on, 5 -> 20:
+    # confined corridor 40/40 both, the person's delay 10.4 -> 2.0 s, backward max 0.60 ->
+    # 0.16 m; corridor delay 3.9 -> 0.45 s, min 0.624 -> 0.605 m, backward max 0.21 -> 0.07 m;
+    # door 38/40 both; open area mean of the minima 0.44 -> 0.41 m (docs/planner.md). The
+    # benchmarks' standard problem P(h) keeps 5 (issue 3's definition).
+    inner_iterations: 20
     budget_ms: 50.0             # wall-clock budget of one cycle [1, 1000] ms
     cruise_speed_mps: 0.7       # spacing of a new robot band; capped at the robot's max speed
     reinit_goal_moved_m: 1.0    # re-initialise the robot band when the local goal jumps [0.01, 100]
@@ -552,9 +575,11 @@ planner:
     # Speed and separation: the robot's speed limit falls from the profile's forward limit
     # beyond far_distance_m of a person to near_speed_mps within near_distance_m (surface
     # distances at the same time; r = above(|v_R|, limit(d))), so it passes people slowly.
-    # Without it a converged band that keeps its distance passes at full speed.
+    # Without it a converged band (20 inner iterations) that keeps its distance passes at full
+    # speed: the head-on snapshot's band passed the person at 0.76 m/s, with it at 0.37 m/s
+    # (planner_behaviour_test).
     passing_speed:
-      enabled: false
+      enabled: true
       weight: 20.0
       near_distance_m: 0.45       # [0, 10] m (the intimate zone, docs/evaluation.md)
       far_distance_m: 1.2         # [0, 20] m, > near_distance_m (the personal zone)

@@ -114,6 +114,12 @@ DaemonOptions ReadDaemonOptions(OptionsReader& root, const std::string& config_d
   o.approach_guard.horizon_s = g.GetDouble("horizon_s", 0.1, 10.0);
   o.approach_guard.step_s = g.GetDouble("step_s", 0.005, 0.5);
   o.approach_guard.min_surface_distance_m = g.GetDouble("min_surface_distance_m", 0.0, 2.0);
+  OptionsReader m = root.Child("make_room");
+  o.make_room.enabled = m.GetBool("enabled");
+  o.make_room.contact_m = m.GetDouble("contact_m", 0.0, 1.0);
+  o.make_room.speed_mps = m.GetDouble("speed_mps", 0.01, 1.0);
+  o.make_room.horizon_s = m.GetDouble("horizon_s", 0.1, 10.0);
+  o.make_room.wall_clearance_m = m.GetDouble("wall_clearance_m", 0.0, 1.0);
 
   OptionsReader n = root.Child("navigation");
   o.navigation.goal_tolerance_m = n.GetDouble("goal_tolerance_m", 0.01, 5.0);

@@ -7,6 +7,7 @@
 #include "common/options.h"
 #include "common/robot_profile.h"
 #include "daemon/approach_guard.h"
+#include "daemon/make_room.h"
 #include "daemon/input_freshness.h"
 #include "daemon/nav_state_machine.h"
 #include "transport/participant.h"
@@ -52,6 +53,7 @@ struct DaemonOptions {
   // this factor (0.05..1), e.g. a slow mode near a crowd, switchable at run time (SIGHUP).
   double max_speed_scale = 1.0;
   ApproachGuardOptions approach_guard;  // approach_guard: (approach_guard.h)
+  MakeRoomOptions make_room;            // make_room: (make_room.h)
   NavStateOptions navigation;
   std::string robot_profile_name = "pr2";
   std::string robot_profiles_dir = "robots";

@@ -292,6 +292,23 @@ const TickOutput& Navigator::TickCommand(Time now) {
     command = guarded.command;
     last_guard_scale_ = guarded.scale;
   }
+  // No plan, a person in contact: back away from them (make_room.h) rather than stand still.
+  if (!usable && state_.has_goal() && have_odom_ && options_.daemon.make_room.enabled) {
+    guard_humans_.clear();
+    for (const auto& t : perception_.tracks()) {
+      assert(guard_humans_.size() < guard_humans_.capacity());
+      guard_humans_.push_back({t.pose.Position(), t.velocity_mps, t.radius_m});
+    }
+    const MakeRoomResult room =
+        MakeRoom(options_.daemon.make_room, robot_pose_, options_.daemon.robot.footprint.radius_m,
+                 options_.daemon.robot.drive == DriveType::kOmnidirectional, guard_humans_,
+                 perception_.local_obstacles().points_in_map());
+    if (room.active) {
+      command = limiter_.Limit(room.command, last_command_, dt_s).command;
+      reason += reason.empty() ? "making room for a person in contact"
+                               : "; making room for a person in contact";
+    }
+  }
   last_command_ = command;
   out_.command = command;
 

@@ -114,7 +114,7 @@ struct CycleOptions {
   double dt_hysteresis_s = 0.1;
   double min_dt_s = 0.01;  // lower bound on every interval
   int outer_iterations = 4;
-  int inner_iterations = 5;
+  int inner_iterations = 20;  // the paper's 5 is far from converged (config/coopnavd.yaml)
   Duration budget = Duration::FromMilliseconds(50.0);
   double cruise_speed_mps = 0.7;  // spacing of a freshly initialised robot band
   double max_speed_mps = 0.7;

@@ -42,6 +42,10 @@ PlannerOptions BenchOptions(int humans) {
   o.cycle.max_humans_in_band = std::clamp(humans, 0, CycleOptions::kMaxHumansInBand);
   o.cycle.human_band_radius_m = 1000.0;  // P(h): all h people (4-9 m away) in bands
   o.cycle.budget = Duration::Max();
+  // P(h) is defined at 4 outer x 5 inner (issue 3, the paper's count); the shipped 20 inner
+  // iterations are BM_PlanCycleShipped.
+  o.cycle.outer_iterations = 4;
+  o.cycle.inner_iterations = kIterations / 4;
   return o;
 }
 
@@ -80,6 +84,15 @@ void BM_PlanCycle(benchmark::State& state) {
   PlanCycle(state, BenchOptions(static_cast<int>(state.range(0))));
 }
 BENCHMARK(BM_PlanCycle)->DenseRange(0, 2)->Arg(4)->Arg(8)->Arg(16)->Arg(32)->Unit(benchmark::kMillisecond);
+
+// The same cycle with the shipped iteration count (config/coopnavd.yaml: 4 outer x 20 inner,
+// each inner solve stopping early once converged).
+void BM_PlanCycleShipped(benchmark::State& state) {
+  PlannerOptions o = BenchOptions(static_cast<int>(state.range(0)));
+  o.cycle.inner_iterations = CycleOptions{}.inner_iterations;
+  PlanCycle(state, o);
+}
+BENCHMARK(BM_PlanCycleShipped)->DenseRange(0, 2)->Arg(4)->Arg(8)->Arg(16)->Arg(32)->Unit(benchmark::kMillisecond);
 
 // BM_PlanCycleVariant/h/d/k: BM_PlanCycle with damping d (0 identity, 1 diagonal, 2 hybrid, 3
 // Ceres's Jacobi-scaled) and keep_damping k (0, 1): the damping choices measured in

@@ -131,7 +131,7 @@ struct TermsOptions {
   // forward limit (the profile's, filled in by CooperativePlanner) beyond far_distance_m to
   // near_speed_mps within near_distance_m of a person (surface distances).
   struct PassingSpeed {
-    bool enabled = false;
+    bool enabled = true;
     double weight = 20.0;
     double near_distance_m = 0.45;
     double far_distance_m = 1.2;

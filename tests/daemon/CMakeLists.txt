@@ -1,4 +1,4 @@
-foreach(t approach_guard command_limiter fixed_rate_loop nav_state_machine input_freshness
+foreach(t approach_guard command_limiter fixed_rate_loop make_room nav_state_machine input_freshness
           systemd_notify working_sleeper loop_timing malloc_policy
           daemon_options)
   coopnav_add_test(NAME daemon_${t}_test SOURCES ${t}_test.cc LIBS coopnav_daemon_core)

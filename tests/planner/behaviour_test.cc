@@ -98,11 +98,13 @@ TEST(Behaviour, CorridorHeadOnRobotKeepsRightAndSlowsWhilePassing) {
   for (int i = 0; i < b.num_poses(1); ++i) {
     EXPECT_GE(scenarios::SurfaceDistance(b, 1, i, kRobotRadius, kHumanRadius), 0.6) << "pose " << i;
   }
-  // Passing (closest approach): below cruise speed.
+  // Passing (closest approach): clearly below cruise speed (the passing_speed term's limit at
+  // the passing distance; 0.37 m/s measured, where the converged band without the term passed
+  // at 0.76, above the limit).
   const int pass = scenarios::PassingIndex(b, 1);
   ASSERT_GT(pass, 0);
   ASSERT_LT(pass, b.num_poses() - 1);
-  EXPECT_LT(scenarios::Speed(b, 0, pass), kCruise);
+  EXPECT_LT(scenarios::Speed(b, 0, pass), 0.8 * kCruise);
   EXPECT_GT(scenarios::MinY(b, 0), -1.1 + kRobotRadius);  // and not into the wall
 }
 

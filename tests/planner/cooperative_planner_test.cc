@@ -78,7 +78,7 @@ TEST(PlannerOptions, ShippedConfigEqualsTheStructDefaults) {
   EXPECT_EQ(c.solver.ordering, dc.solver.ordering);
   // Spot checks against the documented values.
   EXPECT_EQ(o.cycle.outer_iterations, 4);
-  EXPECT_EQ(o.cycle.inner_iterations, 5);
+  EXPECT_EQ(o.cycle.inner_iterations, 20);
   EXPECT_EQ(o.cycle.max_humans_in_band, 8);
   EXPECT_DOUBLE_EQ(o.terms.directional.threshold_per_s, 1.0);
 }

@@ -38,7 +38,7 @@ TEST(TermsOptions, ShippedConfigEqualsTheStructDefaults) {
   EXPECT_DOUBLE_EQ(o.kinematics.weight, 1000.0);
   EXPECT_DOUBLE_EQ(o.robot_footprint.radius_m, 0.34);
   EXPECT_FALSE(o.relative_velocity.enabled);
-  EXPECT_FALSE(o.passing_speed.enabled);
+  EXPECT_TRUE(o.passing_speed.enabled);
 }
 
 // The shipped file's text with one replacement.
