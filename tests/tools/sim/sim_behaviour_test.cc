@@ -208,6 +208,9 @@ TEST(ConfinedCorridor, CooperativeLetsThePersonPassSoonerThanReactive) {
   RunConfinedCorridor(/*check_backward=*/false);
 }
 
+// [session 11 (20 inner LM iterations, passing_speed), seeds 1-20: success 20/20, backward max
+// 0.156 m (0.42 m in session 10), 7 seeds above 0.1 m (every seed before), the person's delay
+// 2.27 s vs 29.52 s reactive. Still DISABLED_ for the backward motion.]
 TEST(ConfinedCorridor, DISABLED_CooperativeYieldsWithoutBackingUp) {
   RunConfinedCorridor(/*check_backward=*/true);
 }
@@ -243,7 +246,10 @@ TEST(ConfinedCorridor, DISABLED_CooperativeYieldsWithoutBackingUp) {
 // robot outside the door whenever the person is in it in 20/20, path ratio max 1.078; seed 8
 // times out. Their full pace while slowed (min_pace_fraction 1): 20/20 but path ratio 1.157 and
 // the robot in the door with the person in seed 14.]
-TEST(Door, DISABLED_RobotWaitsOutsideWhileThePersonPasses) {
+// [session 11 (20 inner LM iterations, passing_speed), seeds 1-20: success 20/20, no collision,
+// path ratio max 1.063: enabled. Seeds 21-40 of `coopnav sim`: 18/20 (23 and 33 stand before
+// the door after the person has passed).]
+TEST(Door, RobotWaitsOutsideWhileThePersonPasses) {
   constexpr double kWallMinX = 2.9, kWallMaxX = 3.1, kDoorHalfWidth = 0.5;
   int successes = 0;
   Stats ratio;
@@ -288,6 +294,8 @@ TEST(Door, DISABLED_RobotWaitsOutsideWhileThePersonPasses) {
 // every run below 0.6 m).]
 // [session 9 (own pace): success 20/20, no collision, min surface 0.050 m, mean of the minima
 // 0.450 m.]
+// [session 11 (20 inner LM iterations, passing_speed): success 20/20, no collision, min surface
+// 0.051 m, mean of the minima 0.394 m (seeds 1-40: 0.408 m). Still DISABLED_: distance < 0.6 m.]
 TEST(OpenArea, DISABLED_TwoPeopleIncludingRefusals) {
   int successes = 0, refusing_seeds = 0;
   Stats min_d;
