@@ -216,15 +216,21 @@ TEST(GlobalPlannerTest, PrmRoadmapKeptOnUnchangedMapAndDroppedWhenHumansChange) 
   o.roadmap_max_vertices = 1;
   planner.set_planner_options(o);
   ASSERT_TRUE(planner.Plan({1.0, 2.2, 0.0}, {15.0, 2.2, 0.0}).ok());
-  const size_t full = planner.roadmap_vertices();
-  const GlobalPlanResult again = planner.Plan({1.0, 1.0, 0.0}, {15.0, 3.0, 0.0});
-  ASSERT_TRUE(again.ok()) << again.message;
   // A growing query added (grown - first) vertices; against a full roadmap a query only adds
   // what its first solution needs. PRM*'s sampling thread makes the exact count vary: it grows
   // the roadmap until the querying thread sees the solution, and under load (ctest -j2 beside
-  // a build) that took 1236 vertices against a growing query's 2802 (1 run in 12 beyond a
-  // third); one that does not stop adds as many as a growing query.
-  EXPECT_LT(planner.roadmap_vertices() - full, (grown - first) / 2);
+  // a build) one query took 1236 vertices against a growing query's 2802, another (session 11,
+  // a fresh CI clone) 2071 of 2802. One that does not stop adds as many as a growing query
+  // every time, so the fewest of three queries is what is compared: a loaded scheduler has to
+  // delay all three to fail it.
+  size_t fewest = static_cast<size_t>(-1);
+  for (int k = 0; k < 3; ++k) {
+    const size_t before = planner.roadmap_vertices();
+    const GlobalPlanResult again = planner.Plan({1.0, 1.0, 0.0}, {15.0, 3.0, 0.0});
+    ASSERT_TRUE(again.ok()) << again.message;
+    fewest = std::min(fewest, planner.roadmap_vertices() - before);
+  }
+  EXPECT_LT(fewest, (grown - first) / 2);
 }
 
 // The daemon hands its people over every 0.2 s. Moving people and an unchanged set of standing
