@@ -158,6 +158,14 @@ const TickOutput& Navigator::CompleteTick() {
   return out_;
 }
 
+void Navigator::FillGuardHumans() {
+  guard_humans_.clear();
+  for (const auto& t : perception_.tracks()) {
+    assert(guard_humans_.size() < guard_humans_.capacity());  // max_humans caps the tracks
+    guard_humans_.push_back({t.pose.Position(), t.velocity_mps, t.radius_m});
+  }
+}
+
 const TickOutput& Navigator::TickCommand(Time now) {
   assert(!plan_message_due_ && "CompleteTick() was not called after the previous TickCommand()");
   ++cycles_;
@@ -283,22 +291,14 @@ const TickOutput& Navigator::TickCommand(Time now) {
   // person it tracks (approach_guard.h). Scaling down is braking, which the limiter never bounds.
   last_guard_scale_ = 1.0;
   if (usable) {
-    guard_humans_.clear();
-    for (const auto& t : perception_.tracks()) {
-      assert(guard_humans_.size() < guard_humans_.capacity());  // max_humans caps the tracks
-      guard_humans_.push_back({t.pose.Position(), t.velocity_mps, t.radius_m});
-    }
+    FillGuardHumans();
     const ApproachGuard::Result guarded = guard_.Guard(command, robot_pose_, guard_humans_);
     command = guarded.command;
     last_guard_scale_ = guarded.scale;
   }
   // No plan, a person in contact: back away from them (make_room.h) rather than stand still.
   if (!usable && state_.has_goal() && have_odom_ && options_.daemon.make_room.enabled) {
-    guard_humans_.clear();
-    for (const auto& t : perception_.tracks()) {
-      assert(guard_humans_.size() < guard_humans_.capacity());
-      guard_humans_.push_back({t.pose.Position(), t.velocity_mps, t.radius_m});
-    }
+    FillGuardHumans();
     const MakeRoomResult room =
         MakeRoom(options_.daemon.make_room, robot_pose_, options_.daemon.robot.footprint.radius_m,
                  options_.daemon.robot.drive == DriveType::kOmnidirectional, guard_humans_,

@@ -92,6 +92,8 @@ class Navigator {
 
  private:
   void FillStatus(Time now, const std::string& reason);
+  // guard_humans_ from the current tracks (the approach guard's and make_room's view of people).
+  void FillGuardHumans();
 
   NavigatorOptions options_;
   const Clock* clock_;

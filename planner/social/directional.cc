@@ -26,11 +26,8 @@ RelativeVelocityMeasure ComputeRelativeVelocityMeasure(Vec2 c, Vec2 v_robot, Vec
   const Vec2 v = v_robot - v_human;
   const double u = v.Dot(c);
   const double closing = u > 0.0 ? u : 0.0;
-  const double speed_sq = v_robot.SquaredNorm();
-  const double delta = kSmoothSpeedDeltaMps;
-  const double smooth_norm = std::sqrt(speed_sq + delta * delta);
-  const double speed = smooth_norm - delta;
-  const Vec2 d_speed = (1.0 / smooth_norm) * v_robot;
+  Vec2 d_speed;
+  const double speed = SmoothSpeed(v_robot, &d_speed);
   const double numer = closing + speed + 1.0;
   const double dist_raw = c.Norm();
   const bool floored = dist_raw <= kMinCentreDistanceM;

@@ -16,10 +16,21 @@
 // measures stay finite when the centres coincide.
 #pragma once
 
+#include <cmath>
+
 #include "common/geometry.h"
 #include "planner/social/social_constants.h"
 
 namespace coopnav::planner::social {
+
+// The smooth speed sqrt(|v|^2 + delta^2) - delta (delta = kSmoothSpeedDeltaMps) and its gradient
+// v / sqrt(|v|^2 + delta^2) w.r.t. v: differentiable at a standing agent.
+inline double SmoothSpeed(Vec2 v, Vec2* d_v) {
+  const double smooth_norm =
+      std::sqrt(v.SquaredNorm() + kSmoothSpeedDeltaMps * kSmoothSpeedDeltaMps);
+  *d_v = (1.0 / smooth_norm) * v;
+  return smooth_norm - kSmoothSpeedDeltaMps;
+}
 
 struct DirectionalMeasure {
   double value = 0.0;

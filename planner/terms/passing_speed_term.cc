@@ -3,14 +3,11 @@
 #include <cassert>
 #include <cmath>
 
+#include "planner/social/directional.h"
 #include "planner/terms/pair_motion.h"
 #include "planner/terms/penalties.h"
 
 namespace coopnav::planner {
-namespace {
-constexpr double kSpeedDelta = 0.01;  // m/s: smooth |v_R| (differentiable at standstill)
-constexpr double kMinCentreM = 1e-9;  // coincident centres: no direction to move apart
-}  // namespace
 
 PassingSpeedTerm::PassingSpeedTerm(double robot_radius_m, double human_radius_m,
                                    double near_distance_m, double far_distance_m,
@@ -43,15 +40,16 @@ bool PassingSpeedTerm::Evaluate(const double* const* parameters, double* residua
   const double centre = m.c.Norm();
   double d_allow = 0.0;
   const double allow = AllowedSpeed(centre - reach_m_, &d_allow);
-  const double smooth_norm = std::sqrt(m.v_robot.SquaredNorm() + kSpeedDelta * kSpeedDelta);
-  const double speed = smooth_norm - kSpeedDelta;
+  Vec2 d_speed;
+  const double speed = social::SmoothSpeed(m.v_robot, &d_speed);
   double k = 0.0;
   residuals[0] = PenaltyAbove(speed, allow, epsilon_, &k);
   if (k == 0.0) return true;
-  // r = speed - allow + eps: d r / d v_R = v_R / smooth_norm, d r / d C = -d_allow C / |C|.
-  const Vec2 d_v_robot = (k / smooth_norm) * m.v_robot;
-  const Vec2 d_c = centre > kMinCentreM ? (-k * d_allow / centre) * m.c : Vec2{0.0, 0.0};
-  WritePairMotionRow(m, d_c, d_v_robot, Vec2{0.0, 0.0}, jacobians, 0);
+  // r = speed - allow + eps: d r / d v_R = d speed / d v_R, d r / d C = -d_allow C / |C| (zero
+  // for coincident centres, social_constants.h; the ramp is flat there anyway).
+  const Vec2 d_c =
+      centre > social::kMinCentreDistanceM ? (-k * d_allow / centre) * m.c : Vec2{0.0, 0.0};
+  WritePairMotionRow(m, d_c, k * d_speed, Vec2{0.0, 0.0}, jacobians, 0);
   return true;
 }
 
