@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <string>
 
 #include "tools/report/render.h"
 
@@ -67,6 +69,29 @@ std::string FormatRunTable(const report::Metrics& m, const sim::RunResult& resul
   row("overruns", "%.0f", static_cast<double>(m.overruns));
   if (result.stats.wall_contacts > 0)
     row("wall_contacts (steps)", "%.0f", result.stats.wall_contacts);
+  // Which model each person drew for this seed (a cooperative person may refuse, per seed):
+  // what the numbers above are to be read against.
+  // Per person up to kListed people, else the count of each model (a replayed crowd).
+  constexpr size_t kListed = 6;
+  if (!result.log.humans.empty()) {
+    std::string people;
+    if (result.log.humans.size() <= kListed) {
+      for (const report::HumanInfo& h : result.log.humans) {
+        if (!people.empty()) people += ", ";
+        people += std::to_string(h.track_id) + " " + h.model;
+      }
+    } else {
+      std::map<std::string, int> count;
+      for (const report::HumanInfo& h : result.log.humans) ++count[h.model];
+      for (const auto& [model, n] : count) {
+        if (!people.empty()) people += ", ";
+        people += std::to_string(n) + " " + model;
+      }
+    }
+    std::snprintf(line, sizeof line, "  %-22s ", "people");
+    s += line;
+    s += people + "\n";
+  }
   return s;
 }
 

@@ -201,6 +201,17 @@ void SimHuman::SocialForceStep(double dt, const World& world, std::span<const Ne
   position_ = self.position;
 }
 
+size_t SimHuman::ProposalPartBeforeGoal(std::span<const Vec2> band) const {
+  const double end_s = global_.length();
+  const Vec2 goal = global_.At(end_s);
+  const Vec2 tangent = global_.Tangent(end_s);
+  for (size_t i = 0; i < band.size(); ++i) {
+    const double s = global_.Project(band[i], global_s_ - 1.0, global_s_ + 10.0);
+    if (s >= end_s - 1e-6 && (band[i] - goal).Dot(tangent) >= 0.0) return i;
+  }
+  return band.size();
+}
+
 void SimHuman::OnProposal(double now_s, std::span<const Vec2> band,
                           std::span<const double> band_times_s, const Neighbour& robot,
                           const World& world) {
@@ -237,8 +248,16 @@ void SimHuman::OnProposal(double now_s, std::span<const Vec2> band,
   }
   // cooperative: is the proposal reasonable?
   if ((band.front() - position_).Norm() > kProposalMaxStartGapM) return;
+  // A person walks a proposal towards their goal, not past it: the planner predicts them at
+  // constant velocity beyond a goal it does not know, and a person adopting that band walked
+  // on to its end (through the map's bounds) and back (door seed 1: 7.5 m of the 7.5 m
+  // "detour" counted against the robot). The band ends where it reaches the goal.
+  band = band.first(ProposalPartBeforeGoal(band));
+  band_times_s = band_times_s.first(band.size());
+  if (band.size() < 2) return;
   double band_length = 0.0;
   for (size_t i = 0; i < band.size(); ++i) {
+    if (world.Blocked(band[i])) return;  // inside a wall or outside the map
     if (world.Distance(band[i], spec_.radius_m) < 0.5 * spec_.radius_m) return;
     const double s = global_.Project(band[i], global_s_ - 1.0, global_s_ + 10.0);
     if (std::abs(global_.Lateral(band[i], s)) > kProposalMaxDeviationM) return;

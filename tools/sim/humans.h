@@ -73,6 +73,9 @@ class SimHuman {
   const Polyline& global_path() const { return global_; }
 
  private:
+  // How many of the band's first points lie before the person's goal (the rest are beyond
+  // the end of its path, along its last direction).
+  size_t ProposalPartBeforeGoal(std::span<const Vec2> band) const;
   void FollowPath(double t_s, double dt_s, const Neighbour& robot);
   // A* from here to the goal keeping clear of the robot; replaces the global path when found.
   void DetourAround(const Neighbour& robot, const World& world);

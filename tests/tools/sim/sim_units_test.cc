@@ -365,6 +365,45 @@ TEST(Humans, CooperativeFollowsTheProposalsTiming) {
   EXPECT_NEAR(coop.position().x, 3.0, 0.05);
 }
 
+// The planner predicts a person at constant velocity, beyond a goal it does not know: a
+// cooperative person follows such a proposal to their goal and stops there, instead of walking
+// on to the band's end and back (which counted 2-7 m of "detour" against the robot at the door).
+// A proposal through the map's edge is not reasonable at all.
+TEST(Humans, CooperativeFollowsAProposalToItsGoalNotPastIt) {
+  const World w = OpenWorld();  // bounds +-10 m
+  const Neighbour robot{true, {-5.0, 5.0}, {}, 0.34};
+  HumanSpec spec = Walker(HumanModel::kCooperative);
+  spec.start_delay_s = 0.0;
+  SimHuman coop(spec, Polyline({{0, 0}, {6, 0}}));
+  double t = 0.0;
+  for (; t < 2.0 - 1e-9; t += 0.005) coop.Step(t, 0.005, w, {}, robot);
+  ASSERT_NEAR(coop.position().x, 2.0, 1e-6);
+  // 1 m/s along the path, 0.2 m to its left, for 7 s: 3 m beyond the goal.
+  std::vector<Vec2> band;
+  std::vector<double> times;
+  for (int i = 0; i <= 10; ++i) {
+    band.push_back({2.0 + 0.7 * i, i == 0 ? 0.0 : 0.2});
+    times.push_back(t + 0.7 * i);
+  }
+  coop.OnProposal(t, band, times, robot, w);
+  ASSERT_EQ(coop.proposals_adopted(), 1);
+  for (; t < 14.0; t += 0.005) coop.Step(t, 0.005, w, {}, robot);
+  EXPECT_TRUE(coop.done());
+  EXPECT_NEAR(coop.position().x, 6.0, 0.05);
+  EXPECT_NEAR(coop.position().y, 0.0, 0.05);
+  EXPECT_LT(coop.path_length_m(), 6.0 + 0.1);  // the 0.2 m step aside and back, no more
+  EXPECT_LT(coop.goal_time_s(), 6.2);
+
+  // The same proposal 6 m further on, through the map's edge at x = 10: not adopted.
+  SimHuman other(spec, Polyline({{0, 0}, {12, 0}}));
+  for (double u = 0.0; u < 8.0 - 1e-9; u += 0.005) other.Step(u, 0.005, w, {}, robot);
+  ASSERT_NEAR(other.position().x, 8.0, 1e-6);
+  std::vector<Vec2> edge = band;
+  for (Vec2& p : edge) p.x += 6.0;
+  other.OnProposal(8.0, edge, times, robot, w);
+  EXPECT_EQ(other.proposals_adopted(), 0);
+}
+
 // A cooperative person sees the robot: walking its path into a standing robot it stops 5 cm
 // short and goes on once the robot has moved; a path follower (the paper's teleport
 // controller) stays blind and walks through.
