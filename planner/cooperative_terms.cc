@@ -83,6 +83,14 @@ Vec2 PredictedPositionAt(Vec2 measured, std::span<const PredictedSample> path, d
   return a.position + f * (b.position - a.position);
 }
 
+// Pass right (PassRightShift): full shift until the person is kPassFullUntilM behind the
+// via-point, none from kPassNoneFromM behind: the robot keeps right through the pass and
+// returns after it.
+constexpr double kPassFullUntilM = -1.0;
+constexpr double kPassNoneFromM = -2.0;
+constexpr double kTowardsMps = 0.2;  // walking towards the robot at least this fast
+constexpr double kCosHeadOn = 0.9;
+
 Vec2 PolylineTangentNear(std::span<const Vec2> polyline, Vec2 p) {
   Vec2 best{1.0, 0.0};
   double best_d2 = std::numeric_limits<double>::infinity();
@@ -169,6 +177,8 @@ CooperativeTerms::CooperativeTerms(const TermsOptions& terms,
   pose_nearest_.assign(
       static_cast<size_t>(max_agents_) * max_poses_ * std::max(options_.obstacles_per_pose, 1), -1);
   human_slots_.reserve(max_agents_);
+  pass_committed_.reserve(max_agents_);
+  pass_committed_next_.reserve(max_agents_);
   pair_active_.assign(static_cast<size_t>(max_agents_) * max_agents_, 0);
 }
 
@@ -177,6 +187,45 @@ CooperativeTerms::~CooperativeTerms() = default;
 template <typename T, typename... Args>
 T* CooperativeTerms::Make(Args&&... args) {
   return owned_.New<T>(std::forward<Args>(args)...);
+}
+
+void CooperativeTerms::SetCycleData(const CooperativeCycleData& data) {
+  data_ = data;
+  pass_committed_next_.clear();
+  if (options_.pass_right_m > 0.0 && !data_.local_path_in_map.empty()) {
+    const Vec2 robot = data_.local_path_in_map.front();
+    const Vec2 tangent = PolylineTangentNear(data_.local_path_in_map, robot);
+    const Vec2 right{tangent.y, -tangent.x};
+    for (const PlannerHuman& h : data_.humans) {
+      if (pass_committed_next_.size() == pass_committed_next_.capacity()) break;
+      const Vec2 d = h.pose_in_map.Position() - robot;
+      const double along = d.Dot(tangent);
+      const bool kept = IsPassCommitted(h.id) && along > kPassNoneFromM;
+      const bool fresh = along > 0.0 && std::abs(d.Dot(right)) <= kPassLaneHalfWidthM &&
+                         WalksHeadOn(h, tangent);
+      if (kept || fresh) pass_committed_next_.push_back(h.id);
+    }
+  }
+  pass_committed_.swap(pass_committed_next_);
+}
+
+bool CooperativeTerms::IsPassCommitted(uint64_t id) const {
+  return std::find(pass_committed_.begin(), pass_committed_.end(), id) != pass_committed_.end();
+}
+
+bool CooperativeTerms::WalksHeadOn(const PlannerHuman& h, Vec2 tangent) {
+  const Vec2 v{h.velocity_in_map.vx, h.velocity_in_map.vy};
+  if (v.Dot(tangent) > -kTowardsMps) return false;
+  // Head-on only: the predicted walk and the tracked velocity within ~25 degrees of straight
+  // against the path (as cycle.cc's IsHeadOn). A person crossing or turning has a side
+  // already (the door: through it and on to the robot's right; keeping right there, door
+  // seeds 1-20: 11 successes instead of 16; on the predicted walk alone 15 but a 1.26 path
+  // ratio; with the velocity too 14, path ratio <= 1.12).
+  if (!h.predicted_path.empty()) {
+    const Vec2 walk = h.predicted_path.back().position - h.pose_in_map.Position();
+    if (walk.Dot(tangent) > -kCosHeadOn * walk.Norm()) return false;
+  }
+  return v.Dot(tangent) <= -kCosHeadOn * v.Norm();
 }
 
 void CooperativeTerms::SetBandScales(double robot_band_scale, double human_band_scale) {
@@ -537,12 +586,6 @@ void CooperativeTerms::Update(const CycleInput& /*input*/, const BandGraph& grap
 
 Vec2 CooperativeTerms::PassRightShift(const BandGraph& graph, Vec2 via, int pose,
                                       double pass_right_m) const {
-  // Full shift until the person is kPassFullUntilM behind the via-point, none from
-  // kPassNoneFromM behind: the robot keeps right through the pass and returns after it.
-  constexpr double kPassFullUntilM = -1.0;
-  constexpr double kPassNoneFromM = -2.0;
-  constexpr double kTowardsMps = 0.2;  // walking towards the robot at least this fast
-  constexpr double kCosHeadOn = 0.9;
   const Vec2 tangent = PolylineTangentNear(data_.local_path_in_map, via);
   const Vec2 right{tangent.y, -tangent.x};
   double fade = 0.0;  // the nearest-to-pass person's (1 until they are by)
@@ -551,18 +594,7 @@ Vec2 CooperativeTerms::PassRightShift(const BandGraph& graph, Vec2 via, int pose
     const int idx = human_slots_[a - 1].input_index;
     if (idx < 0) continue;
     const PlannerHuman& h = data_.humans[idx];
-    const Vec2 v{h.velocity_in_map.vx, h.velocity_in_map.vy};
-    if (v.Dot(tangent) > -kTowardsMps) continue;
-    // Head-on only: the predicted walk and the tracked velocity within ~25 degrees of straight
-    // against the path (as cycle.cc's IsHeadOn). A person crossing or turning has a side
-    // already (the door: through it and on to the robot's right; keeping right there, door
-    // seeds 1-20: 11 successes instead of 16; on the predicted walk alone 15 but a 1.26 path
-    // ratio; with the velocity too 14, path ratio <= 1.12).
-    if (!h.predicted_path.empty()) {
-      const Vec2 walk = h.predicted_path.back().position - h.pose_in_map.Position();
-      if (walk.Dot(tangent) > -kCosHeadOn * walk.Norm()) continue;
-    }
-    if (v.Dot(tangent) > -kCosHeadOn * v.Norm()) continue;
+    if (!IsPassCommitted(h.id) && !WalksHeadOn(h, tangent)) continue;
     const Vec2 at =
         PredictedPositionAt(h.pose_in_map.Position(), h.predicted_path, grid_times_[pose]);
     const double lateral = (at - via).Dot(right);  // to the right of the path; < 0: left

@@ -132,7 +132,8 @@ class CooperativeTerms final : public BandTermProvider {
   CooperativeTerms(const CooperativeTerms&) = delete;
   CooperativeTerms& operator=(const CooperativeTerms&) = delete;
 
-  void SetCycleData(const CooperativeCycleData& data) { data_ = data; }
+  // Also updates the pass commitments (PassRightShift): once per cycle.
+  void SetCycleData(const CooperativeCycleData& data);
   void SetBandScales(double robot_band_scale, double human_band_scale);
 
   void AddTerms(const BandGraph& graph, Problem& problem) override;
@@ -202,6 +203,10 @@ class CooperativeTerms final : public BandTermProvider {
   void FindNearestObstacles(const BandSet& bands);
   void UpdateMovingObstacles(const BandGraph& graph);
   int FindInput(uint64_t id) const;
+  // Walks head-on towards the robot, against the local path's direction `tangent`: tracked
+  // velocity towards it at kTowardsMps or more, velocity and predicted walk within ~25 degrees.
+  static bool WalksHeadOn(const PlannerHuman& h, Vec2 tangent);
+  bool IsPassCommitted(uint64_t id) const;
   // Smallest surface distance of human bands k and l over their common poses 1.. .
   double PairDistance(const BandSet& bands, int k, int l) const;
 
@@ -240,6 +245,15 @@ class CooperativeTerms final : public BandTermProvider {
   std::vector<ViaSlot> via_slots_;
   std::vector<MovingSlot> moving_slots_;
   std::vector<HumanSlot> human_slots_;
+  // Pass commitments: the track ids of the people who walked head-on towards the robot in its
+  // lane at some cycle and are not yet 2 m behind it. They keep counting for pass_right_m
+  // whatever their heading now: a person who follows the proposal (steps aside, slows down)
+  // is no longer head-on, and when the shift went with it the robot returned to the path,
+  // which was then asked of the people again; in the open area the via-points' shift was on
+  // and off from cycle to cycle and the robot threaded between a pair, who split round it
+  // (seed 19: 6 cm). Capacity max_agents (reserved, no allocation).
+  std::vector<uint64_t> pass_committed_;
+  std::vector<uint64_t> pass_committed_next_;
   struct PairSlot {
     HumanHumanSafetyTerm* term = nullptr;
     int agent_k = 0;

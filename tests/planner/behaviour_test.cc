@@ -188,6 +188,37 @@ TEST(Behaviour, OpenAreaPeopleRightOfThePathArePassedOnTheirLeft) {
   ExpectOpenAreaPass(-0.3, -1.0, /*left=*/false);
 }
 
+// Keeping right is a commitment: a person who walked head-on towards the robot and now steps
+// aside (following the proposal, so no longer head-on) is still passed on the right. Without
+// it the robot went back to its path as soon as the person turned, and in the open area the
+// via-points' shift was on and off from cycle to cycle (lockstep open area seed 19: the robot
+// threaded between a pair, who split round it at 6 cm). The same planner first sees the person
+// head-on, then 0.1 s later stepping to the robot's left at 30 degrees; a fresh planner sees
+// only the second snapshot.
+TEST(Behaviour, RobotKeepsRightOfAPersonWhoStepsAside) {
+  Scene s;
+  s.robot_velocity = {0.7, 0.0, 0.0};
+  s.walkers.push_back(Walker{1, {6.0, 0.0}, {-1.0, 0.0}, kHumanRadius});
+  CooperativePlanner committed(scenarios::DiffDriveRobot(), TestOptions(), &kClock);
+  ASSERT_TRUE(IsUsable(PlanSnapshot(committed, s).status));
+  const Time later = Time::FromSeconds(100.1);
+  s.robot = {0.07, 0.0, 0.0};
+  s.walkers[0] = Walker{1, {5.9, 0.0}, {-std::cos(0.52), std::sin(0.52)}, kHumanRadius};
+  const PlannerInput turned = s.Input(later);
+  PlannerOutput out;
+  for (int k = 0; k < kSnapshotCycles; ++k) out = committed.Plan(turned);
+  ASSERT_TRUE(IsUsable(out.status)) << ToString(out.status);
+  CooperativePlanner fresh(scenarios::DiffDriveRobot(), TestOptions(), &kClock);
+  for (int k = 0; k < kSnapshotCycles; ++k) out = fresh.Plan(turned);
+  ASSERT_TRUE(IsUsable(out.status)) << ToString(out.status);
+  const double kept = scenarios::MinY(committed.bands(), 0);
+  const double alone = scenarios::MinY(fresh.bands(), 0);
+  std::printf("right-most robot pose: %.3f m committed, %.3f m fresh\n", kept, alone);
+  SCOPED_TRACE(Describe(committed.bands()));
+  EXPECT_LT(kept, -0.15);  // -0.22 m measured, 0.00 fresh
+  EXPECT_LT(kept, alone - 0.15);
+}
+
 TEST(Behaviour, ConfinedCorridorRobotYieldsWithoutBackingUp) {
   // 1.6 m: too narrow to pass side by side at 0.6 m; the robot has to make room.
   Scene s = Corridor(1.6);
