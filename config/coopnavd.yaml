@@ -337,6 +337,15 @@ planner:
   # passing left of them all is 0.5 m shorter there is no shift. Open area seeds 1-20: mean min
   # surface 0.36 -> 0.41 m, people's mean delay 5.4 -> 3.6 s. [0, 2] m
   pass_right_m: 0.45
+  # A band that drifts back slower than this on average over its next second is not commanded
+  # backwards (the robot stands instead): the forward-drive preference is a soft penalty, and
+  # a band that waits while a person comes towards it keeps a creep of a few cm/s away from
+  # them. A backward first step of a band that then goes forward, or a real move back, is
+  # commanded (planner/robot_command.h). Lockstep seeds 1-40, 0 -> 0.08: confined corridor
+  # backward max 0.17 -> 0.10 m (mean 0.08 -> 0.04), door backward max 1.69 -> 0.55 m, 39/40
+  # both. Every backward command below 0.08 m/s suppressed instead stalled the PR2 before the
+  # door (seeds 3, 10, 19 of 1-20). 0 = off. [0, 0.5] m/s
+  backward_creep_mps: 0.08
   max_tracked_humans: 64        # input buffers sized for this many humans [1, 10000]
   # A human that comes without a predicted path gets a constant-velocity one:
   prediction_horizon_s: 5.0     # [0.5, 30] s (the references' 5 s)

@@ -6,6 +6,8 @@
 #include <cstring>
 #include <string>
 
+#include "planner/robot_command.h"
+
 namespace coopnav::planner {
 
 const char* ToString(EffortPreset preset) {
@@ -93,26 +95,6 @@ CycleOptions ReadCycleOptions(OptionsReader& r) {
   return o;
 }
 
-// Velocity of the robot between two band poses, in the frame of the first (vx forward, vy
-// left); a differential-drive robot moves along its heading (vy = 0, signed speed).
-Twist2D PairVelocityInBase(const double* p0, const double* p1, double dt, bool holonomic) {
-  dt = std::max(dt, 1e-6);
-  const double dx = p1[0] - p0[0];
-  const double dy = p1[1] - p0[1];
-  const double c = std::cos(p0[2]);
-  const double s = std::sin(p0[2]);
-  const double forward = c * dx + s * dy;
-  Twist2D v;
-  if (holonomic) {
-    v.vx = forward / dt;
-    v.vy = (-s * dx + c * dy) / dt;
-  } else {
-    v.vx = (forward >= 0.0 ? 1.0 : -1.0) * std::hypot(dx, dy) / dt;
-  }
-  v.omega = NormalizeAngle(p1[2] - p0[2]) / dt;
-  return v;
-}
-
 bool AllFinite(const PlannerInput& input) {
   if (!IsFinite(input.robot_pose_in_map) || !IsFinite(input.robot_velocity_in_base) ||
       !IsFinite(input.goal_in_map)) {
@@ -156,6 +138,7 @@ PlannerOptions ReadPlannerOptions(OptionsReader& r) {
                                {"within_person", Problem::Curvature::kWithinAgent}});
   o.obstacle_crossing_radius_m = r.GetDouble("obstacle_crossing_radius_m", 0.0, 1.0);
   o.pass_right_m = r.GetDouble("pass_right_m", 0.0, 2.0);
+  o.backward_creep_mps = r.GetDouble("backward_creep_mps", 0.0, 0.5);
   o.max_tracked_humans = static_cast<int>(r.GetInt("max_tracked_humans", 1, 10000));
   o.prediction_horizon_s = r.GetDouble("prediction_horizon_s", 0.5, 30.0);
   o.prediction_samples = static_cast<int>(r.GetInt("prediction_samples", 1, 100));
@@ -290,15 +273,9 @@ void CooperativePlanner::BuildLocalPath(const PlannerInput& input) {
 }
 
 Twist2D CooperativePlanner::CommandFromBand() const {
-  const BandSet& bands = cycle_->bands();
-  if (bands.num_poses() < 2) return {};
-  const bool holonomic = options_.terms.robot_model == RobotDriveModel::kHolonomic;
-  Twist2D v = PairVelocityInBase(bands.pose(0, 0), bands.pose(0, 1), bands.dt_value(0), holonomic);
-  const VelocityLimits& l = robot_.limits;
-  v.vx = std::clamp(v.vx, -l.max_backward_mps, l.max_forward_mps);
-  v.vy = holonomic ? std::clamp(v.vy, -l.max_lateral_mps, l.max_lateral_mps) : 0.0;
-  v.omega = std::clamp(v.omega, -l.max_angular_radps, l.max_angular_radps);
-  return v;
+  return RobotCommandFromBand(cycle_->bands(),
+                              options_.terms.robot_model == RobotDriveModel::kHolonomic,
+                              robot_.limits, options_.backward_creep_mps);
 }
 
 PlannerOutput CooperativePlanner::Plan(const PlannerInput& input) {

@@ -62,6 +62,11 @@ struct PlannerOptions {
       Problem::Curvature::kWithinAgentWhenSeparated;
   double obstacle_crossing_radius_m = 0.04;  // see CooperativeTermsOptions
   double pass_right_m = 0.45;                // see CooperativeTermsOptions
+  // A band that drifts back slower than this on average over its next second is not commanded
+  // backwards (vx = 0): the forward-drive preference is a soft (quadratic) penalty, so a band
+  // that waits while a person approaches keeps a creep of a few cm/s away from them, which
+  // over seconds of waiting adds up. 0 = off.
+  double backward_creep_mps = 0.08;
   int max_tracked_humans = 64;        // buffers sized for this many input humans
   double prediction_horizon_s = 5.0;  // constant-velocity prediction when a human has none
   int prediction_samples = 10;

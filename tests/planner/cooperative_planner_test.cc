@@ -46,6 +46,7 @@ TEST(PlannerOptions, ShippedConfigEqualsTheStructDefaults) {
   EXPECT_EQ(o.human_pair_hysteresis_m, d.human_pair_hysteresis_m);
   EXPECT_EQ(o.obstacle_crossing_radius_m, d.obstacle_crossing_radius_m);
   EXPECT_EQ(o.pass_right_m, d.pass_right_m);
+  EXPECT_EQ(o.backward_creep_mps, d.backward_creep_mps);
   EXPECT_EQ(o.max_tracked_humans, d.max_tracked_humans);
   EXPECT_EQ(o.prediction_horizon_s, d.prediction_horizon_s);
   EXPECT_EQ(o.prediction_samples, d.prediction_samples);

@@ -13,3 +13,6 @@ coopnav_add_test(NAME planner_cooperative_planner_test
 coopnav_add_test(NAME planner_allocation_test
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/planner_allocation_test.cc
   LIBS coopnav_planner)
+coopnav_add_test(NAME planner_robot_command_test
+  SOURCES ${CMAKE_CURRENT_LIST_DIR}/robot_command_test.cc
+  LIBS coopnav_planner)
