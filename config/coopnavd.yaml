@@ -169,6 +169,13 @@ perception:
     dt_s: 0.1                     # spacing of predicted points; <= horizon_s
     static_speed_mps: 0.1         # slower: the person stands still
     min_turn_rate_radps: 0.05     # constant velocity: an arc above this turn rate, else a line
+    # Constant velocity: the turn rate of a turning person decays as exp(-t / this), so the
+    # predicted heading changes by at most turn rate x this; 0 = the full arc. Off: lockstep
+    # seeds 1-40, 1 s made the open area's mean of the minima 0.42 -> 0.50 m (closest 0.24 m,
+    # a person stepping aside was predicted a quarter circle across the robot's path), but the
+    # door's person, who does turn through the door, was predicted straight on: the person's
+    # delay 2.8 -> 4.6 s and path ratios up to 1.31 (2.5 s and 5 s: 37/40). [0, 60] s
+    turn_time_constant_s: 0.0
     nominal_speed_mps: 1.0        # speed given to a standing person sent along a route
     behind_distance_m: 3.0        # behind_robot: goal this far behind the robot, seen from the person
     interaction_range_m: 8.0      # auto: behind_robot only for people this close

@@ -96,6 +96,7 @@ PredictionOptions ReadPrediction(OptionsReader r) {
   o.dt_s = r.GetDouble("dt_s", 0.01, 5.0);
   o.static_speed_mps = r.GetDouble("static_speed_mps", 0.0, 2.0);
   o.min_turn_rate_radps = r.GetDouble("min_turn_rate_radps", 0.0, 10.0);
+  o.turn_time_constant_s = r.GetDouble("turn_time_constant_s", 0.0, 60.0);
   o.nominal_speed_mps = r.GetDouble("nominal_speed_mps", 0.1, 3.0);
   o.behind_distance_m = r.GetDouble("behind_distance_m", 0.0, 50.0);
   o.interaction_range_m = r.GetDouble("interaction_range_m", 0.0, 100.0);

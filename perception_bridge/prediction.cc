@@ -88,6 +88,8 @@ bool ConstantVelocityStrategy::Predict(const PredictionContext& /*ctx*/, const F
   const double th0 = standing ? h.pose.theta : std::atan2(h.velocity_mps.y, h.velocity_mps.x);
   const double w = h.turn_rate_radps;
   const bool arc = !standing && std::abs(w) >= o_.min_turn_rate_radps;
+  const double tau = o_.turn_time_constant_s;
+  Vec2 at = h.pose.Position();  // the decaying turn's integrated position
   for (size_t k = 0; k < n; ++k) {
     const double t = static_cast<double>(k) * o_.dt_s;
     TrajectoryPointMsg& p = out.points[k];
@@ -95,6 +97,24 @@ bool ConstantVelocityStrategy::Predict(const PredictionContext& /*ctx*/, const F
     if (standing) {
       p.pose = h.pose;
       p.velocity = {};
+    } else if (arc && tau > 0.0) {
+      // Heading th0 + w tau (1 - exp(-t / tau)); the position integrated by the midpoint rule
+      // from the previous point (kSubsteps per interval: < 1 mm off over 5 s at 1 rad/s).
+      constexpr int kSubsteps = 8;
+      auto heading = [&](double u) { return th0 + w * tau * (1.0 - std::exp(-u / tau)); };
+      if (k == 0) {
+        at = h.pose.Position();
+      } else {
+        const double h_s = o_.dt_s / kSubsteps;
+        for (int j = 0; j < kSubsteps; ++j) {
+          const double th_mid = heading(t - o_.dt_s + (j + 0.5) * h_s);
+          at = at + (v * h_s) * Vec2{std::cos(th_mid), std::sin(th_mid)};
+        }
+      }
+      const double th = heading(t);
+      const double w_t = w * std::exp(-t / tau);
+      p.pose = {at.x, at.y, NormalizeAngle(th)};
+      p.velocity = {v * std::cos(th), v * std::sin(th), w_t};
     } else if (arc) {
       const double th = th0 + w * t;
       p.pose = {h.pose.x + v / w * (std::sin(th) - std::sin(th0)),

@@ -58,6 +58,12 @@ struct PredictionOptions {
   double dt_s = 0.1;                  // spacing of predicted points
   double static_speed_mps = 0.1;      // slower: the person stands still
   double min_turn_rate_radps = 0.05;  // constant velocity: arc above, straight line below
+  // Constant velocity: a turning person finishes their turn, the turn rate decaying as
+  // exp(-t / this), so the heading changes by at most turn rate x this (0 = a full arc at the
+  // measured turn rate over the whole horizon). A person stepping aside turns at 0.3-0.6 rad/s
+  // for a second; the full arc predicted them walking a quarter circle or more, across the
+  // robot's path, and the band proposed to them followed it (open area, docs/planner.md).
+  double turn_time_constant_s = 0.0;
   double nominal_speed_mps = 1.0;     // walking speed when a strategy moves a standing person
   // behind_robot
   double behind_distance_m = 3.0;  // goal this far behind the robot, away from the person

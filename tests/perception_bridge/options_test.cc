@@ -70,6 +70,7 @@ TEST(PerceptionOptions, ShippedYamlEqualsStructDefaults) {
   EXPECT_DOUBLE_EQ(p.dt_s, pd.dt_s);
   EXPECT_DOUBLE_EQ(p.static_speed_mps, pd.static_speed_mps);
   EXPECT_DOUBLE_EQ(p.min_turn_rate_radps, pd.min_turn_rate_radps);
+  EXPECT_DOUBLE_EQ(p.turn_time_constant_s, pd.turn_time_constant_s);
   EXPECT_DOUBLE_EQ(p.nominal_speed_mps, pd.nominal_speed_mps);
   EXPECT_DOUBLE_EQ(p.behind_distance_m, pd.behind_distance_m);
   EXPECT_DOUBLE_EQ(p.interaction_range_m, pd.interaction_range_m);

@@ -58,6 +58,43 @@ TEST(ConstantVelocity, ArcWhenTurning) {
   EXPECT_NEAR(At(out, 3.0).pose.y, 0.0, 1e-12);
 }
 
+// With turn_time_constant_s the person finishes their turn: heading th0 + w tau (1 - e^-t/tau),
+// at most w tau off the start; a very long time constant is the full arc again.
+TEST(ConstantVelocity, ATurnDecaysWithTheTurnTimeConstant) {
+  PredictionOptions o;
+  o.turn_time_constant_s = 1.0;
+  ConstantVelocityStrategy s(o);
+  FilteredTrack h = Walking(1, {0.0, 0.0}, {1.0, 0.0});
+  h.turn_rate_radps = 0.5;
+  HumanTrajectoryMsg out;
+  ASSERT_TRUE(s.Predict({}, h, out));
+  ASSERT_EQ(out.points.size(), 51u);
+  EXPECT_EQ(out.points.front().pose, h.pose);
+  EXPECT_NEAR(At(out, 5.0).pose.theta, 0.5 * (1.0 - std::exp(-5.0)), 1e-12);
+  EXPECT_NEAR(At(out, 1.0).velocity.omega, 0.5 * std::exp(-1.0), 1e-12);
+  // The position against a fine integration of the same heading (1e5 steps).
+  Vec2 ref{0.0, 0.0};
+  const int steps = 100000;
+  for (int j = 0; j < steps; ++j) {
+    const double u = 5.0 * (j + 0.5) / steps;
+    const double th = 0.5 * (1.0 - std::exp(-u));
+    ref = ref + (5.0 / steps) * Vec2{std::cos(th), std::sin(th)};
+  }
+  EXPECT_NEAR(At(out, 5.0).pose.x, ref.x, 1e-4);
+  EXPECT_NEAR(At(out, 5.0).pose.y, ref.y, 1e-4);
+  // Walking on at its speed: 1 m/s between points.
+  for (size_t k = 1; k < out.points.size(); ++k) {
+    EXPECT_NEAR((out.points[k].pose.Position() - out.points[k - 1].pose.Position()).Norm(), 0.1,
+                1e-4);
+  }
+  // The full arc (ArcWhenTurning) at t = 3 s, within 1 mm, for a time constant of 1e6 s.
+  o.turn_time_constant_s = 1e6;
+  ConstantVelocityStrategy arc(o);
+  ASSERT_TRUE(arc.Predict({}, h, out));
+  EXPECT_NEAR(At(out, 3.0).pose.x, 1.99499, 1e-3);
+  EXPECT_NEAR(At(out, 3.0).pose.y, 1.85853, 1e-3);
+}
+
 TEST(ConstantVelocity, StandingPersonStaysPut) {
   ConstantVelocityStrategy s(PredictionOptions{});
   FilteredTrack h = Walking(1, {4.0, 4.0}, {0.05, 0.0});  // below 0.1 m/s
