@@ -275,8 +275,9 @@ BENCHMARK(BM_PlanSolveGain)
     ->ArgsProduct({{1, 2, 4, 8, 16, 32}, {4, 8}, {0, 1, 3}, {0, 1}, {0, 4}})
     ->Unit(benchmark::kMillisecond);
 
-// BM_PlanSolveQuantile/h/q/r: BM_PlanSolve/h/4/0/-1 with initial_damping_quantile q / 100
-// (100: max diag(H), the default) and initial_damping_outlier_ratio r, on more crowd sizes
+// BM_PlanSolveQuantile/h/q/r/l: BM_PlanSolve/h/4/0/-1 with initial_damping_quantile q / 100
+// (100: max diag(H), the default), initial_damping_outlier_ratio r and at most l line-search
+// trials per step (0: none), on more crowd sizes
 // than BM_PlanSolve (3-28 people: P(h) for other h is another start, a check that a damping
 // choice does not fit five instances only; BM_PlanCycleCeres has the same h).
 void BM_PlanSolveQuantile(benchmark::State& state) {
@@ -284,11 +285,12 @@ void BM_PlanSolveQuantile(benchmark::State& state) {
   SolverOptions options = FixedSolveOptions();
   options.initial_damping_quantile = static_cast<double>(state.range(1)) / 100.0;
   options.initial_damping_outlier_ratio = static_cast<double>(state.range(2));
+  options.line_search_steps = static_cast<int>(state.range(3));
   PlanSolve(state, fp, options);
 }
 BENCHMARK(BM_PlanSolveQuantile)
-    ->ArgsProduct({{2, 3, 4, 6, 8, 10, 12, 16, 20, 24, 28, 32}, {100, 99, 95}, {10}})
-    ->ArgsProduct({{2, 3, 4, 6, 8, 10, 12, 16, 20, 24, 28, 32}, {95}, {1}})
+    ->ArgsProduct({{2, 3, 4, 6, 8, 10, 12, 16, 20, 24, 28, 32}, {100, 99, 95}, {10}, {0, 4}})
+    ->ArgsProduct({{2, 3, 4, 6, 8, 10, 12, 16, 20, 24, 28, 32}, {95}, {1}, {0}})
     ->Unit(benchmark::kMillisecond);
 
 void BM_PlanSolve(benchmark::State& state) {
