@@ -201,8 +201,8 @@ void CooperativeTerms::SetCycleData(const CooperativeCycleData& data) {
       const Vec2 d = h.pose_in_map.Position() - robot;
       const double along = d.Dot(tangent);
       const bool kept = IsPassCommitted(h.id) && along > kPassNoneFromM;
-      const bool fresh = along > 0.0 && std::abs(d.Dot(right)) <= kPassLaneHalfWidthM &&
-                         WalksHeadOn(h, tangent);
+      const bool fresh =
+          along > 0.0 && std::abs(d.Dot(right)) <= kPassLaneHalfWidthM && WalksHeadOn(h, tangent);
       if (kept || fresh) pass_committed_next_.push_back(h.id);
     }
   }

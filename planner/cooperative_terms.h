@@ -109,7 +109,8 @@ struct CooperativeTermsOptions {
   // before the safety term acted, at the encounter itself, and stopped in the middle. With a
   // person (or several) to the right of the path, the shift is from the right-most one's line;
   // when passing left of them all is shorter by more than kKeepRightBiasM (cycle.h), there is
-  // no shift (PassRightShift). 0 = off.
+  // no shift (PassRightShift). A person who once walked head-on in the lane keeps counting as
+  // head-on until 2 m behind the robot (the pass commitment, SetCycleData). 0 = off.
   double pass_right_m = 0.45;
 };
 

@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "tests/planner/planner_scenarios.h"
+
 namespace coopnav::planner {
 namespace {
 
@@ -21,14 +23,8 @@ BandSet StraightBand(F x_of) {
   return bands;
 }
 
-VelocityLimits Pr2Limits() {
-  VelocityLimits l;
-  l.max_forward_mps = 0.7;
-  l.max_backward_mps = 0.2;
-  l.max_lateral_mps = 0.4;
-  l.max_angular_radps = 1.2;
-  return l;
-}
+// 0.7 m/s forward, 0.2 m/s backward, 0.4 m/s lateral, 1.2 rad/s.
+VelocityLimits Pr2Limits() { return scenarios::OmniRobot().limits; }
 
 TEST(RobotCommand, FirstIntervalInPoseZerosFrameClippedToTheLimits) {
   BandSet bands(1, 20);
@@ -69,8 +65,9 @@ TEST(RobotCommand, ASlowBackwardDriftIsNotCommandedARealMoveBackIs) {
   const BandSet back = StraightBand([](int i) { return -0.03 * i; });
   EXPECT_NEAR(RobotCommandFromBand(back, true, Pr2Limits(), 0.08).vx, -0.15, 1e-12);
   // A backward first step of a band that then drives on (net forward within 1 s): commanded.
-  const BandSet turn =
-      StraightBand([](int i) { return i == 0 ? 0.0 : i == 1 ? -0.01 : 0.05 * (i - 1); });
+  const BandSet turn = StraightBand([](int i) {
+    return i == 0 ? 0.0 : i == 1 ? -0.01 : 0.05 * (i - 1);
+  });
   EXPECT_NEAR(RobotCommandFromBand(turn, true, Pr2Limits(), 0.08).vx, -0.05, 1e-12);
   // The drift rule holds for a differential drive too.
   EXPECT_EQ(RobotCommandFromBand(drift, false, Pr2Limits(), 0.08).vx, 0.0);
