@@ -196,7 +196,7 @@ class CooperativeTerms final : public BandTermProvider {
   void AddSocialTerms(const BandGraph& graph, Problem& problem, int agent);
   // Where the robot via-point `via` of robot pose `pose` moves for pass_right_m (already times
   // the robot's share): right of the path, or of the line of a person walking towards the robot
-  // on its right; {0, 0} when nobody walks towards it.
+  // on its right; {0, 0} when nobody walks towards it (or did: the pass commitment).
   Vec2 PassRightShift(const BandGraph& graph, Vec2 via, int pose, double pass_right_m) const;
   void UpdateObstacles(const BandSet& bands);
   // For every pose of every band: its obstacles_per_pose nearest obstacle points and behind_
